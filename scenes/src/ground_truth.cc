@@ -1,0 +1,161 @@
+#include "foresight/scenes/ground_truth.h"
+
+#include <algorithm>
+#include <deque>
+
+#include "foresight/common/check.h"
+#include "foresight/scenes/triangle_box.h"
+
+namespace foresight {
+
+void GroundTruthConfig::validate(const std::string& prefix) const {
+  requireInRange(prefix + ".voxel_size_m", voxel_size_m, 0.01, 1.0);
+}
+
+namespace {
+
+constexpr int kNeighbours6[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0},
+                                    {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+
+// A triangle must reach this far into a voxel's cube to occupy it. Faces that lie exactly on a
+// voxel boundary (walls on the grid) then occupy one side only, and float rounding of vertex
+// coordinates (~1e-6 m at 20 m) does not leak into the neighbour.
+constexpr double kContactToleranceM = 1e-5;
+
+// Marks in `mask` (over `box`) every voxel whose cube a triangle of `mesh` intersects.
+void rasterizeSurface(const TriangleMesh& mesh, const VoxelBox& box, double v,
+                      std::vector<uint8_t>* mask) {
+  const Vec3d half = Vec3d::Constant(0.5 * v - kContactToleranceM);
+  for (const auto& t : mesh.triangles) {
+    const Vec3d a = mesh.vertices[t[0]].cast<double>();
+    const Vec3d b = mesh.vertices[t[1]].cast<double>();
+    const Vec3d c = mesh.vertices[t[2]].cast<double>();
+    Aabb tb;
+    tb.extend(a);
+    tb.extend(b);
+    tb.extend(c);
+    // Voxels whose closed cube can touch the triangle's box (boundary contact included).
+    Vec3i lo = voxelIndexOf(tb.min, v) - Vec3i::Ones();
+    Vec3i hi = voxelIndexOf(tb.max, v) + Vec3i::Ones();
+    lo = lo.cwiseMax(box.origin);
+    hi = hi.cwiseMin(box.origin + box.dims - Vec3i::Ones());
+    for (int z = lo.z(); z <= hi.z(); ++z) {
+      for (int y = lo.y(); y <= hi.y(); ++y) {
+        for (int x = lo.x(); x <= hi.x(); ++x) {
+          const Vec3i i(x, y, z);
+          uint8_t& m = (*mask)[box.linear(i)];
+          if (m) continue;
+          if (triangleBoxOverlap(voxelCenter(i, v), half, a, b, c)) m = 1;
+        }
+      }
+    }
+  }
+}
+
+// Voxels of `box` not reachable from its boundary through non-surface voxels (6-connected):
+// the interior of a closed surface. A conservative surface voxelisation cannot be crossed by a
+// 6-connected path, so the fill does not leak into closed objects.
+std::vector<uint8_t> solidFromSurface(const std::vector<uint8_t>& surface, const VoxelBox& box) {
+  std::vector<uint8_t> outside(surface.size(), 0);
+  std::deque<int64_t> queue;
+  auto seed = [&](const Vec3i& i) {
+    const int64_t l = box.linear(i);
+    if (!surface[l] && !outside[l]) {
+      outside[l] = 1;
+      queue.push_back(l);
+    }
+  };
+  const Vec3i d = box.dims;
+  for (int z = 0; z < d.z(); ++z) {
+    for (int y = 0; y < d.y(); ++y) {
+      for (int x = 0; x < d.x(); ++x) {
+        if (x == 0 || y == 0 || z == 0 || x == d.x() - 1 || y == d.y() - 1 || z == d.z() - 1) {
+          seed(box.origin + Vec3i(x, y, z));
+        }
+      }
+    }
+  }
+  while (!queue.empty()) {
+    const Vec3i i = box.fromLinear(queue.front());
+    queue.pop_front();
+    for (const auto& n : kNeighbours6) {
+      const Vec3i j = i + Vec3i(n[0], n[1], n[2]);
+      if (box.contains(j)) seed(j);
+    }
+  }
+  std::vector<uint8_t> solid(surface.size());
+  for (size_t l = 0; l < solid.size(); ++l) solid[l] = surface[l] || !outside[l];
+  return solid;
+}
+
+}  // namespace
+
+VoxelOccupancy voxelizeScene(const Scene& scene, double voxel_size_m) {
+  FORESIGHT_CHECK(voxel_size_m > 0.0, "voxel size must be positive");
+  VoxelOccupancy occ;
+  occ.voxel_size_m = voxel_size_m;
+  occ.box = VoxelBox::covering(scene.bounds, voxel_size_m);
+  occ.occupied.assign(size_t(occ.box.count()), 0);
+  occ.label.assign(size_t(occ.box.count()), uint8_t(SemanticClass::kEmpty));
+  for (const auto& object : scene.objects) {
+    // Work in the object's own padded box so the interior fill sees an outside all around it.
+    VoxelBox ob = VoxelBox::covering(object.mesh.bounds(), voxel_size_m);
+    ob.origin -= Vec3i::Ones();
+    ob.dims += Vec3i::Constant(2);
+    std::vector<uint8_t> mask(size_t(ob.count()), 0);
+    rasterizeSurface(object.mesh, ob, voxel_size_m, &mask);
+    if (object.closed) mask = solidFromSurface(mask, ob);
+    for (int64_t l = 0; l < ob.count(); ++l) {
+      if (!mask[l]) continue;
+      const Vec3i i = ob.fromLinear(l);
+      if (!occ.box.contains(i)) continue;
+      const int64_t g = occ.box.linear(i);
+      occ.occupied[g] = 1;
+      occ.label[g] = uint8_t(object.semantic_class);
+    }
+  }
+  return occ;
+}
+
+std::vector<Explorable> floodFillExplorable(const VoxelOccupancy& occ, const Vec3d& start_W) {
+  const VoxelBox& box = occ.box;
+  const Vec3i start = voxelIndexOf(start_W, occ.voxel_size_m);
+  if (!box.contains(start)) throwInvalid("start", "lies outside the scene's voxel box");
+  if (occ.occupied[box.linear(start)]) throwInvalid("start", "lies in an occupied voxel");
+  std::vector<Explorable> out(occ.occupied.size(), Explorable::kNo);
+  std::deque<int64_t> queue{box.linear(start)};
+  out[box.linear(start)] = Explorable::kFree;
+  while (!queue.empty()) {
+    const Vec3i i = box.fromLinear(queue.front());
+    queue.pop_front();
+    for (const auto& n : kNeighbours6) {
+      const Vec3i j = i + Vec3i(n[0], n[1], n[2]);
+      if (!box.contains(j)) continue;
+      const int64_t l = box.linear(j);
+      if (out[l] != Explorable::kNo) continue;
+      if (occ.occupied[l]) {
+        out[l] = Explorable::kOccupied;
+      } else {
+        out[l] = Explorable::kFree;
+        queue.push_back(l);
+      }
+    }
+  }
+  return out;
+}
+
+GroundTruth computeGroundTruth(const Scene& scene, const GroundTruthConfig& config) {
+  config.validate("ground_truth");
+  GroundTruth gt;
+  gt.occupancy = voxelizeScene(scene, config.voxel_size_m);
+  gt.explorable = floodFillExplorable(gt.occupancy, scene.T_W_start.translation());
+  gt.counts.voxels = gt.occupancy.box.count();
+  for (size_t l = 0; l < gt.explorable.size(); ++l) {
+    gt.counts.occupied += gt.occupancy.occupied[l];
+    gt.counts.explorable_free += gt.explorable[l] == Explorable::kFree;
+    gt.counts.explorable_occupied += gt.explorable[l] == Explorable::kOccupied;
+  }
+  return gt;
+}
+
+}  // namespace foresight

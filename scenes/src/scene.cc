@@ -1,0 +1,80 @@
+#include "foresight/scenes/scene.h"
+
+#include <cmath>
+#include <set>
+
+#include "foresight/common/check.h"
+
+namespace foresight {
+
+void TriangleMesh::append(const TriangleMesh& other) {
+  const int offset = int(vertices.size());
+  vertices.insert(vertices.end(), other.vertices.begin(), other.vertices.end());
+  triangles.reserve(triangles.size() + other.triangles.size());
+  for (const auto& t : other.triangles) triangles.push_back(t + Eigen::Vector3i::Constant(offset));
+}
+
+Aabb TriangleMesh::bounds() const {
+  Aabb b;
+  for (const auto& v : vertices) b.extend(v.cast<double>());
+  return b;
+}
+
+std::string_view roomTypeName(RoomType t) {
+  switch (t) {
+    case RoomType::kLivingRoom: return "living_room";
+    case RoomType::kKitchen: return "kitchen";
+    case RoomType::kBedroom: return "bedroom";
+    case RoomType::kBathroom: return "bathroom";
+    case RoomType::kHallway: return "hallway";
+    case RoomType::kOffice: return "office";
+  }
+  return "unknown";
+}
+
+size_t Scene::triangleCount() const {
+  size_t n = 0;
+  for (const auto& o : objects) n += o.mesh.triangleCount();
+  return n;
+}
+
+Aabb Scene::meshBounds() const {
+  Aabb b;
+  for (const auto& o : objects) b.extend(o.mesh.bounds());
+  return b;
+}
+
+void Scene::validate() const {
+  if (objects.empty()) throwInvalid("scene '" + name + "'", "has no objects");
+  std::set<std::string> names;
+  for (const auto& o : objects) {
+    const std::string field = "object '" + o.name + "'";
+    if (o.name.empty()) throwInvalid("object", "has an empty name");
+    if (!names.insert(o.name).second) throwInvalid(field, "name is used twice");
+    if (o.mesh.vertices.empty() || o.mesh.triangles.empty()) throwInvalid(field, "has an empty mesh");
+    for (size_t i = 0; i < o.mesh.vertices.size(); ++i) {
+      if (!o.mesh.vertices[i].allFinite()) {
+        throwInvalid(field, "vertex " + std::to_string(i) + " is not finite");
+      }
+    }
+    const int n = int(o.mesh.vertices.size());
+    for (size_t i = 0; i < o.mesh.triangles.size(); ++i) {
+      const auto& t = o.mesh.triangles[i];
+      if ((t.array() < 0).any() || (t.array() >= n).any()) {
+        throwInvalid(field, "triangle " + std::to_string(i) + " indexes a vertex outside [0, " +
+                                std::to_string(n - 1) + "]");
+      }
+    }
+    if (static_cast<int>(o.semantic_class) <= 0 ||
+        static_cast<int>(o.semantic_class) >= kNumSemanticClasses) {
+      throwInvalid(field, "class must be one of the 11 non-empty classes");
+    }
+  }
+  if (bounds.empty()) throwInvalid("scene '" + name + "' bounds", "are empty");
+  if (!T_W_start.matrix().allFinite()) throwInvalid("scene '" + name + "' start", "is not finite");
+  if (!bounds.contains(T_W_start.translation())) {
+    throwInvalid("scene '" + name + "' start", "lies outside the scene bounds");
+  }
+}
+
+}  // namespace foresight

@@ -1,0 +1,30 @@
+#pragma once
+/// Depth noise of a structured-light RGB-D sensor (DESIGN.md §4): axial Gaussian noise with
+/// sigma(z) = a + b (z - z0)^2 (Nguyen, Izadi, Lovell 2012) and dropout at grazing angles.
+#include <cstdint>
+#include <string>
+
+namespace foresight {
+
+struct DepthNoiseConfig {
+  bool enabled = true;
+  double sigma_a_m = 0.0012;
+  double sigma_b_per_m = 0.0019;
+  double sigma_z0_m = 0.4;
+  /// Incidence angle (ray vs surface normal) where dropout starts, and where every pixel drops.
+  double dropout_start_deg = 70.0;
+  double dropout_full_deg = 88.0;
+
+  void validate(const std::string& prefix) const;
+};
+
+/// Axial standard deviation at planar depth z (metres).
+double axialSigma(const DepthNoiseConfig& config, double depth_m);
+
+/// Noisy depth of one pixel, a pure function of its inputs so that a frame does not depend on
+/// the thread schedule: `seed` is the episode's, `frame` and `pixel` count. `cos_incidence` is
+/// |cos| of the angle between the ray and the surface normal. Returns 0 for a dropped pixel.
+float applyDepthNoise(const DepthNoiseConfig& config, float depth_m, double cos_incidence,
+                      uint64_t seed, uint64_t frame, uint64_t pixel);
+
+}  // namespace foresight

@@ -1,0 +1,198 @@
+#include "foresight/sim/rgbd_camera.h"
+
+#include <embree3/rtcore.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "foresight/common/check.h"
+
+namespace foresight {
+
+Transform defaultCameraMount() {
+  Transform T_B_C = Transform::Identity();
+  Mat3d R_B_C;
+  // Columns: camera x (right) = -body y, camera y (down) = -body z, camera z (forward) = body x.
+  R_B_C << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  T_B_C.linear() = R_B_C;
+  T_B_C.translation() = Vec3d(0.3, 0.0, 0.0);
+  return T_B_C;
+}
+
+void RgbdCameraConfig::validate(const std::string& prefix) const {
+  intrinsics.validate(prefix + ".intrinsics");
+  requireInRange(prefix + ".rate_hz", rate_hz, 0.1, 100.0);
+  requireInRange(prefix + ".max_depth_m", max_depth_m, 0.5, 100.0);
+  requireInRange(prefix + ".num_threads", num_threads, 1, 256);
+  noise.validate(prefix + ".noise");
+  if (!T_B_C.matrix().allFinite()) throwInvalid(prefix + ".T_B_C", "is not finite");
+}
+
+struct RgbdCamera::Impl {
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  std::vector<Rgb> colors;
+  std::vector<uint8_t> labels;
+  std::string error;
+
+  ~Impl() {
+    if (scene) rtcReleaseScene(scene);
+    if (device) rtcReleaseDevice(device);
+  }
+};
+
+namespace {
+
+// Embree reports errors through a callback; the message is kept and thrown after the build.
+void onEmbreeError(void* user, RTCError code, const char* message) {
+  auto* error = static_cast<std::string*>(user);
+  *error = "embree error " + std::to_string(int(code)) + ": " + (message ? message : "");
+}
+
+constexpr int kTile = 4;  // 4x4 pixels per rtcIntersect16 packet
+
+}  // namespace
+
+RgbdCamera::RgbdCamera(const Scene& scene, const RgbdCameraConfig& config)
+    : config_(config), impl_(std::make_unique<Impl>()) {
+  config_.validate("camera");
+  impl_->device = rtcNewDevice("verbose=0");
+  if (!impl_->device) throw std::runtime_error("camera: cannot create the Embree device");
+  rtcSetDeviceErrorFunction(impl_->device, onEmbreeError, &impl_->error);
+  impl_->scene = rtcNewScene(impl_->device);
+  rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    const SceneObject& o = scene.objects[i];
+    RTCGeometry g = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), o.mesh.vertices.size()));
+    for (size_t k = 0; k < o.mesh.vertices.size(); ++k) {
+      v[3 * k + 0] = o.mesh.vertices[k].x();
+      v[3 * k + 1] = o.mesh.vertices[k].y();
+      v[3 * k + 2] = o.mesh.vertices[k].z();
+    }
+    auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0,
+                                                             RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
+                                                             o.mesh.triangles.size()));
+    for (size_t k = 0; k < o.mesh.triangles.size(); ++k) {
+      for (int j = 0; j < 3; ++j) t[3 * k + j] = unsigned(o.mesh.triangles[k][j]);
+    }
+    rtcCommitGeometry(g);
+    rtcAttachGeometryByID(impl_->scene, g, unsigned(i));
+    rtcReleaseGeometry(g);
+    impl_->colors.push_back(o.color);
+    impl_->labels.push_back(uint8_t(o.semantic_class));
+  }
+  rtcCommitScene(impl_->scene);
+  if (!impl_->error.empty()) throw std::runtime_error("camera: " + impl_->error);
+}
+
+RgbdCamera::~RgbdCamera() = default;
+
+RgbdFrame RgbdCamera::render(const Transform& T_W_C, uint64_t noise_seed, uint64_t frame_index,
+                             TraceMode mode) const {
+  const CameraIntrinsics& K = config_.intrinsics;
+  RgbdFrame frame;
+  frame.T_W_C = T_W_C;
+  frame.depth = DepthImage(K.width, K.height, 0.0f);
+  frame.color = ColorImage(K.width, K.height, Rgb{});
+  frame.labels = LabelImage(K.width, K.height, kUnknownLabel);
+  frame.object_ids = ObjectIdImage(K.width, K.height, -1);
+
+  const Mat3d R = T_W_C.linear();
+  const Vec3d o = T_W_C.translation();
+  const float tfar = float(config_.max_depth_m);
+  const int tiles_x = (K.width + kTile - 1) / kTile;
+  const int tiles_y = (K.height + kTile - 1) / kTile;
+  const Impl& impl = *impl_;
+
+  // Writes the result of the ray through (u, v) with world direction d (camera z = 1).
+  auto shade = [&](int u, int v, float t, unsigned geom, const Vec3d& d, float ngx, float ngy,
+                   float ngz) {
+    if (geom == RTC_INVALID_GEOMETRY_ID || !(t < tfar)) return;
+    const Vec3d n(ngx, ngy, ngz);
+    const double cos_inc = std::abs(n.dot(d)) / std::max(1e-30, n.norm() * d.norm());
+    const uint64_t pixel = uint64_t(v) * uint64_t(K.width) + uint64_t(u);
+    const float depth = applyDepthNoise(config_.noise, t, cos_inc, noise_seed, frame_index, pixel);
+    if (depth <= 0.0f || depth >= tfar) return;
+    frame.depth.at(u, v) = depth;
+    const Rgb c = impl.colors[geom];
+    const double s = 0.35 + 0.65 * cos_inc;
+    frame.color.at(u, v) = {uint8_t(c.r * s), uint8_t(c.g * s), uint8_t(c.b * s)};
+    frame.labels.at(u, v) = impl.labels[geom];
+    frame.object_ids.at(u, v) = int32_t(geom);
+  };
+
+  auto traceTile = [&](int tile) {
+    const int u0 = (tile % tiles_x) * kTile, v0 = (tile / tiles_x) * kTile;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    if (mode == TraceMode::kPacket16) {
+      context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+      alignas(64) RTCRayHit16 rh;
+      alignas(64) int valid[16];
+      Vec3d dirs[16];
+      for (int k = 0; k < 16; ++k) {
+        const int u = u0 + k % kTile, v = v0 + k / kTile;
+        valid[k] = (u < K.width && v < K.height) ? -1 : 0;
+        dirs[k] = R * K.pixelRay(u, v);
+        rh.ray.org_x[k] = float(o.x());
+        rh.ray.org_y[k] = float(o.y());
+        rh.ray.org_z[k] = float(o.z());
+        rh.ray.dir_x[k] = float(dirs[k].x());
+        rh.ray.dir_y[k] = float(dirs[k].y());
+        rh.ray.dir_z[k] = float(dirs[k].z());
+        rh.ray.tnear[k] = 0.0f;
+        rh.ray.tfar[k] = tfar;
+        rh.ray.mask[k] = 0xFFFFFFFFu;
+        rh.ray.time[k] = 0.0f;
+        rh.ray.flags[k] = 0;
+        rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+      }
+      rtcIntersect16(valid, impl.scene, &context, &rh);
+      for (int k = 0; k < 16; ++k) {
+        if (!valid[k]) continue;
+        shade(u0 + k % kTile, v0 + k / kTile, rh.ray.tfar[k], rh.hit.geomID[k], dirs[k],
+              rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]);
+      }
+    } else {
+      for (int k = 0; k < 16; ++k) {
+        const int u = u0 + k % kTile, v = v0 + k / kTile;
+        if (u >= K.width || v >= K.height) continue;
+        const Vec3d d = R * K.pixelRay(u, v);
+        RTCRayHit rh;
+        rh.ray.org_x = float(o.x());
+        rh.ray.org_y = float(o.y());
+        rh.ray.org_z = float(o.z());
+        rh.ray.dir_x = float(d.x());
+        rh.ray.dir_y = float(d.y());
+        rh.ray.dir_z = float(d.z());
+        rh.ray.tnear = 0.0f;
+        rh.ray.tfar = tfar;
+        rh.ray.mask = 0xFFFFFFFFu;
+        rh.ray.time = 0.0f;
+        rh.ray.flags = 0;
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+        rtcIntersect1(impl.scene, &context, &rh);
+        shade(u, v, rh.ray.tfar, rh.hit.geomID, d, rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
+      }
+    }
+  };
+
+  const int tiles = tiles_x * tiles_y;
+  tbb::task_arena arena(config_.num_threads);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 16), [&](const tbb::blocked_range<int>& r) {
+      for (int tile = r.begin(); tile != r.end(); ++tile) traceTile(tile);
+    });
+  });
+  return frame;
+}
+
+}  // namespace foresight

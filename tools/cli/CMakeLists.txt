@@ -1,0 +1,5 @@
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+add_executable(foresight main.cc scene_commands.cc render_command.cc bench_commands.cc)
+target_link_libraries(foresight PRIVATE foresight::pipeline CLI11::CLI11 spdlog::spdlog)
+foresight_configure_target(foresight)

@@ -1,0 +1,15 @@
+#pragma once
+// Subcommand registration for the `foresight` executable. Each register function adds its
+// subcommand to `app` and sets `*run` to the action when that subcommand is chosen.
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace foresight::cli {
+
+using Action = std::function<void()>;
+
+void registerSceneCommands(CLI::App& app, Action* run);
+void registerRenderCommand(CLI::App& app, Action* run);
+void registerBenchCommands(CLI::App& app, Action* run);
+
+}  // namespace foresight::cli

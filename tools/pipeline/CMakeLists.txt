@@ -1,0 +1,16 @@
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(assimp REQUIRED)
+# Debian's light OpenCV packages (core, imgproc, imgcodecs) ship no CMake config; the full
+# libopencv-dev would pull ~50 more packages. Find the three libraries directly.
+find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
+foreach(component core imgproc imgcodecs)
+  find_library(OPENCV_${component}_LIBRARY opencv_${component} REQUIRED)
+  list(APPEND FORESIGHT_OPENCV_LIBRARIES ${OPENCV_${component}_LIBRARY})
+endforeach()
+foresight_library(pipeline
+  SOURCES src/config.cc src/yaml_reader.cc src/atomic_file.cc src/scene_io.cc src/image_io.cc
+          src/scene_report.cc
+  PUBLIC_DEPS foresight::common foresight::scenes foresight::sim foresight::render
+  PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json assimp::assimp ${FORESIGHT_OPENCV_LIBRARIES})
+target_include_directories(foresight_pipeline SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR})

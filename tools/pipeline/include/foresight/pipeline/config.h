@@ -1,0 +1,46 @@
+#pragma once
+/// The effective configuration of a Foresight run: one struct per module, read from YAML in one
+/// place (this file's .cc), written back into every record.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "foresight/scenes/ground_truth.h"
+#include "foresight/scenes/house_generator.h"
+#include "foresight/sim/rgbd_camera.h"
+
+namespace foresight {
+
+struct SceneSourceConfig {
+  /// A scene folder's scene.yaml (or any scene.yaml path); empty = generate one.
+  std::string file;
+  HouseGeneratorConfig generator;
+  uint64_t seed = 1;
+};
+
+struct SnapshotConfig {
+  int top_down_width_px = 1200;
+  void validate(const std::string& prefix) const;
+};
+
+struct ForesightConfig {
+  /// Episode seed: noise and every other random draw of a run derive from it.
+  uint64_t seed = 1;
+  SceneSourceConfig scene;
+  GroundTruthConfig ground_truth;
+  RgbdCameraConfig camera;
+  SnapshotConfig snapshot;
+
+  /// Throws std::invalid_argument naming the field.
+  void validate() const;
+};
+
+/// Parses YAML text; `source` names the file in error messages. Unknown keys, wrong types and
+/// out-of-range values throw std::invalid_argument("<source>: <field>: <what>").
+ForesightConfig parseConfig(const std::string& yaml_text, const std::string& source);
+/// Reads and parses a file.
+ForesightConfig loadConfig(const std::filesystem::path& path);
+/// The effective config as YAML that parseConfig reads back to the same values.
+std::string configToYaml(const ForesightConfig& config);
+
+}  // namespace foresight

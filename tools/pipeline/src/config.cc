@@ -1,0 +1,196 @@
+#include "foresight/pipeline/config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "foresight/common/check.h"
+#include "foresight/pipeline/atomic_file.h"
+#include "yaml_reader.h"
+
+namespace foresight {
+
+using internal::YamlReader;
+
+void SnapshotConfig::validate(const std::string& prefix) const {
+  requireInRange(prefix + ".top_down_width_px", top_down_width_px, 64, 8192);
+}
+
+void ForesightConfig::validate() const {
+  scene.generator.validate("scene");
+  ground_truth.validate("ground_truth");
+  camera.validate("camera");
+  snapshot.validate("snapshot");
+}
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// Camera mount as position + roll/pitch/yaw of the camera's viewing direction in the body frame
+// (all zero: looking along body x), composed with the optical-axis convention.
+Transform mountFrom(const std::vector<double>& position, const std::vector<double>& rpy_deg) {
+  Transform T = defaultCameraMount();
+  const Mat3d R_B_view = (Eigen::AngleAxisd(rpy_deg[2] * kDeg, Vec3d::UnitZ()) *
+                          Eigen::AngleAxisd(rpy_deg[1] * kDeg, Vec3d::UnitY()) *
+                          Eigen::AngleAxisd(rpy_deg[0] * kDeg, Vec3d::UnitX()))
+                             .toRotationMatrix();
+  T.linear() = R_B_view * defaultCameraMount().linear();
+  T.translation() = Vec3d(position[0], position[1], position[2]);
+  return T;
+}
+
+std::vector<double> mountRpyDeg(const Transform& T_B_C) {
+  const Mat3d R = T_B_C.linear() * defaultCameraMount().linear().transpose();
+  const Vec3d ypr = R.eulerAngles(2, 1, 0);
+  return {ypr[2] / kDeg, ypr[1] / kDeg, ypr[0] / kDeg};
+}
+
+void readGenerator(YamlReader r, SceneSourceConfig* s) {
+  r.read("file", &s->file);
+  r.read("seed", &s->seed);
+  std::string preset(housePresetName(s->generator.preset));
+  r.read("preset", &preset);
+  const auto p = parseHousePreset(preset);
+  if (!p) r.fail("preset", "got '" + preset + "', allowed: apartment, house, office");
+  HouseGeneratorConfig& g = s->generator;
+  g.preset = *p;
+  r.read("size_scale", &g.size_scale);
+  r.read("min_ceiling_height_m", &g.min_ceiling_height_m);
+  r.read("max_ceiling_height_m", &g.max_ceiling_height_m);
+  r.read("exterior_wall_thickness_m", &g.exterior_wall_thickness_m);
+  r.read("interior_wall_thickness_m", &g.interior_wall_thickness_m);
+  r.read("door_width_m", &g.door_width_m);
+  r.read("door_height_m", &g.door_height_m);
+  r.read("furniture_density", &g.furniture_density);
+  r.read("small_objects_per_surface", &g.small_objects_per_surface);
+  r.read("start_clearance_m", &g.start_clearance_m);
+  r.read("min_start_height_m", &g.min_start_height_m);
+  r.read("max_start_height_m", &g.max_start_height_m);
+  r.finish();
+}
+
+void readCamera(YamlReader r, RgbdCameraConfig* c) {
+  int width = c->intrinsics.width, height = c->intrinsics.height;
+  double hfov_deg = 2.0 * std::atan(0.5 * width / c->intrinsics.fx) / kDeg;
+  r.read("width", &width);
+  r.read("height", &height);
+  r.read("hfov_deg", &hfov_deg);
+  requireInRange(r.file() + ": " + r.field("hfov_deg"), hfov_deg, 10.0, 170.0);
+  requireInRange(r.file() + ": " + r.field("width"), width, 8, 8192);
+  requireInRange(r.file() + ": " + r.field("height"), height, 8, 8192);
+  c->intrinsics = CameraIntrinsics::fromHorizontalFov(width, height, hfov_deg * kDeg);
+  r.read("rate_hz", &c->rate_hz);
+  r.read("max_depth_m", &c->max_depth_m);
+  r.read("num_threads", &c->num_threads);
+  std::vector<double> position{c->T_B_C.translation().x(), c->T_B_C.translation().y(),
+                               c->T_B_C.translation().z()};
+  std::vector<double> rpy = mountRpyDeg(c->T_B_C);
+  r.read("mount_position_m", &position, 3);
+  r.read("mount_rpy_deg", &rpy, 3);
+  c->T_B_C = mountFrom(position, rpy);
+  YamlReader n = r.child("noise");
+  n.read("enabled", &c->noise.enabled);
+  n.read("sigma_a_m", &c->noise.sigma_a_m);
+  n.read("sigma_b_per_m", &c->noise.sigma_b_per_m);
+  n.read("sigma_z0_m", &c->noise.sigma_z0_m);
+  n.read("dropout_start_deg", &c->noise.dropout_start_deg);
+  n.read("dropout_full_deg", &c->noise.dropout_full_deg);
+  n.finish();
+  r.finish();
+}
+
+}  // namespace
+
+ForesightConfig parseConfig(const std::string& yaml_text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(source + ": not valid YAML: " + e.what());
+  }
+  ForesightConfig c;
+  YamlReader r(root, source, "");
+  r.read("seed", &c.seed);
+  readGenerator(r.child("scene"), &c.scene);
+  YamlReader gt = r.child("ground_truth");
+  gt.read("voxel_size_m", &c.ground_truth.voxel_size_m);
+  gt.finish();
+  readCamera(r.child("camera"), &c.camera);
+  YamlReader snap = r.child("snapshot");
+  snap.read("top_down_width_px", &c.snapshot.top_down_width_px);
+  snap.finish();
+  r.finish();
+  try {
+    c.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(source + ": " + e.what());
+  }
+  return c;
+}
+
+ForesightConfig loadConfig(const std::filesystem::path& path) {
+  std::string text;
+  try {
+    text = readFile(path);
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument(e.what());
+  }
+  return parseConfig(text, path.string());
+}
+
+std::string configToYaml(const ForesightConfig& c) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << YAML::BeginMap;
+  out << YAML::Key << "seed" << YAML::Value << c.seed;
+  const HouseGeneratorConfig& g = c.scene.generator;
+  out << YAML::Key << "scene" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "file" << YAML::Value << c.scene.file;
+  out << YAML::Key << "seed" << YAML::Value << c.scene.seed;
+  out << YAML::Key << "preset" << YAML::Value << std::string(housePresetName(g.preset));
+  out << YAML::Key << "size_scale" << YAML::Value << g.size_scale;
+  out << YAML::Key << "min_ceiling_height_m" << YAML::Value << g.min_ceiling_height_m;
+  out << YAML::Key << "max_ceiling_height_m" << YAML::Value << g.max_ceiling_height_m;
+  out << YAML::Key << "exterior_wall_thickness_m" << YAML::Value << g.exterior_wall_thickness_m;
+  out << YAML::Key << "interior_wall_thickness_m" << YAML::Value << g.interior_wall_thickness_m;
+  out << YAML::Key << "door_width_m" << YAML::Value << g.door_width_m;
+  out << YAML::Key << "door_height_m" << YAML::Value << g.door_height_m;
+  out << YAML::Key << "furniture_density" << YAML::Value << g.furniture_density;
+  out << YAML::Key << "small_objects_per_surface" << YAML::Value << g.small_objects_per_surface;
+  out << YAML::Key << "start_clearance_m" << YAML::Value << g.start_clearance_m;
+  out << YAML::Key << "min_start_height_m" << YAML::Value << g.min_start_height_m;
+  out << YAML::Key << "max_start_height_m" << YAML::Value << g.max_start_height_m;
+  out << YAML::EndMap;
+  out << YAML::Key << "ground_truth" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "voxel_size_m" << YAML::Value << c.ground_truth.voxel_size_m;
+  out << YAML::EndMap;
+  const RgbdCameraConfig& cam = c.camera;
+  out << YAML::Key << "camera" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "width" << YAML::Value << cam.intrinsics.width;
+  out << YAML::Key << "height" << YAML::Value << cam.intrinsics.height;
+  out << YAML::Key << "hfov_deg" << YAML::Value
+      << 2.0 * std::atan(0.5 * cam.intrinsics.width / cam.intrinsics.fx) / kDeg;
+  out << YAML::Key << "rate_hz" << YAML::Value << cam.rate_hz;
+  out << YAML::Key << "max_depth_m" << YAML::Value << cam.max_depth_m;
+  out << YAML::Key << "num_threads" << YAML::Value << cam.num_threads;
+  const Vec3d t = cam.T_B_C.translation();
+  out << YAML::Key << "mount_position_m" << YAML::Value << YAML::Flow
+      << std::vector<double>{t.x(), t.y(), t.z()};
+  out << YAML::Key << "mount_rpy_deg" << YAML::Value << YAML::Flow << mountRpyDeg(cam.T_B_C);
+  out << YAML::Key << "noise" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "enabled" << YAML::Value << cam.noise.enabled;
+  out << YAML::Key << "sigma_a_m" << YAML::Value << cam.noise.sigma_a_m;
+  out << YAML::Key << "sigma_b_per_m" << YAML::Value << cam.noise.sigma_b_per_m;
+  out << YAML::Key << "sigma_z0_m" << YAML::Value << cam.noise.sigma_z0_m;
+  out << YAML::Key << "dropout_start_deg" << YAML::Value << cam.noise.dropout_start_deg;
+  out << YAML::Key << "dropout_full_deg" << YAML::Value << cam.noise.dropout_full_deg;
+  out << YAML::EndMap << YAML::EndMap;
+  out << YAML::Key << "snapshot" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "top_down_width_px" << YAML::Value << c.snapshot.top_down_width_px;
+  out << YAML::EndMap << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace foresight
