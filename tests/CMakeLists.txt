@@ -1,1 +1,26 @@
-# tests added below
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# foresight_test(<name> SOURCES ... DEPS ...): one GoogleTest executable per module, labelled
+# `unit`; tests run in a temporary directory, never in the source tree.
+function(foresight_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  foresight_configure_target(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()
+
+foresight_test(test_common SOURCES common/test_common.cc DEPS foresight::common)
+foresight_test(test_scenes SOURCES scenes/test_triangle_box.cc scenes/test_ground_truth.cc
+               scenes/test_house_generator.cc DEPS foresight::scenes)
+foresight_test(test_sim SOURCES sim/test_rgbd_camera.cc DEPS foresight::sim)
+foresight_test(test_render SOURCES render/test_offscreen_renderer.cc
+               DEPS foresight::render foresight::sim)
+foresight_test(test_pipeline SOURCES pipeline/test_config.cc pipeline/test_scene_io.cc
+               pipeline/test_cli.cc DEPS foresight::pipeline)
+target_compile_definitions(test_pipeline PRIVATE
+                           FORESIGHT_CLI_PATH="$<TARGET_FILE:foresight>")
+add_dependencies(test_pipeline foresight)

@@ -1,6 +1,7 @@
 #include "foresight/scenes/ground_truth.h"
 
 #include <algorithm>
+#include <cmath>
 #include <deque>
 
 #include "foresight/common/check.h"
@@ -17,15 +18,21 @@ namespace {
 constexpr int kNeighbours6[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0},
                                     {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
 
-// A triangle must reach this far into a voxel's cube to occupy it. Faces that lie exactly on a
-// voxel boundary (walls on the grid) then occupy one side only, and float rounding of vertex
-// coordinates (~1e-6 m at 20 m) does not leak into the neighbour.
+// Faces are tested against voxel cubes grown and shrunk by this tolerance. Growing gives a
+// surface mask no 6-connected path crosses (so the interior fill cannot leak, even through
+// faces lying exactly on voxel boundaries, as grid-aligned walls do); shrinking tells which
+// voxels the surface really passes through. 10 µm absorbs float rounding of vertex
+// coordinates (~1e-6 m at 20 m).
 constexpr double kContactToleranceM = 1e-5;
 
-// Marks in `mask` (over `box`) every voxel whose cube a triangle of `mesh` intersects.
+constexpr uint8_t kTouchGrown = 1;   // the surface touches the cube grown by the tolerance
+constexpr uint8_t kTouchShrunk = 2;  // the surface enters the cube shrunk by the tolerance
+
+// Marks in `mask` (over `box`) the voxels each triangle of `mesh` touches (bits above).
 void rasterizeSurface(const TriangleMesh& mesh, const VoxelBox& box, double v,
                       std::vector<uint8_t>* mask) {
-  const Vec3d half = Vec3d::Constant(0.5 * v - kContactToleranceM);
+  const Vec3d grown = Vec3d::Constant(0.5 * v + kContactToleranceM);
+  const Vec3d shrunk = Vec3d::Constant(0.5 * v - kContactToleranceM);
   for (const auto& t : mesh.triangles) {
     const Vec3d a = mesh.vertices[t[0]].cast<double>();
     const Vec3d b = mesh.vertices[t[1]].cast<double>();
@@ -34,7 +41,7 @@ void rasterizeSurface(const TriangleMesh& mesh, const VoxelBox& box, double v,
     tb.extend(a);
     tb.extend(b);
     tb.extend(c);
-    // Voxels whose closed cube can touch the triangle's box (boundary contact included).
+    // Voxels whose grown cube can touch the triangle's box.
     Vec3i lo = voxelIndexOf(tb.min, v) - Vec3i::Ones();
     Vec3i hi = voxelIndexOf(tb.max, v) + Vec3i::Ones();
     lo = lo.cwiseMax(box.origin);
@@ -44,23 +51,45 @@ void rasterizeSurface(const TriangleMesh& mesh, const VoxelBox& box, double v,
         for (int x = lo.x(); x <= hi.x(); ++x) {
           const Vec3i i(x, y, z);
           uint8_t& m = (*mask)[box.linear(i)];
-          if (m) continue;
-          if (triangleBoxOverlap(voxelCenter(i, v), half, a, b, c)) m = 1;
+          if (m & kTouchShrunk) continue;
+          const Vec3d center = voxelCenter(i, v);
+          if (!(m & kTouchGrown)) {
+            if (!triangleBoxOverlap(center, grown, a, b, c)) continue;
+            m |= kTouchGrown;
+          }
+          if (triangleBoxOverlap(center, shrunk, a, b, c)) m |= kTouchShrunk;
         }
       }
     }
   }
 }
 
-// Voxels of `box` not reachable from its boundary through non-surface voxels (6-connected):
-// the interior of a closed surface. A conservative surface voxelisation cannot be crossed by a
-// 6-connected path, so the fill does not leak into closed objects.
-std::vector<uint8_t> solidFromSurface(const std::vector<uint8_t>& surface, const VoxelBox& box) {
-  std::vector<uint8_t> outside(surface.size(), 0);
+// Generalised winding number of a closed mesh around p (1 inside, 0 outside), summing the
+// signed solid angles of the triangles (Van Oosterom & Strackee 1983).
+double windingNumber(const TriangleMesh& mesh, const Vec3d& p) {
+  double sum = 0.0;
+  for (const auto& t : mesh.triangles) {
+    const Vec3d a = mesh.vertices[t[0]].cast<double>() - p;
+    const Vec3d b = mesh.vertices[t[1]].cast<double>() - p;
+    const Vec3d c = mesh.vertices[t[2]].cast<double>() - p;
+    const double la = a.norm(), lb = b.norm(), lc = c.norm();
+    const double num = a.dot(b.cross(c));
+    const double den = la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
+    sum += 2.0 * std::atan2(num, den);
+  }
+  return sum / (4.0 * M_PI);
+}
+
+// Voxels of a closed object: those the surface passes through, those enclosed by it, and those
+// the surface only touches on their boundary that lie inside it. The enclosed ones are the
+// voxels a 6-connected fill from the padded box boundary cannot reach through the grown mask.
+std::vector<uint8_t> solidFromSurface(const TriangleMesh& mesh, const std::vector<uint8_t>& touch,
+                                      const VoxelBox& box, double v) {
+  std::vector<uint8_t> outside(touch.size(), 0);
   std::deque<int64_t> queue;
   auto seed = [&](const Vec3i& i) {
     const int64_t l = box.linear(i);
-    if (!surface[l] && !outside[l]) {
+    if (!touch[l] && !outside[l]) {
       outside[l] = 1;
       queue.push_back(l);
     }
@@ -83,8 +112,17 @@ std::vector<uint8_t> solidFromSurface(const std::vector<uint8_t>& surface, const
       if (box.contains(j)) seed(j);
     }
   }
-  std::vector<uint8_t> solid(surface.size());
-  for (size_t l = 0; l < solid.size(); ++l) solid[l] = surface[l] || !outside[l];
+  std::vector<uint8_t> solid(touch.size(), 0);
+  for (size_t l = 0; l < solid.size(); ++l) {
+    if (touch[l] & kTouchShrunk) {
+      solid[l] = 1;
+    } else if (touch[l] & kTouchGrown) {
+      // The surface keeps at least v/2 - tolerance from the centre: a well-conditioned query.
+      solid[l] = windingNumber(mesh, voxelCenter(box.fromLinear(int64_t(l)), v)) > 0.5;
+    } else {
+      solid[l] = !outside[l];
+    }
+  }
   return solid;
 }
 
@@ -104,7 +142,9 @@ VoxelOccupancy voxelizeScene(const Scene& scene, double voxel_size_m) {
     ob.dims += Vec3i::Constant(2);
     std::vector<uint8_t> mask(size_t(ob.count()), 0);
     rasterizeSurface(object.mesh, ob, voxel_size_m, &mask);
-    if (object.closed) mask = solidFromSurface(mask, ob);
+    if (object.closed) {
+      mask = solidFromSurface(object.mesh, mask, ob, voxel_size_m);
+    }
     for (int64_t l = 0; l < ob.count(); ++l) {
       if (!mask[l]) continue;
       const Vec3i i = ob.fromLinear(l);

@@ -13,9 +13,11 @@ struct GroundTruthConfig {
   void validate(const std::string& prefix) const;
 };
 
-/// Dense occupancy of a box of voxels: a voxel is occupied if any triangle intersects its cube
-/// (exact test; a face touching the cube's boundary within 10 µm does not count), or if it lies
-/// inside a closed object.
+/// Dense occupancy of a box of voxels. A voxel is occupied if a closed object overlaps its cube
+/// with positive volume (exact triangle-box tests with a 10 µm tolerance for float vertices, so
+/// a grid-aligned 0.32 m box occupies exactly 4 voxels per axis), or if the surface of an open
+/// object touches its cube (an open surface lying exactly on a voxel boundary occupies both
+/// neighbours).
 struct VoxelOccupancy {
   VoxelBox box;
   double voxel_size_m = kDefaultVoxelSizeM;
