@@ -65,6 +65,13 @@ void Scene::validate() const {
                                 std::to_string(n - 1) + "]");
       }
     }
+    bool has_area = false;
+    for (const auto& t : o.mesh.triangles) {
+      const Vec3f e1 = o.mesh.vertices[t[1]] - o.mesh.vertices[t[0]];
+      const Vec3f e2 = o.mesh.vertices[t[2]] - o.mesh.vertices[t[0]];
+      has_area = has_area || e1.cross(e2).squaredNorm() > 0.0f;
+    }
+    if (!has_area) throwInvalid(field, "has no triangle with non-zero area");
     if (static_cast<int>(o.semantic_class) <= 0 ||
         static_cast<int>(o.semantic_class) >= kNumSemanticClasses) {
       throwInvalid(field, "class must be one of the 11 non-empty classes");

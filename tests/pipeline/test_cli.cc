@@ -1,1 +1,91 @@
+// The foresight executable as a user runs it: exit codes, messages, and results that a failing
+// command leaves intact.
 #include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+
+#include "foresight/pipeline/atomic_file.h"
+#include "test_paths.h"
+
+namespace foresight {
+namespace {
+
+struct Result {
+  int code;
+  std::string output;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(FORESIGHT_CLI_PATH) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  const int status = pclose(p);
+  return {WEXITSTATUS(status), out};
+}
+
+TEST(Cli, SceneGenerateWritesTheSceneFolder) {
+  test::TempDir tmp;
+  const auto r = run("scene generate --preset apartment --seed 5 --out " + tmp.path().string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"scene.yaml", "scene.obj", "labels.json", "scene.ply", "ground_truth.json",
+                        "top_down.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(tmp.path() / f)) << f;
+  }
+  const auto info = run("scene info " + tmp.path().string());
+  ASSERT_EQ(info.code, 0) << info.output;
+  EXPECT_EQ(info.output, readFile(tmp.path() / "ground_truth.json")) << "same stats both ways";
+}
+
+TEST(Cli, BadInputExitsNonZeroNamingTheProblemAndKeepsResults) {
+  test::TempDir tmp;
+  const auto out = tmp.path() / "out";
+  ASSERT_EQ(run("scene generate --seed 1 --out " + out.string()).code, 0);
+  const std::string before = readFile(out / "scene.yaml");
+
+  std::ofstream(tmp.path() / "bad.yaml") << "scene:\n  size_scale: 9\n";
+  auto r = run("scene generate --config " + (tmp.path() / "bad.yaml").string() + " --out " +
+               out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("bad.yaml: scene.size_scale: got 9, allowed [0.7, 1.6]"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(readFile(out / "scene.yaml"), before) << "a failed run must not touch results";
+
+  r = run("scene generate --preset castle --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--preset: got 'castle', allowed: apartment, house, office"),
+            std::string::npos)
+      << r.output;
+
+  r = run("scene info " + (tmp.path() / "nothing").string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("nothing"), std::string::npos) << r.output;
+
+  r = run("scene generate");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("--out"), std::string::npos) << r.output;
+
+  r = run("no-such-command");
+  EXPECT_NE(r.code, 0);
+  for (const auto& e : std::filesystem::directory_iterator(out)) {
+    EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos);
+  }
+}
+
+TEST(Cli, RenderWritesFrameAndSnapshots) {
+  test::TempDir tmp;
+  const auto r = run("render --config " + (test::sourceDir() / "config/default.yaml").string() +
+                     " --preset apartment --out " + tmp.path().string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"config.yaml", "frame_color.png", "frame_depth.png", "frame_depth_mm.png",
+                        "frame_labels.png", "snapshot_camera.png", "snapshot_top_down.png"}) {
+    EXPECT_GT(std::filesystem::file_size(tmp.path() / f), 100u) << f;
+  }
+}
+
+}  // namespace
+}  // namespace foresight

@@ -1,1 +1,77 @@
 #include <gtest/gtest.h>
+
+#include "foresight/pipeline/config.h"
+#include "test_paths.h"
+
+namespace foresight {
+namespace {
+
+std::string errorOf(const std::string& yaml) {
+  try {
+    parseConfig(yaml, "cfg.yaml");
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Config, DefaultFileParsesToTheBuiltInDefaults) {
+  const ForesightConfig c = loadConfig(test::sourceDir() / "config/default.yaml");
+  const ForesightConfig d;
+  EXPECT_EQ(configToYaml(c), configToYaml(d));
+  EXPECT_EQ(c.camera.intrinsics.width, 640);
+  EXPECT_NEAR(c.camera.intrinsics.fx, 320.0, 1e-9);
+  EXPECT_TRUE(c.camera.T_B_C.isApprox(defaultCameraMount(), 1e-12));
+}
+
+TEST(Config, EffectiveYamlRoundTrips) {
+  ForesightConfig c;
+  c.seed = 99;
+  c.scene.generator.preset = HousePreset::kOffice;
+  c.scene.generator.size_scale = 1.3;
+  c.camera.noise.enabled = false;
+  c.camera.intrinsics = CameraIntrinsics::fromHorizontalFov(320, 240, 1.2);
+  c.camera.T_B_C.translation() = Vec3d(0.2, 0.0, -0.05);
+  const std::string yaml = configToYaml(c);
+  const ForesightConfig back = parseConfig(yaml, "roundtrip");
+  EXPECT_EQ(configToYaml(back), yaml);
+  EXPECT_EQ(back.seed, 99u);
+  EXPECT_NEAR(back.camera.intrinsics.fx, c.camera.intrinsics.fx, 1e-9);
+}
+
+TEST(Config, UnknownKeysAreErrorsNamingFileAndField) {
+  EXPECT_EQ(errorOf("camera:\n  widht: 320\n"),
+            "cfg.yaml: camera.widht: unknown key (check the spelling against config/default.yaml)");
+  EXPECT_NE(errorOf("bogus: 1\n").find("cfg.yaml: bogus: unknown key"), std::string::npos);
+  EXPECT_NE(errorOf("camera:\n  noise:\n    sigma: 1\n").find("camera.noise.sigma"),
+            std::string::npos);
+}
+
+TEST(Config, WrongTypesAndRangesAreNamed) {
+  EXPECT_EQ(errorOf("camera:\n  width: wide\n"),
+            "cfg.yaml: camera.width: expected an integer, got 'wide'");
+  EXPECT_EQ(errorOf("seed: -3\n"), "cfg.yaml: seed: expected a non-negative integer, got '-3'");
+  const std::string range = errorOf("scene:\n  door_width_m: 0.5\n");
+  EXPECT_NE(range.find("cfg.yaml: scene.door_width_m: got 0.5, allowed [0.8, 1.4]"),
+            std::string::npos)
+      << range;
+  EXPECT_NE(errorOf("scene:\n  preset: castle\n").find("allowed: apartment, house, office"),
+            std::string::npos);
+  EXPECT_NE(errorOf("camera:\n  mount_position_m: [1, 2]\n").find("a list of 3 numbers"),
+            std::string::npos);
+  EXPECT_NE(errorOf("camera:\n  rate_hz: .nan\n").find("camera.rate_hz"), std::string::npos);
+  EXPECT_NE(errorOf("camera: [1, 2]\n").find("camera: expected a mapping"), std::string::npos);
+  EXPECT_NE(errorOf("camera:\n  width: [\n").find("cfg.yaml: not valid YAML"), std::string::npos);
+}
+
+TEST(Config, MissingFileIsAnError) {
+  try {
+    loadConfig("/nonexistent/foresight.yaml");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/foresight.yaml"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace foresight

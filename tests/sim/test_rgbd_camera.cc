@@ -1,1 +1,275 @@
+// The Embree RGB-D camera against a brute-force ray caster kept here, and its noise model.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "foresight/common/random.h"
+#include "foresight/scenes/primitives.h"
+#include "foresight/sim/rgbd_camera.h"
+
+namespace foresight {
+namespace {
+
+// Möller–Trumbore in double precision; returns the ray parameter or +inf.
+double intersect(const Vec3d& o, const Vec3d& d, const Vec3d& a, const Vec3d& b, const Vec3d& c) {
+  const Vec3d e1 = b - a, e2 = c - a;
+  const Vec3d p = d.cross(e2);
+  const double det = e1.dot(p);
+  if (std::abs(det) < 1e-15) return std::numeric_limits<double>::infinity();
+  const Vec3d s = o - a;
+  const double u = s.dot(p) / det;
+  if (u < 0 || u > 1) return std::numeric_limits<double>::infinity();
+  const Vec3d q = s.cross(e1);
+  const double v = d.dot(q) / det;
+  if (v < 0 || u + v > 1) return std::numeric_limits<double>::infinity();
+  const double t = e2.dot(q) / det;
+  return t > 0 ? t : std::numeric_limits<double>::infinity();
+}
+
+struct BruteHit {
+  double t = std::numeric_limits<double>::infinity();
+  double second_t = std::numeric_limits<double>::infinity();  // nearest hit of another object
+  int object = -1;
+};
+
+BruteHit bruteForce(const Scene& scene, const Vec3d& o, const Vec3d& d) {
+  BruteHit h;
+  std::vector<double> best(scene.objects.size(), std::numeric_limits<double>::infinity());
+  for (size_t k = 0; k < scene.objects.size(); ++k) {
+    const auto& m = scene.objects[k].mesh;
+    for (const auto& t : m.triangles) {
+      best[k] = std::min(best[k], intersect(o, d, m.vertices[t[0]].cast<double>(),
+                                            m.vertices[t[1]].cast<double>(),
+                                            m.vertices[t[2]].cast<double>()));
+    }
+  }
+  for (size_t k = 0; k < best.size(); ++k) {
+    if (best[k] < h.t) {
+      h.second_t = h.t;
+      h.t = best[k];
+      h.object = int(k);
+    } else if (best[k] < h.second_t) {
+      h.second_t = best[k];
+    }
+  }
+  return h;
+}
+
+Scene randomScene(uint64_t seed) {
+  Rng rng(seed);
+  Scene s;
+  s.name = "random";
+  for (int i = 0; i < 24; ++i) {
+    SceneObject o;
+    o.name = "o" + std::to_string(i);
+    o.semantic_class = SemanticClass(1 + i % 11);
+    o.color = {uint8_t(rng.uniformInt(0, 255)), uint8_t(rng.uniformInt(0, 255)),
+               uint8_t(rng.uniformInt(0, 255))};
+    const Vec3d c(rng.uniform(-4, 4), rng.uniform(-4, 4), rng.uniform(-1.5, 1.5));
+    switch (i % 3) {
+      case 0:
+        o.mesh = makeOrientedBox(c, Vec3d(rng.uniform(0.1, 0.8), rng.uniform(0.1, 0.8),
+                                          rng.uniform(0.1, 0.8)),
+                                 rng.uniform(0, M_PI));
+        break;
+      case 1: o.mesh = makeCylinder(c, rng.uniform(0.1, 0.5), rng.uniform(0.2, 1.5), 24); break;
+      default: o.mesh = makeSphere(c, rng.uniform(0.2, 0.7), 12, 18); break;
+    }
+    s.objects.push_back(std::move(o));
+  }
+  s.bounds.min = Vec3d::Constant(-6);
+  s.bounds.max = Vec3d::Constant(6);
+  return s;
+}
+
+RgbdCameraConfig smallCamera(bool noise) {
+  RgbdCameraConfig c;
+  c.intrinsics = CameraIntrinsics::fromHorizontalFov(160, 120, M_PI / 2);
+  c.noise.enabled = noise;
+  c.max_depth_m = 20.0;
+  return c;
+}
+
+Transform lookFrom(const Vec3d& p, double yaw, double pitch) {
+  Transform T_W_B = Transform::Identity();
+  T_W_B.translation() = p;
+  T_W_B.linear() = (Eigen::AngleAxisd(yaw, Vec3d::UnitZ()) * Eigen::AngleAxisd(pitch, Vec3d::UnitY()))
+                       .toRotationMatrix();
+  return T_W_B * defaultCameraMount();
+}
+
+TEST(RgbdCamera, MatchesBruteForceRayCasterOnRandomScenes) {
+  for (uint64_t seed = 1; seed <= 3; ++seed) {
+    const Scene scene = randomScene(seed);
+    const RgbdCamera camera(scene, smallCamera(false));
+    Rng rng(100 + seed);
+    for (int view = 0; view < 2; ++view) {
+      const Transform T_W_C = lookFrom(Vec3d(rng.uniform(-1, 1), rng.uniform(-1, 1), 0),
+                                       rng.uniform(-M_PI, M_PI), rng.uniform(-0.4, 0.4));
+      const RgbdFrame f = camera.render(T_W_C, 0, 0);
+      const auto& K = camera.config().intrinsics;
+      int hits = 0, ties = 0;
+      for (int v = 0; v < K.height; ++v) {
+        for (int u = 0; u < K.width; ++u) {
+          const Vec3d d = T_W_C.linear() * K.pixelRay(u, v);
+          const BruteHit h = bruteForce(scene, T_W_C.translation(), d);
+          const double ref = h.t < camera.config().max_depth_m ? h.t : 0.0;
+          ASSERT_NEAR(f.depth.at(u, v), ref, 1e-4) << "pixel " << u << "," << v;
+          if (ref == 0.0) {
+            ASSERT_EQ(f.object_ids.at(u, v), -1);
+            ASSERT_EQ(f.labels.at(u, v), kUnknownLabel);
+            continue;
+          }
+          ++hits;
+          // Where two objects interpenetrate their depths coincide; ids are then ambiguous.
+          if (h.second_t - h.t < 1e-4) {
+            ++ties;
+            continue;
+          }
+          ASSERT_EQ(f.object_ids.at(u, v), h.object) << "pixel " << u << "," << v;
+          ASSERT_EQ(f.labels.at(u, v), uint8_t(scene.objects[size_t(h.object)].semantic_class));
+        }
+      }
+      EXPECT_GT(hits, K.width * K.height / 20) << "the view must see something";
+      EXPECT_LT(ties, 5);
+    }
+  }
+}
+
+Scene wallScene(double distance) {
+  Scene s;
+  s.name = "wall";
+  SceneObject wall;
+  wall.name = "wall";
+  wall.semantic_class = SemanticClass::kWall;
+  Aabb b;
+  b.min = Vec3d(distance, -20, -20);
+  b.max = Vec3d(distance + 0.2, 20, 20);
+  wall.mesh = makeBox(b);
+  s.objects.push_back(wall);
+  s.bounds.min = Vec3d::Constant(-30);
+  s.bounds.max = Vec3d::Constant(30);
+  return s;
+}
+
+TEST(RgbdCamera, ReportsPlanarDepthAndClassesOfAWall) {
+  const Scene scene = wallScene(2.0);
+  RgbdCameraConfig cfg = smallCamera(false);
+  const RgbdCamera camera(scene, cfg);
+  const RgbdFrame f = camera.render(defaultCameraMount(), 0, 0);  // body at the origin, facing +x
+  for (int v = 0; v < f.depth.height; ++v) {
+    for (int u = 0; u < f.depth.width; ++u) {
+      ASSERT_NEAR(f.depth.at(u, v), 1.7, 1e-5) << "planar, not Euclidean, depth";
+      ASSERT_EQ(f.labels.at(u, v), uint8_t(SemanticClass::kWall));
+      ASSERT_EQ(f.object_ids.at(u, v), 0);
+    }
+  }
+  // Facing away: nothing within range, every pixel invalid.
+  Transform back = Transform::Identity();
+  back.linear() = Eigen::AngleAxisd(M_PI, Vec3d::UnitZ()).toRotationMatrix();
+  const RgbdFrame g = camera.render(back * defaultCameraMount(), 0, 0);
+  for (size_t i = 0; i < g.depth.size(); ++i) {
+    ASSERT_EQ(g.depth.data[i], 0.0f);
+    ASSERT_EQ(g.object_ids.data[i], -1);
+  }
+}
+
+TEST(RgbdCamera, NoiseIsDeterministicIndependentOfThreadsAndHasTheModelsSigma) {
+  const Scene scene = wallScene(3.3);  // planar depth 3.0 from a camera 0.3 m ahead of the body
+  RgbdCameraConfig cfg = smallCamera(true);
+  cfg.num_threads = 1;
+  const RgbdCamera one(scene, cfg);
+  cfg.num_threads = 2;
+  const RgbdCamera two(scene, cfg);
+  const Transform T_W_C = defaultCameraMount();
+  const RgbdFrame a = one.render(T_W_C, 7, 3), b = two.render(T_W_C, 7, 3);
+  ASSERT_EQ(a.depth.data, b.depth.data) << "thread count changed the frame";
+  const RgbdFrame c = two.render(T_W_C, 7, 4);
+  EXPECT_NE(a.depth.data, c.depth.data) << "frames must draw fresh noise";
+  double sum = 0, sum2 = 0;
+  int n = 0;
+  for (float d : a.depth.data) {
+    if (d <= 0) continue;
+    sum += d - 3.0;
+    sum2 += (d - 3.0) * (d - 3.0);
+    ++n;
+  }
+  ASSERT_EQ(n, int(a.depth.size())) << "a frontal wall has no grazing dropout";
+  const double sigma = axialSigma(cfg.noise, 3.0);
+  EXPECT_NEAR(sum / n, 0.0, 4 * sigma / std::sqrt(n));
+  EXPECT_NEAR(std::sqrt(sum2 / n), sigma, 0.03 * sigma);
+}
+
+TEST(RgbdCamera, DropsPixelsAtGrazingIncidence) {
+  // A floor seen from 1 m: incidence grows towards the horizon.
+  Scene s;
+  s.name = "floor";
+  SceneObject floor;
+  floor.name = "floor";
+  floor.semantic_class = SemanticClass::kFloor;
+  Aabb b;
+  b.min = Vec3d(-50, -50, -0.1);
+  b.max = Vec3d(50, 50, 0);
+  floor.mesh = makeBox(b);
+  s.objects.push_back(floor);
+  s.bounds.min = Vec3d::Constant(-60);
+  s.bounds.max = Vec3d::Constant(60);
+  RgbdCameraConfig cfg = smallCamera(true);
+  cfg.max_depth_m = 80.0;
+  const RgbdCamera camera(s, cfg);
+  Transform T_W_B = Transform::Identity();
+  T_W_B.translation() = Vec3d(0, 0, 1.0);
+  const Transform T_W_C = T_W_B * defaultCameraMount();
+  const RgbdFrame f = camera.render(T_W_C, 1, 0);
+  const auto& K = cfg.intrinsics;
+  int steep_dropped = 0, grazing_kept = 0, steep = 0, grazing = 0;
+  for (int v = K.height / 2 + 1; v < K.height; ++v) {
+    for (int u = 0; u < K.width; ++u) {
+      const Vec3d d = (T_W_C.linear() * K.pixelRay(u, v)).normalized();
+      const double incidence = std::acos(std::abs(d.z())) * 180 / M_PI;
+      if (incidence < cfg.noise.dropout_start_deg) {
+        ++steep;
+        steep_dropped += f.depth.at(u, v) == 0.0f;
+      } else if (incidence > cfg.noise.dropout_full_deg) {
+        ++grazing;
+        grazing_kept += f.depth.at(u, v) > 0.0f;
+      }
+    }
+  }
+  ASSERT_GT(steep, 100);
+  ASSERT_GT(grazing, 100);
+  EXPECT_EQ(steep_dropped, 0);
+  EXPECT_EQ(grazing_kept, 0);
+}
+
+TEST(RgbdCamera, SingleRaysAgreeWithPackets) {
+  const Scene scene = randomScene(9);
+  const RgbdCamera camera(scene, smallCamera(false));
+  const Transform T_W_C = lookFrom(Vec3d(0.2, -0.3, 0.1), 0.7, 0.1);
+  const RgbdFrame p = camera.render(T_W_C, 0, 0, TraceMode::kPacket16);
+  const RgbdFrame s1 = camera.render(T_W_C, 0, 0, TraceMode::kSingle);
+  int differ = 0;
+  for (size_t i = 0; i < p.depth.size(); ++i) {
+    ASSERT_NEAR(p.depth.data[i], s1.depth.data[i], 1e-5);
+    differ += p.object_ids.data[i] != s1.object_ids.data[i];
+  }
+  EXPECT_EQ(differ, 0);
+}
+
+TEST(RgbdCameraConfig, RejectsBadValuesByName) {
+  RgbdCameraConfig c;
+  c.num_threads = 0;
+  try {
+    c.validate("camera");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("camera.num_threads"), std::string::npos);
+  }
+  c = RgbdCameraConfig{};
+  c.noise.dropout_full_deg = 60;  // below dropout_start_deg
+  EXPECT_THROW(c.validate("camera"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace foresight

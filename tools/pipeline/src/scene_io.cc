@@ -349,8 +349,8 @@ Scene loadScene(const fs::path& path_in) {
   scene.T_W_start = Transform::Identity();
   scene.T_W_start.translation() = p;
   scene.T_W_start.linear() = Eigen::AngleAxisd(yaw_deg * M_PI / 180, Vec3d::UnitZ()).toRotationMatrix();
-  r.child("rooms");  // read below by index
-  r.child("doors");
+  r.markRead("rooms");  // lists, read element by element below
+  r.markRead("doors");
   const YAML::Node rooms = root["rooms"];
   if (rooms && rooms.IsSequence()) {
     for (size_t i = 0; i < rooms.size(); ++i) {

@@ -24,6 +24,8 @@ class YamlReader {
   bool has(const std::string& key) const;
   /// A nested mapping (empty if absent).
   YamlReader child(const std::string& key);
+  /// Marks a key as handled by the caller (lists read element by element).
+  void markRead(const std::string& key) { read_.insert(key); }
   /// Throws if the mapping holds keys nobody read.
   void finish() const;
 

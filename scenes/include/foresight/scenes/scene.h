@@ -60,7 +60,8 @@ struct Scene {
   /// Bounds of all object meshes.
   Aabb meshBounds() const;
   /// Throws std::invalid_argument naming the object and the problem: no objects, an empty mesh,
-  /// a non-finite vertex, a triangle index out of range, a start outside the bounds.
+  /// a non-finite vertex, a triangle index out of range, only zero-area triangles, a
+  /// start outside the bounds.
   void validate() const;
 };
 

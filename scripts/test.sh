@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# One command from a fresh Debian 12 machine to a passing test suite: installs the packages,
+# builds (Release), runs every test, then builds again with ASan+UBSan and reruns the unit tests.
+# FORESIGHT_SKIP_SANITIZERS=1 skips the second build.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+bash "$root/scripts/setup.sh"
+
+cmake -S "$root" -B "$root/build" -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake --build "$root/build" -j2
+(cd "$root/build" && ctest --output-on-failure -j2)
+
+if [ "${FORESIGHT_SKIP_SANITIZERS:-0}" != 1 ]; then
+  cmake -S "$root" -B "$root/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+        -DFORESIGHT_SANITIZE=ON
+  cmake --build "$root/build-asan" -j2
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
+  export LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp:print_suppressions=0"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+  (cd "$root/build-asan" && ctest --output-on-failure -L unit -j2)
+fi
