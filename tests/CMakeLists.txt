@@ -17,7 +17,7 @@ endfunction()
 foresight_test(test_common SOURCES common/test_common.cc DEPS foresight::common)
 foresight_test(test_scenes SOURCES scenes/test_triangle_box.cc scenes/test_ground_truth.cc
                scenes/test_house_generator.cc DEPS foresight::scenes)
-foresight_test(test_sim SOURCES sim/test_rgbd_camera.cc DEPS foresight::sim)
+foresight_test(test_sim SOURCES sim/test_rgbd_camera.cc sim/test_quadrotor.cc DEPS foresight::sim)
 foresight_test(test_render SOURCES render/test_offscreen_renderer.cc
                DEPS foresight::render foresight::sim)
 foresight_test(test_pipeline SOURCES pipeline/test_config.cc pipeline/test_scene_io.cc

@@ -672,10 +672,10 @@ class HouseBuilder {
           if (maybe(0.6)) placeWall(room, internal::makeSofa(r, true));
           if (maybe(0.7)) placeWall(room, internal::makeShelf(r));
           if (maybe(0.5)) {
-            Furniture side = internal::makeTable(r, r.uniform(0.4, 0.6), r.uniform(0.4, 0.6),
+            Furniture side_table = internal::makeTable(r, r.uniform(0.4, 0.6), r.uniform(0.4, 0.6),
                                                  r.uniform(0.5, 0.65));
-            side.kind = "side_table";
-            placeWall(room, side);
+            side_table.kind = "side_table";
+            placeWall(room, side_table);
           }
         }
         if (maybe(0.6)) {

@@ -186,7 +186,7 @@ TEST_P(HouseGeneratorTest, ValidOverManySeeds) {
 INSTANTIATE_TEST_SUITE_P(Presets, HouseGeneratorTest,
                          ::testing::Values(HousePreset::kApartment, HousePreset::kHouse,
                                            HousePreset::kOffice),
-                         [](const auto& info) { return std::string(housePresetName(info.param)); });
+                         [](const auto& p) { return std::string(housePresetName(p.param)); });
 
 TEST(HouseGeneratorConfig, RejectsOutOfRangeValuesByName) {
   HouseGeneratorConfig c;
