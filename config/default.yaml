@@ -43,5 +43,32 @@ camera:                            # thesis Table 4.1
     dropout_start_deg: 70          # incidence where dropout begins
     dropout_full_deg: 88           # incidence where every pixel drops
 
+simulator:                         # DESIGN.md §4; vehicle after RotorS' Firefly, 1.5 kg
+  physics_dt_s: 0.002              # one fixed Bullet step
+  collision_policy: stop           # stop | continue
+  collision_debounce_s: 0.5        # re-contacts within this time are the same collision
+  vehicle:
+    mass_kg: 1.5
+    inertia_kgm2: [0.035, 0.035, 0.065]
+    arm_length_m: 0.215
+    thrust_coefficient: 8.54858e-06    # N / (rad/s)^2
+    torque_coefficient: 1.3678e-07     # N m / (rad/s)^2
+    max_rotor_speed_rad_s: 995         # thrust-to-weight 2.3
+    min_rotor_speed_rad_s: 0
+    motor_time_constant_up_s: 0.0125
+    motor_time_constant_down_s: 0.025
+    rotor_drag_coefficient: 8.06428e-05
+    collision_radius_m: 0.1            # the thesis's collision radius
+  controller:                      # Lee et al. 2010; gains per unit mass / inertia
+    position_gain: [6, 6, 6]
+    velocity_gain: [4.7, 4.7, 4.7]
+    attitude_gain: [144, 144, 16]
+    angular_rate_gain: [19.2, 19.2, 6.4]
+    max_position_error_m: 1.0
+    max_tilt_deg: 50
+    min_vertical_accel_g: 0.3
+    max_desired_rate_rad_s: 4.0
+    drag_feedforward: true
+
 snapshot:
   top_down_width_px: 1200

@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -103,25 +104,33 @@ RgbdFrame RgbdCamera::render(const Transform& T_W_C, uint64_t noise_seed, uint64
   frame.labels = LabelImage(K.width, K.height, kUnknownLabel);
   frame.object_ids = ObjectIdImage(K.width, K.height, -1);
 
-  const Mat3d R = T_W_C.linear();
-  const Vec3d o = T_W_C.translation();
+  // Ray directions in float: d(u, v) = x_u * R.col(0) + y_v * R.col(1) + R.col(2), with the
+  // pixel terms tabulated once per frame (this loop runs 300k times a frame).
+  const Eigen::Matrix3f R = T_W_C.linear().cast<float>();
+  const Vec3f c0 = R.col(0), c1 = R.col(1), c2 = R.col(2);
+  std::vector<float> xs(size_t(K.width)), ys(size_t(K.height));
+  for (int u = 0; u < K.width; ++u) xs[size_t(u)] = float((u + 0.5 - K.cx) / K.fx);
+  for (int v = 0; v < K.height; ++v) ys[size_t(v)] = float((v + 0.5 - K.cy) / K.fy);
+  auto direction = [&](int u, int v) { return Vec3f(xs[size_t(u)] * c0 + ys[size_t(v)] * c1 + c2); };
+  const Vec3f o = T_W_C.translation().cast<float>();
   const float tfar = float(config_.max_depth_m);
   const int tiles_x = (K.width + kTile - 1) / kTile;
   const int tiles_y = (K.height + kTile - 1) / kTile;
   const Impl& impl = *impl_;
 
   // Writes the result of the ray through (u, v) with world direction d (camera z = 1).
-  auto shade = [&](int u, int v, float t, unsigned geom, const Vec3d& d, float ngx, float ngy,
+  auto shade = [&](int u, int v, float t, unsigned geom, const Vec3f& d, float ngx, float ngy,
                    float ngz) {
     if (geom == RTC_INVALID_GEOMETRY_ID || !(t < tfar)) return;
-    const Vec3d n(ngx, ngy, ngz);
-    const double cos_inc = std::abs(n.dot(d)) / std::max(1e-30, n.norm() * d.norm());
+    const Vec3f n(ngx, ngy, ngz);
+    const float nd = n.squaredNorm() * d.squaredNorm();
+    const float cos_inc = nd > 0.0f ? std::abs(n.dot(d)) / std::sqrt(nd) : 1.0f;
     const uint64_t pixel = uint64_t(v) * uint64_t(K.width) + uint64_t(u);
     const float depth = applyDepthNoise(config_.noise, t, cos_inc, noise_seed, frame_index, pixel);
     if (depth <= 0.0f || depth >= tfar) return;
     frame.depth.at(u, v) = depth;
     const Rgb c = impl.colors[geom];
-    const double s = 0.35 + 0.65 * cos_inc;
+    const float s = 0.35f + 0.65f * cos_inc;
     frame.color.at(u, v) = {uint8_t(c.r * s), uint8_t(c.g * s), uint8_t(c.b * s)};
     frame.labels.at(u, v) = impl.labels[geom];
     frame.object_ids.at(u, v) = int32_t(geom);
@@ -135,17 +144,17 @@ RgbdFrame RgbdCamera::render(const Transform& T_W_C, uint64_t noise_seed, uint64
       context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
       alignas(64) RTCRayHit16 rh;
       alignas(64) int valid[16];
-      Vec3d dirs[16];
+      Vec3f dirs[16];
       for (int k = 0; k < 16; ++k) {
-        const int u = u0 + k % kTile, v = v0 + k / kTile;
-        valid[k] = (u < K.width && v < K.height) ? -1 : 0;
-        dirs[k] = R * K.pixelRay(u, v);
-        rh.ray.org_x[k] = float(o.x());
-        rh.ray.org_y[k] = float(o.y());
-        rh.ray.org_z[k] = float(o.z());
-        rh.ray.dir_x[k] = float(dirs[k].x());
-        rh.ray.dir_y[k] = float(dirs[k].y());
-        rh.ray.dir_z[k] = float(dirs[k].z());
+        const int u = std::min(u0 + k % kTile, K.width - 1), v = std::min(v0 + k / kTile, K.height - 1);
+        valid[k] = (u0 + k % kTile < K.width && v0 + k / kTile < K.height) ? -1 : 0;
+        dirs[k] = direction(u, v);
+        rh.ray.org_x[k] = o.x();
+        rh.ray.org_y[k] = o.y();
+        rh.ray.org_z[k] = o.z();
+        rh.ray.dir_x[k] = dirs[k].x();
+        rh.ray.dir_y[k] = dirs[k].y();
+        rh.ray.dir_z[k] = dirs[k].z();
         rh.ray.tnear[k] = 0.0f;
         rh.ray.tfar[k] = tfar;
         rh.ray.mask[k] = 0xFFFFFFFFu;
@@ -164,14 +173,14 @@ RgbdFrame RgbdCamera::render(const Transform& T_W_C, uint64_t noise_seed, uint64
       for (int k = 0; k < 16; ++k) {
         const int u = u0 + k % kTile, v = v0 + k / kTile;
         if (u >= K.width || v >= K.height) continue;
-        const Vec3d d = R * K.pixelRay(u, v);
+        const Vec3f d = direction(u, v);
         RTCRayHit rh;
-        rh.ray.org_x = float(o.x());
-        rh.ray.org_y = float(o.y());
-        rh.ray.org_z = float(o.z());
-        rh.ray.dir_x = float(d.x());
-        rh.ray.dir_y = float(d.y());
-        rh.ray.dir_z = float(d.z());
+        rh.ray.org_x = o.x();
+        rh.ray.org_y = o.y();
+        rh.ray.org_z = o.z();
+        rh.ray.dir_x = d.x();
+        rh.ray.dir_y = d.y();
+        rh.ray.dir_z = d.z();
         rh.ray.tnear = 0.0f;
         rh.ray.tfar = tfar;
         rh.ray.mask = 0xFFFFFFFFu;
@@ -186,6 +195,10 @@ RgbdFrame RgbdCamera::render(const Transform& T_W_C, uint64_t noise_seed, uint64
   };
 
   const int tiles = tiles_x * tiles_y;
+  if (config_.num_threads == 1) {  // no task arena: nothing to schedule
+    for (int tile = 0; tile < tiles; ++tile) traceTile(tile);
+    return frame;
+  }
   tbb::task_arena arena(config_.num_threads);
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 16), [&](const tbb::blocked_range<int>& r) {

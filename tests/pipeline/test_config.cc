@@ -64,6 +64,23 @@ TEST(Config, WrongTypesAndRangesAreNamed) {
   EXPECT_NE(errorOf("camera:\n  width: [\n").find("cfg.yaml: not valid YAML"), std::string::npos);
 }
 
+TEST(Config, VehicleParametersAreReadAndCheckedByName) {
+  const ForesightConfig c = parseConfig(
+      "simulator:\n  collision_policy: continue\n  vehicle:\n    mass_kg: 2.0\n", "cfg.yaml");
+  EXPECT_EQ(c.simulator.collision_policy, CollisionPolicy::kContinue);
+  EXPECT_EQ(c.simulator.vehicle.mass_kg, 2.0);
+  EXPECT_NE(errorOf("simulator:\n  vehicle:\n    mass_kg: 0\n")
+                .find("cfg.yaml: simulator.vehicle.mass_kg: got 0, must be finite and > 0"),
+            std::string::npos);
+  EXPECT_NE(errorOf("simulator:\n  vehicle:\n    motor_time_constant_down_s: -1\n")
+                .find("simulator.vehicle.motor_time_constant_down_s"),
+            std::string::npos);
+  EXPECT_NE(errorOf("simulator:\n  vehicle:\n    mass_kg: 4.0\n").find("thrust-to-weight"),
+            std::string::npos);
+  EXPECT_NE(errorOf("simulator:\n  collision_policy: bounce\n").find("allowed: stop, continue"),
+            std::string::npos);
+}
+
 TEST(Config, MissingFileIsAnError) {
   try {
     loadConfig("/nonexistent/foresight.yaml");

@@ -242,7 +242,9 @@ TEST(Quadrotor, FlightIntoAWallGivesExactlyOneCollisionEvent) {
     EXPECT_NEAR(e.position_W.y(), 1.0, 0.02);
     EXPECT_GT(e.speed_mps, 0.5);
     EXPECT_EQ(sim.stopped(), policy == CollisionPolicy::kStop);
-    if (policy == CollisionPolicy::kStop) EXPECT_NEAR(sim.time(), e.time_s, 1e-9);
+    if (policy == CollisionPolicy::kStop) {
+      EXPECT_NEAR(sim.time(), e.time_s, 1e-9);
+    }
   }
 }
 

@@ -1,13 +1,16 @@
 // foresight bench camera: Embree camera throughput, packets vs single rays, 1 and 2 threads.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <thread>
 
 #include "commands.h"
 #include "common_options.h"
 #include "foresight/common/random.h"
 #include "foresight/pipeline/scene_io.h"
 #include "foresight/sim/rgbd_camera.h"
+#include "foresight/sim/simulator.h"
 
 namespace foresight::cli {
 namespace {
@@ -39,6 +42,8 @@ Timing timeRuns(const Scene& scene, RgbdCameraConfig config, int threads, TraceM
   config.num_threads = threads;
   config.noise.enabled = false;
   const RgbdCamera camera(scene, config);
+  // The BVH build leaves TBB workers spinning for a moment; let them sleep before timing.
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
   for (int i = 0; i < 3; ++i) camera.render(poses[size_t(i) % poses.size()], 0, 0, mode);  // warm-up
   std::vector<double> ms;
   for (size_t i = 0; i < poses.size(); ++i) {
@@ -53,11 +58,58 @@ Timing timeRuns(const Scene& scene, RgbdCameraConfig config, int threads, TraceM
   return {median, rays / (median * 1e-3) / 1e6};
 }
 
+
+// Flight alone: physics + controller on a circle through the start room of the scene.
+void benchSim(const ForesightConfig& c, double duration_s) {
+  const Scene scene = resolveScene(c.scene);
+  SimulatorConfig sc = c.simulator;
+  sc.collision_policy = CollisionPolicy::kContinue;  // keep flying to time the whole run
+  const Vec3d centre = scene.T_W_start.translation();
+  Transform T0 = Transform::Identity();
+  const double r = 0.4;
+  T0.translation() = centre + Vec3d(r, 0, 0);
+  Simulator sim(scene, sc, T0);
+  const double w = 1.0;
+  sim.setReference([&](double t) {
+    TrajectoryPoint p;
+    const double th = w * t;
+    const Vec3d n(std::cos(th), std::sin(th), 0), tg(-std::sin(th), std::cos(th), 0);
+    p.position_W = centre + r * n;
+    p.velocity_W = r * w * tg;
+    p.acceleration_W = -r * w * w * n;
+    p.jerk_W = -r * w * w * w * tg;
+    p.yaw_rad = th;
+    p.yaw_rate_rad_s = w;
+    return p;
+  });
+  const auto t0 = std::chrono::steady_clock::now();
+  int64_t steps = 0;
+  while (sim.time() < duration_s && !sim.stopped()) {
+    sim.step();
+    ++steps;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("scene '%s': %zu static triangles; %.0f s simulated at %.1f ms steps\n",
+              scene.name.c_str(), scene.triangleCount(), sim.time(), 1e3 * sc.physics_dt_s);
+  std::printf("physics + controller: %.0f steps/s (%.2f us/step), real-time factor %.0fx\n",
+              steps / wall, 1e6 * wall / steps, sim.time() / wall);
+  std::printf("collisions during the run: %zu, numerical warnings: %d\n", sim.collisions().size(),
+              sim.numericalWarnings());
+}
+
 }  // namespace
 
 void registerBenchCommands(CLI::App& app, Action* run) {
   CLI::App* bench = app.add_subcommand("bench", "measure speed against references in one run");
   bench->require_subcommand(1);
+  {
+    auto* sim_cmd = bench->add_subcommand("sim", "quadrotor physics + controller speed");
+    auto opts = std::make_shared<ConfigOptions>();
+    auto duration = std::make_shared<double>(120.0);
+    addConfigOptions(sim_cmd, opts.get());
+    sim_cmd->add_option("--duration", *duration, "simulated seconds")->check(CLI::Range(1.0, 1e5));
+    sim_cmd->callback([=] { *run = [=] { benchSim(resolveConfig(*opts), *duration); }; });
+  }
   auto* cmd = bench->add_subcommand("camera", "Embree RGB-D camera throughput");
   auto opts = std::make_shared<ConfigOptions>();
   auto frames = std::make_shared<int>(60);

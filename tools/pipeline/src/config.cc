@@ -21,6 +21,7 @@ void ForesightConfig::validate() const {
   scene.generator.validate("scene");
   ground_truth.validate("ground_truth");
   camera.validate("camera");
+  simulator.validate("simulator");
   snapshot.validate("snapshot");
 }
 
@@ -101,6 +102,91 @@ void readCamera(YamlReader r, RgbdCameraConfig* c) {
   r.finish();
 }
 
+void readVec3(YamlReader& r, const std::string& key, Vec3d* v) {
+  std::vector<double> x{v->x(), v->y(), v->z()};
+  r.read(key, &x, 3);
+  *v = Vec3d(x[0], x[1], x[2]);
+}
+
+void readSimulator(YamlReader r, SimulatorConfig* s) {
+  r.read("physics_dt_s", &s->physics_dt_s);
+  std::string policy = s->collision_policy == CollisionPolicy::kStop ? "stop" : "continue";
+  r.read("collision_policy", &policy);
+  if (policy == "stop") {
+    s->collision_policy = CollisionPolicy::kStop;
+  } else if (policy == "continue") {
+    s->collision_policy = CollisionPolicy::kContinue;
+  } else {
+    r.fail("collision_policy", "got '" + policy + "', allowed: stop, continue");
+  }
+  r.read("collision_debounce_s", &s->collision_debounce_s);
+  YamlReader v = r.child("vehicle");
+  QuadrotorConfig& q = s->vehicle;
+  v.read("mass_kg", &q.mass_kg);
+  readVec3(v, "inertia_kgm2", &q.inertia_kgm2);
+  v.read("arm_length_m", &q.arm_length_m);
+  v.read("thrust_coefficient", &q.thrust_coefficient);
+  v.read("torque_coefficient", &q.torque_coefficient);
+  v.read("max_rotor_speed_rad_s", &q.max_rotor_speed_rad_s);
+  v.read("min_rotor_speed_rad_s", &q.min_rotor_speed_rad_s);
+  v.read("motor_time_constant_up_s", &q.motor_time_constant_up_s);
+  v.read("motor_time_constant_down_s", &q.motor_time_constant_down_s);
+  v.read("rotor_drag_coefficient", &q.rotor_drag_coefficient);
+  v.read("collision_radius_m", &q.collision_radius_m);
+  v.finish();
+  YamlReader c = r.child("controller");
+  Se3ControllerConfig& k = s->controller;
+  readVec3(c, "position_gain", &k.position_gain);
+  readVec3(c, "velocity_gain", &k.velocity_gain);
+  readVec3(c, "attitude_gain", &k.attitude_gain);
+  readVec3(c, "angular_rate_gain", &k.angular_rate_gain);
+  c.read("max_position_error_m", &k.max_position_error_m);
+  c.read("max_tilt_deg", &k.max_tilt_deg);
+  c.read("min_vertical_accel_g", &k.min_vertical_accel_g);
+  c.read("max_desired_rate_rad_s", &k.max_desired_rate_rad_s);
+  c.read("drag_feedforward", &k.drag_feedforward);
+  c.finish();
+  r.finish();
+}
+
+void emitVec3(YAML::Emitter& out, const std::string& key, const Vec3d& v) {
+  out << YAML::Key << key << YAML::Value << YAML::Flow << std::vector<double>{v.x(), v.y(), v.z()};
+}
+
+void emitSimulator(YAML::Emitter& out, const SimulatorConfig& s) {
+  out << YAML::Key << "simulator" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "physics_dt_s" << YAML::Value << s.physics_dt_s;
+  out << YAML::Key << "collision_policy" << YAML::Value
+      << (s.collision_policy == CollisionPolicy::kStop ? "stop" : "continue");
+  out << YAML::Key << "collision_debounce_s" << YAML::Value << s.collision_debounce_s;
+  const QuadrotorConfig& q = s.vehicle;
+  out << YAML::Key << "vehicle" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "mass_kg" << YAML::Value << q.mass_kg;
+  emitVec3(out, "inertia_kgm2", q.inertia_kgm2);
+  out << YAML::Key << "arm_length_m" << YAML::Value << q.arm_length_m;
+  out << YAML::Key << "thrust_coefficient" << YAML::Value << q.thrust_coefficient;
+  out << YAML::Key << "torque_coefficient" << YAML::Value << q.torque_coefficient;
+  out << YAML::Key << "max_rotor_speed_rad_s" << YAML::Value << q.max_rotor_speed_rad_s;
+  out << YAML::Key << "min_rotor_speed_rad_s" << YAML::Value << q.min_rotor_speed_rad_s;
+  out << YAML::Key << "motor_time_constant_up_s" << YAML::Value << q.motor_time_constant_up_s;
+  out << YAML::Key << "motor_time_constant_down_s" << YAML::Value << q.motor_time_constant_down_s;
+  out << YAML::Key << "rotor_drag_coefficient" << YAML::Value << q.rotor_drag_coefficient;
+  out << YAML::Key << "collision_radius_m" << YAML::Value << q.collision_radius_m;
+  out << YAML::EndMap;
+  const Se3ControllerConfig& k = s.controller;
+  out << YAML::Key << "controller" << YAML::Value << YAML::BeginMap;
+  emitVec3(out, "position_gain", k.position_gain);
+  emitVec3(out, "velocity_gain", k.velocity_gain);
+  emitVec3(out, "attitude_gain", k.attitude_gain);
+  emitVec3(out, "angular_rate_gain", k.angular_rate_gain);
+  out << YAML::Key << "max_position_error_m" << YAML::Value << k.max_position_error_m;
+  out << YAML::Key << "max_tilt_deg" << YAML::Value << k.max_tilt_deg;
+  out << YAML::Key << "min_vertical_accel_g" << YAML::Value << k.min_vertical_accel_g;
+  out << YAML::Key << "max_desired_rate_rad_s" << YAML::Value << k.max_desired_rate_rad_s;
+  out << YAML::Key << "drag_feedforward" << YAML::Value << k.drag_feedforward;
+  out << YAML::EndMap << YAML::EndMap;
+}
+
 }  // namespace
 
 ForesightConfig parseConfig(const std::string& yaml_text, const std::string& source) {
@@ -118,6 +204,7 @@ ForesightConfig parseConfig(const std::string& yaml_text, const std::string& sou
   gt.read("voxel_size_m", &c.ground_truth.voxel_size_m);
   gt.finish();
   readCamera(r.child("camera"), &c.camera);
+  readSimulator(r.child("simulator"), &c.simulator);
   YamlReader snap = r.child("snapshot");
   snap.read("top_down_width_px", &c.snapshot.top_down_width_px);
   snap.finish();
@@ -187,6 +274,7 @@ std::string configToYaml(const ForesightConfig& c) {
   out << YAML::Key << "dropout_start_deg" << YAML::Value << cam.noise.dropout_start_deg;
   out << YAML::Key << "dropout_full_deg" << YAML::Value << cam.noise.dropout_full_deg;
   out << YAML::EndMap << YAML::EndMap;
+  emitSimulator(out, c.simulator);
   out << YAML::Key << "snapshot" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "top_down_width_px" << YAML::Value << c.snapshot.top_down_width_px;
   out << YAML::EndMap << YAML::EndMap;

@@ -8,6 +8,7 @@
 #include "foresight/scenes/ground_truth.h"
 #include "foresight/scenes/house_generator.h"
 #include "foresight/sim/rgbd_camera.h"
+#include "foresight/sim/simulator.h"
 
 namespace foresight {
 
@@ -29,6 +30,7 @@ struct ForesightConfig {
   SceneSourceConfig scene;
   GroundTruthConfig ground_truth;
   RgbdCameraConfig camera;
+  SimulatorConfig simulator;
   SnapshotConfig snapshot;
 
   /// Throws std::invalid_argument naming the field.
