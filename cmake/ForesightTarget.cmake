@@ -12,6 +12,7 @@ function(foresight_configure_target target)
     target_compile_options(${target} PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer
                                             -fno-sanitize-recover=undefined)
     target_link_options(${target} PUBLIC -fsanitize=address,undefined)
+    target_compile_definitions(${target} PRIVATE FORESIGHT_SANITIZED=1)
   endif()
 endfunction()
 

@@ -11,7 +11,13 @@
 namespace foresight {
 namespace {
 
+// 50 seeds per preset in the regular build; the sanitizer build (30x slower here) checks memory
+// and undefined behaviour on a few, since the seeds' coverage is the regular build's job.
+#ifdef FORESIGHT_SANITIZED
+constexpr int kSeedsPerPreset = 4;
+#else
 constexpr int kSeedsPerPreset = 50;
+#endif
 
 bool isStructure(const SceneObject& o) {
   return o.semantic_class == SemanticClass::kWall || o.semantic_class == SemanticClass::kFloor ||

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "foresight/scenes/primitives.h"
+#include "analytic_scenes.h"
 #include "foresight/sim/simulator.h"
 
 namespace foresight {
@@ -192,26 +192,12 @@ TEST(Quadrotor, ImpossibleCommandsSaturateWithoutNanOrInstability) {
 }
 
 Scene wallScene() {
-  Scene s;
-  s.name = "wall";
-  SceneObject floor;
-  floor.name = "floor";
-  floor.semantic_class = SemanticClass::kFloor;
-  Aabb f;
-  f.min = Vec3d(-5, -5, -0.1);
-  f.max = Vec3d(5, 5, 0);
-  floor.mesh = makeBox(f);
-  SceneObject wall;
-  wall.name = "wall";
-  wall.semantic_class = SemanticClass::kWall;
-  Aabb w;
-  w.min = Vec3d(2.0, 0.15, 0);
-  w.max = Vec3d(2.2, 2.0, 2.5);
-  wall.mesh = makeBox(w);
-  s.objects = {floor, wall};
-  s.bounds.min = Vec3d(-5, -5, -1);
-  s.bounds.max = Vec3d(5, 5, 3);
-  return s;
+  return test::sceneOf("wall",
+                       {test::boxObject("floor", SemanticClass::kFloor, Vec3d(-5, -5, -0.1),
+                                        Vec3d(5, 5, 0)),
+                        test::boxObject("wall", SemanticClass::kWall, Vec3d(2.0, 0.15, 0),
+                                        Vec3d(2.2, 2.0, 2.5))},
+                       Vec3d(-5, -5, -1), Vec3d(5, 5, 3));
 }
 
 ReferenceFunction straightAt(double y, double speed) {

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "foresight/common/random.h"
+#include "analytic_scenes.h"
 #include "foresight/scenes/primitives.h"
 #include "foresight/sim/rgbd_camera.h"
 
@@ -138,19 +139,10 @@ TEST(RgbdCamera, MatchesBruteForceRayCasterOnRandomScenes) {
 }
 
 Scene wallScene(double distance) {
-  Scene s;
-  s.name = "wall";
-  SceneObject wall;
-  wall.name = "wall";
-  wall.semantic_class = SemanticClass::kWall;
-  Aabb b;
-  b.min = Vec3d(distance, -20, -20);
-  b.max = Vec3d(distance + 0.2, 20, 20);
-  wall.mesh = makeBox(b);
-  s.objects.push_back(wall);
-  s.bounds.min = Vec3d::Constant(-30);
-  s.bounds.max = Vec3d::Constant(30);
-  return s;
+  return test::sceneOf("wall",
+                       {test::boxObject("wall", SemanticClass::kWall, Vec3d(distance, -20, -20),
+                                        Vec3d(distance + 0.2, 20, 20))},
+                       Vec3d::Constant(-30), Vec3d::Constant(30));
 }
 
 TEST(RgbdCamera, ReportsPlanarDepthAndClassesOfAWall) {
@@ -203,18 +195,9 @@ TEST(RgbdCamera, NoiseIsDeterministicIndependentOfThreadsAndHasTheModelsSigma) {
 
 TEST(RgbdCamera, DropsPixelsAtGrazingIncidence) {
   // A floor seen from 1 m: incidence grows towards the horizon.
-  Scene s;
-  s.name = "floor";
-  SceneObject floor;
-  floor.name = "floor";
-  floor.semantic_class = SemanticClass::kFloor;
-  Aabb b;
-  b.min = Vec3d(-50, -50, -0.1);
-  b.max = Vec3d(50, 50, 0);
-  floor.mesh = makeBox(b);
-  s.objects.push_back(floor);
-  s.bounds.min = Vec3d::Constant(-60);
-  s.bounds.max = Vec3d::Constant(60);
+  const Scene s = test::sceneOf(
+      "floor", {test::boxObject("floor", SemanticClass::kFloor, Vec3d(-50, -50, -0.1), Vec3d(50, 50, 0))},
+      Vec3d::Constant(-60), Vec3d::Constant(60));
   RgbdCameraConfig cfg = smallCamera(true);
   cfg.max_depth_m = 80.0;
   const RgbdCamera camera(s, cfg);
