@@ -1,6 +1,8 @@
 #include "foresight/sim/rgbd_camera.h"
 
 #include <embree3/rtcore.h>
+#include <pmmintrin.h>
+#include <xmmintrin.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -137,6 +139,10 @@ RgbdFrame RgbdCamera::render(const Transform& T_W_C, uint64_t noise_seed, uint64
   };
 
   auto traceTile = [&](int tile) {
+    // Embree wants flush-to-zero and denormals-are-zero on every tracing thread: denormal
+    // handling otherwise slows traversal. Set per tile since TBB may run it on any thread.
+    _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+    _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
     const int u0 = (tile % tiles_x) * kTile, v0 = (tile / tiles_x) * kTile;
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
@@ -196,15 +202,19 @@ RgbdFrame RgbdCamera::render(const Transform& T_W_C, uint64_t noise_seed, uint64
 
   const int tiles = tiles_x * tiles_y;
   if (config_.num_threads == 1) {  // no task arena: nothing to schedule
+    const unsigned int csr = _mm_getcsr();
     for (int tile = 0; tile < tiles; ++tile) traceTile(tile);
+    _mm_setcsr(csr);  // the caller's floating-point mode is not ours to change
     return frame;
   }
+  const unsigned int csr = _mm_getcsr();
   tbb::task_arena arena(config_.num_threads);
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 16), [&](const tbb::blocked_range<int>& r) {
       for (int tile = r.begin(); tile != r.end(); ++tile) traceTile(tile);
     });
   });
+  _mm_setcsr(csr);
   return frame;
 }
 

@@ -150,7 +150,6 @@ void Simulator::step() {
   rotor_speeds_ = stepMotors(q, rotor_speeds_, cmd, dt);
 
   // Forces and torques from the rotors, re-applied every step (Bullet clears them).
-  const RotorLayout layout(q.arm_length_m);
   const Eigen::Vector4d f = q.thrust_coefficient * rotor_speeds_.cwiseProduct(rotor_speeds_);
   const Eigen::Vector4d wrench = wrenchFromThrusts(q, f);
   const Mat3d& R = s.R_W_B;
