@@ -25,3 +25,5 @@ foresight_test(test_pipeline SOURCES pipeline/test_config.cc pipeline/test_scene
 target_compile_definitions(test_pipeline PRIVATE
                            FORESIGHT_CLI_PATH="$<TARGET_FILE:foresight>")
 add_dependencies(test_pipeline foresight)
+foresight_test(test_mapping SOURCES mapping/test_tsdf.cc mapping/test_map_metrics.cc
+               DEPS foresight::mapping foresight::sim)

@@ -1,0 +1,116 @@
+#pragma once
+/// Voxel-hashed storage (Voxblox-style): blocks of 16^3 voxels allocated on demand, found by a
+/// hash of their block index. Block pointers stay valid until the layer is destroyed.
+#include <algorithm>
+#include <array>
+#include <memory>
+#include <unordered_map>
+#include <vector>
+
+#include "foresight/common/types.h"
+
+namespace foresight {
+
+inline constexpr int kBlockSizeVoxels = 16;
+inline constexpr int kVoxelsPerBlock = kBlockSizeVoxels * kBlockSizeVoxels * kBlockSizeVoxels;
+
+/// Block index of a global voxel index (floor division by 16; arithmetic shift).
+inline Vec3i blockIndexOf(const Vec3i& voxel) { return Vec3i(voxel.x() >> 4, voxel.y() >> 4, voxel.z() >> 4); }
+/// Linear index of a voxel inside its block, x fastest.
+inline int localLinearIndex(const Vec3i& voxel) {
+  return ((voxel.z() & 15) * kBlockSizeVoxels + (voxel.y() & 15)) * kBlockSizeVoxels + (voxel.x() & 15);
+}
+inline Vec3i voxelOfLocal(const Vec3i& block, int local) {
+  return block * kBlockSizeVoxels +
+         Vec3i(local % kBlockSizeVoxels, (local / kBlockSizeVoxels) % kBlockSizeVoxels,
+               local / (kBlockSizeVoxels * kBlockSizeVoxels));
+}
+
+struct BlockIndexHash {
+  size_t operator()(const Vec3i& b) const {
+    // Large primes of Teschner et al. 2003, mixed into 64 bits.
+    uint64_t h = uint64_t(uint32_t(b.x())) * 73856093ull ^ uint64_t(uint32_t(b.y())) * 19349669ull ^
+                 uint64_t(uint32_t(b.z())) * 83492791ull;
+    h ^= h >> 29;
+    return size_t(h * 0xBF58476D1CE4E5B9ull);
+  }
+};
+
+template <typename VoxelT>
+struct Block {
+  Vec3i index = Vec3i::Zero();
+  std::array<VoxelT, kVoxelsPerBlock> voxels{};
+};
+
+template <typename VoxelT>
+class BlockLayer {
+ public:
+  using BlockT = Block<VoxelT>;
+
+  explicit BlockLayer(double voxel_size_m) : voxel_size_m_(voxel_size_m) {}
+
+  double voxelSizeM() const { return voxel_size_m_; }
+  size_t numBlocks() const { return blocks_.size(); }
+
+  BlockT* allocateBlock(const Vec3i& block_index) {
+    auto& slot = blocks_[block_index];
+    if (!slot) {
+      slot = std::make_unique<BlockT>();
+      slot->index = block_index;
+    }
+    return slot.get();
+  }
+  const BlockT* block(const Vec3i& block_index) const {
+    const auto it = blocks_.find(block_index);
+    return it == blocks_.end() ? nullptr : it->second.get();
+  }
+  BlockT* block(const Vec3i& block_index) {
+    const auto it = blocks_.find(block_index);
+    return it == blocks_.end() ? nullptr : it->second.get();
+  }
+  const VoxelT* voxel(const Vec3i& v) const {
+    const BlockT* b = block(blockIndexOf(v));
+    return b ? &b->voxels[size_t(localLinearIndex(v))] : nullptr;
+  }
+  VoxelT& allocateVoxel(const Vec3i& v) {
+    return allocateBlock(blockIndexOf(v))->voxels[size_t(localLinearIndex(v))];
+  }
+  /// Block indices in lexicographic (z, y, x) order: deterministic iteration for output.
+  std::vector<Vec3i> sortedBlockIndices() const {
+    std::vector<Vec3i> out;
+    out.reserve(blocks_.size());
+    for (const auto& kv : blocks_) out.push_back(kv.first);
+    std::sort(out.begin(), out.end(), [](const Vec3i& a, const Vec3i& b) {
+      return std::tie(a.z(), a.y(), a.x()) < std::tie(b.z(), b.y(), b.x());
+    });
+    return out;
+  }
+
+ private:
+  double voxel_size_m_;
+  std::unordered_map<Vec3i, std::unique_ptr<BlockT>, BlockIndexHash> blocks_;
+};
+
+/// Remembers the last block looked up: voxel loops in x-fastest order hit it 15 times in 16.
+template <typename VoxelT>
+class CachedBlockAccess {
+ public:
+  explicit CachedBlockAccess(const BlockLayer<VoxelT>& layer) : layer_(layer) {}
+  const VoxelT* voxel(const Vec3i& v) {
+    const Vec3i b = blockIndexOf(v);
+    if (!valid_ || b != last_index_) {
+      last_ = layer_.block(b);
+      last_index_ = b;
+      valid_ = true;
+    }
+    return last_ ? &last_->voxels[size_t(localLinearIndex(v))] : nullptr;
+  }
+
+ private:
+  const BlockLayer<VoxelT>& layer_;
+  const Block<VoxelT>* last_ = nullptr;
+  Vec3i last_index_ = Vec3i::Zero();
+  bool valid_ = false;
+};
+
+}  // namespace foresight

@@ -1,0 +1,19 @@
+#pragma once
+/// The measured map as bytes: a versioned little-endian format with a checksum, so a corrupt or
+/// truncated file is an error, not a crash. (The pipeline writes and reads the files.)
+#include <string>
+
+#include "foresight/mapping/tsdf_map.h"
+
+namespace foresight {
+
+inline constexpr uint32_t kTsdfFormatVersion = 1;
+
+/// Header (magic "FSTSDF", version, voxel size, truncation, min weight, block count), the blocks
+/// in sorted order, and an FNV-1a 64 checksum of everything before it.
+std::string serializeTsdfMap(const TsdfMap& map);
+
+/// Throws std::invalid_argument("<what is wrong>") for a wrong magic, version, size or checksum.
+TsdfMap deserializeTsdfMap(const std::string& bytes);
+
+}  // namespace foresight

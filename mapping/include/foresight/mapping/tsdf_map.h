@@ -1,0 +1,58 @@
+#pragma once
+/// The measured map (DESIGN.md §5, Voxblox): a voxel-hashed TSDF layer and its voxel states.
+#include <string>
+#include <vector>
+
+#include "foresight/common/semantic_class.h"
+#include "foresight/common/voxel_grid.h"
+#include "foresight/mapping/block_layer.h"
+#include "foresight/mapping/voxel_state.h"
+
+namespace foresight {
+
+struct TsdfVoxel {
+  float distance = 0.0f;  ///< signed distance to the surface along the ray (m), truncated
+  float weight = 0.0f;
+  Rgb color;
+};
+
+struct TsdfMapConfig {
+  double voxel_size_m = kDefaultVoxelSizeM;
+  double truncation_m = 0.32;  ///< 4 voxels (thesis Table 4.2)
+  /// Below this weight a voxel counts as unobserved.
+  double min_weight = 1e-4;
+  /// Occupied if the distance is at most this (default: one voxel, DESIGN.md §5); <= 0 = voxel size.
+  double occupied_distance_m = 0.0;
+
+  double occupiedDistanceM() const { return occupied_distance_m > 0 ? occupied_distance_m : voxel_size_m; }
+  void validate(const std::string& prefix) const;
+};
+
+class TsdfMap : public VoxelStateQuery {
+ public:
+  explicit TsdfMap(const TsdfMapConfig& config);
+
+  const TsdfMapConfig& config() const { return config_; }
+  BlockLayer<TsdfVoxel>& layer() { return layer_; }
+  const BlockLayer<TsdfVoxel>& layer() const { return layer_; }
+
+  /// UNKNOWN if weight < min_weight, OCCUPIED if distance <= occupied distance, else FREE.
+  VoxelState state(const Vec3i& voxel) const override;
+  VoxelState stateOf(const TsdfVoxel& v) const {
+    if (v.weight < min_weight_) return VoxelState::kUnknown;
+    return v.distance <= occupied_distance_ ? VoxelState::kOccupied : VoxelState::kFree;
+  }
+  /// States of many voxels at once, reusing the last block between neighbours.
+  void states(const std::vector<Vec3i>& voxels, std::vector<VoxelState>* out) const;
+
+  /// Number of voxels with weight >= min_weight.
+  size_t observedVoxelCount() const;
+
+ private:
+  TsdfMapConfig config_;
+  float min_weight_;
+  float occupied_distance_;
+  BlockLayer<TsdfVoxel> layer_;
+};
+
+}  // namespace foresight

@@ -1,0 +1,286 @@
+#include "foresight/mapping/tsdf_integrator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <thread>
+
+#include "foresight/common/check.h"
+
+namespace foresight {
+
+void TsdfIntegratorConfig::validate(const std::string& prefix) const {
+  requireInRange(prefix + ".min_range_m", min_range_m, 0.0, 10.0);
+  requireInRange(prefix + ".max_range_m", max_range_m, min_range_m + 0.01, 50.0);
+  requireInRange(prefix + ".dropoff_epsilon_m", dropoff_epsilon_m, 0.0, 1.0);
+  requireAbove(prefix + ".max_weight", max_weight, 0.0);
+  requireInRange(prefix + ".num_threads", num_threads, 1, 256);
+}
+
+void fuseTsdfVoxel(float sdf, float weight, const Rgb& color, float max_weight, TsdfVoxel* v) {
+  const float w_sum = v->weight + weight;
+  v->distance = (v->distance * v->weight + sdf * weight) / w_sum;
+  const float a = weight / w_sum;
+  auto mix = [a](uint8_t old, uint8_t now) {
+    return uint8_t(std::lround(float(old) + a * (float(now) - float(old))));
+  };
+  v->color = {mix(v->color.r, color.r), mix(v->color.g, color.g), mix(v->color.b, color.b)};
+  v->weight = std::min(w_sum, max_weight);
+}
+
+void traverseCells(const Vec3d& start, const Vec3d& end, double s,
+                   const std::function<bool(const Vec3i&)>& visit) {
+  Vec3i cell = voxelIndexOf(start, s);
+  const Vec3i last = voxelIndexOf(end, s);
+  const Vec3d d = end - start;
+  Vec3i step;
+  Vec3d t_max, t_delta;
+  for (int k = 0; k < 3; ++k) {
+    step[k] = d[k] > 0 ? 1 : (d[k] < 0 ? -1 : 0);
+    if (step[k] == 0) {
+      t_max[k] = t_delta[k] = std::numeric_limits<double>::infinity();
+    } else {
+      const double boundary = (cell[k] + (step[k] > 0 ? 1 : 0)) * s;
+      t_max[k] = (boundary - start[k]) / d[k];
+      t_delta[k] = s / std::abs(d[k]);
+    }
+  }
+  // At most one step per crossed plane: the cell count bounds the loop even with rounding.
+  const int max_steps = (last - cell).cwiseAbs().sum() + 1;
+  for (int i = 0; i < max_steps; ++i) {
+    if (!visit(cell)) return;
+    if (cell == last) return;
+    int k = 0;
+    if (t_max[1] < t_max[k]) k = 1;
+    if (t_max[2] < t_max[k]) k = 2;
+    if (t_max[k] > 1.0) return;
+    cell[k] += step[k];
+    t_max[k] += t_delta[k];
+  }
+}
+
+namespace {
+
+// The update rule both integrators share: truncated SDF along the ray, weight, drop-off.
+struct UpdateRule {
+  float truncation, dropoff_eps, max_weight;
+  bool inverse_square, dropoff;
+
+  UpdateRule(const TsdfIntegratorConfig& c, const TsdfMapConfig& m)
+      : truncation(float(m.truncation_m)),
+        dropoff_eps(float(c.dropoff_epsilon_m > 0 ? c.dropoff_epsilon_m : m.voxel_size_m)),
+        max_weight(float(c.max_weight)),
+        inverse_square(c.weighting == TsdfWeighting::kInverseSquare),
+        dropoff(c.weight_dropoff) {}
+
+  // `sdf` along the ray, `depth` the measured planar depth. False if the voxel is too far
+  // behind the surface to update.
+  bool apply(float sdf, float depth, const Rgb& color, TsdfVoxel* v) const {
+    if (sdf < -truncation) return false;
+    sdf = std::min(sdf, truncation);
+    float w = inverse_square ? 1.0f / (depth * depth) : 1.0f;
+    if (dropoff && sdf < -dropoff_eps) w *= (truncation + sdf) / (truncation - dropoff_eps);
+    if (!(w > 0.0f)) return false;
+    fuseTsdfVoxel(sdf, w, color, max_weight, v);
+    return true;
+  }
+};
+
+bool validDepth(float d) { return std::isfinite(d) && d > 0.0f; }
+
+// |cos| of the incidence angle per pixel, from the normal of the back-projected neighbours;
+// 1 where a neighbour is missing or across a depth jump (no plane to project on).
+std::vector<float> incidenceCosines(const DepthImage& depth, const CameraIntrinsics& K) {
+  std::vector<float> out(depth.size(), 1.0f);
+  auto point = [&](int u, int v) {
+    const float d = depth.at(u, v);
+    return Eigen::Vector3f(float((u + 0.5 - K.cx) / K.fx) * d, float((v + 0.5 - K.cy) / K.fy) * d, d);
+  };
+  for (int v = 1; v + 1 < depth.height; ++v) {
+    for (int u = 1; u + 1 < depth.width; ++u) {
+      const float d = depth.at(u, v);
+      const float l = depth.at(u - 1, v), r = depth.at(u + 1, v);
+      const float t = depth.at(u, v - 1), b = depth.at(u, v + 1);
+      if (!validDepth(d) || !validDepth(l) || !validDepth(r) || !validDepth(t) || !validDepth(b)) continue;
+      // A jump of more than 10 % of the depth between neighbours is an edge, not a slope.
+      const float jump = 0.1f * d;
+      if (std::abs(l - r) > 2 * jump || std::abs(t - b) > 2 * jump) continue;
+      const Eigen::Vector3f n = (point(u + 1, v) - point(u - 1, v)).cross(point(u, v + 1) - point(u, v - 1));
+      const Eigen::Vector3f ray = point(u, v);
+      const float nn = n.norm() * ray.norm();
+      if (nn > 0.0f) out[size_t(v) * size_t(depth.width) + size_t(u)] = std::max(0.1f, std::abs(n.dot(ray)) / nn);
+    }
+  }
+  return out;
+}
+
+// Depth at continuous image coordinates (pixel centres at i + 0.5): bilinear between the four
+// nearest pixels when they are valid and on one surface, else the nearest pixel. Bilinear keeps
+// the voxel's own ray: with the nearest pixel, an oblique surface seen 5 m away at 320 px put
+// the first free voxel up to 7 cm off (thesis resolution halves that, not removes it).
+float sampleDepth(const DepthImage& depth, float uf, float vf) {
+  const float x = uf - 0.5f, y = vf - 0.5f;
+  const int u0 = int(std::floor(x)), v0 = int(std::floor(y));
+  const float nearest = depth.at(std::min(int(uf), depth.width - 1), std::min(int(vf), depth.height - 1));
+  if (u0 < 0 || v0 < 0 || u0 + 1 >= depth.width || v0 + 1 >= depth.height) return nearest;
+  const float a = depth.at(u0, v0), b = depth.at(u0 + 1, v0);
+  const float c = depth.at(u0, v0 + 1), d = depth.at(u0 + 1, v0 + 1);
+  if (!validDepth(a) || !validDepth(b) || !validDepth(c) || !validDepth(d)) return nearest;
+  const float lo = std::min({a, b, c, d}), hi = std::max({a, b, c, d});
+  if (hi - lo > 0.05f * lo + 0.02f) return nearest;  // a depth edge: do not blend two surfaces
+  const float fx = x - float(u0), fy = y - float(v0);
+  return (a * (1 - fx) + b * fx) * (1 - fy) + (c * (1 - fx) + d * fx) * fy;
+}
+
+Rgb pixelColor(const RgbdFrame& f, int u, int v) {
+  return f.color.size() == f.depth.size() ? f.color.at(u, v) : Rgb{128, 128, 128};
+}
+
+}  // namespace
+
+ProjectiveTsdfIntegrator::ProjectiveTsdfIntegrator(const TsdfIntegratorConfig& config,
+                                                   const CameraIntrinsics& intrinsics)
+    : config_(config), K_(intrinsics) {
+  config_.validate("integrator");
+  K_.validate("integrator.intrinsics");
+}
+
+void ProjectiveTsdfIntegrator::integrate(const RgbdFrame& frame, TsdfMap* map) const {
+  FORESIGHT_CHECK(frame.depth.width == K_.width && frame.depth.height == K_.height,
+                  "depth image size differs from the intrinsics");
+  const TsdfMapConfig& mc = map->config();
+  const UpdateRule rule(config_, mc);
+  const double block_m = mc.voxel_size_m * kBlockSizeVoxels;
+  const float min_r = float(config_.min_range_m), max_r = float(config_.max_range_m);
+
+  // 1. Blocks the frame's rays reach: a block-level walk along every 4th pixel's ray (rays
+  //    4 px apart are < 7 cm apart at 5 m, against 1.28 m blocks) and along the image border.
+  std::vector<Vec3i> blocks;
+  const Vec3d o = frame.T_W_C.translation();
+  auto addRay = [&](int u, int v) {
+    const float d = frame.depth.at(u, v);
+    if (!validDepth(d) || d < min_r) return;
+    double t_end;
+    if (d <= max_r) {
+      t_end = d + mc.truncation_m;
+    } else if (config_.carve_beyond_max_range) {
+      t_end = max_r;
+    } else {
+      return;
+    }
+    const Vec3d dir = frame.T_W_C.linear() * K_.pixelRay(u, v);
+    traverseCells(o + config_.min_range_m * dir, o + t_end * dir, block_m, [&](const Vec3i& b) {
+      blocks.push_back(b);
+      return true;
+    });
+  };
+  for (int v = 0; v < K_.height; v += 4) {
+    for (int u = 0; u < K_.width; u += 4) addRay(u, v);
+    addRay(K_.width - 1, v);
+  }
+  for (int u = 0; u < K_.width; u += 4) addRay(u, K_.height - 1);
+  std::sort(blocks.begin(), blocks.end(), [](const Vec3i& a, const Vec3i& b) {
+    return std::tie(a.z(), a.y(), a.x()) < std::tie(b.z(), b.y(), b.x());
+  });
+  blocks.erase(std::unique(blocks.begin(), blocks.end()), blocks.end());
+  std::vector<Block<TsdfVoxel>*> targets;
+  targets.reserve(blocks.size());
+  for (const Vec3i& b : blocks) targets.push_back(map->layer().allocateBlock(b));
+
+  // 2. Every voxel of those blocks, projected once. Blocks are independent, so the split over
+  //    threads cannot change the result.
+  const Transform T_C_W = frame.T_W_C.inverse();
+  const Eigen::Matrix3f R = T_C_W.linear().cast<float>();
+  const Eigen::Vector3f t = T_C_W.translation().cast<float>();
+  const float fx = float(K_.fx), fy = float(K_.fy), cx = float(K_.cx), cy = float(K_.cy);
+  const float vs = float(mc.voxel_size_m);
+  const std::vector<float> cosines = config_.normal_projection
+                                         ? incidenceCosines(frame.depth, K_)
+                                         : std::vector<float>(frame.depth.size(), 1.0f);
+  auto processBlock = [&](Block<TsdfVoxel>* block) {
+    const Eigen::Vector3f origin_W = (block->index * kBlockSizeVoxels).cast<float>() * vs;
+    for (int local = 0; local < kVoxelsPerBlock; ++local) {
+      const int x = local % kBlockSizeVoxels, y = (local / kBlockSizeVoxels) % kBlockSizeVoxels,
+                z = local / (kBlockSizeVoxels * kBlockSizeVoxels);
+      const Eigen::Vector3f c_W = origin_W + vs * Eigen::Vector3f(x + 0.5f, y + 0.5f, z + 0.5f);
+      const Eigen::Vector3f c_C = R * c_W + t;
+      const float zc = c_C.z();
+      if (zc < min_r) continue;
+      const float uf = fx * c_C.x() / zc + cx, vf = fy * c_C.y() / zc + cy;
+      if (!(uf >= 0.0f && vf >= 0.0f && uf < float(K_.width) && vf < float(K_.height))) continue;
+      const int u = int(uf), v = int(vf);
+      const float d = sampleDepth(frame.depth, uf, vf);
+      if (!validDepth(d) || d < min_r) continue;
+      const float along = c_C.norm() / zc;  // ray length per unit of planar depth
+      float sdf, depth;
+      if (d <= max_r) {
+        sdf = (d - zc) * along * cosines[size_t(v) * size_t(K_.width) + size_t(u)];
+        depth = d;
+      } else {
+        if (!config_.carve_beyond_max_range || zc > max_r) continue;
+        sdf = rule.truncation;
+        depth = max_r;
+      }
+      rule.apply(sdf, depth, pixelColor(frame, u, v), &block->voxels[size_t(local)]);
+    }
+  };
+  const int threads = std::min<int>(config_.num_threads, int(targets.size()));
+  if (threads <= 1) {
+    for (auto* b : targets) processBlock(b);
+    return;
+  }
+  std::vector<std::thread> pool;
+  for (int k = 0; k < threads; ++k) {
+    pool.emplace_back([&, k] {
+      const size_t begin = targets.size() * size_t(k) / size_t(threads);
+      const size_t end = targets.size() * size_t(k + 1) / size_t(threads);
+      for (size_t i = begin; i < end; ++i) processBlock(targets[i]);
+    });
+  }
+  for (auto& th : pool) th.join();
+}
+
+RaycastTsdfIntegrator::RaycastTsdfIntegrator(const TsdfIntegratorConfig& config,
+                                             const CameraIntrinsics& intrinsics)
+    : config_(config), K_(intrinsics) {
+  config_.validate("integrator");
+  K_.validate("integrator.intrinsics");
+}
+
+void RaycastTsdfIntegrator::integrate(const RgbdFrame& frame, TsdfMap* map) const {
+  FORESIGHT_CHECK(frame.depth.width == K_.width && frame.depth.height == K_.height,
+                  "depth image size differs from the intrinsics");
+  const TsdfMapConfig& mc = map->config();
+  const UpdateRule rule(config_, mc);
+  const double v = mc.voxel_size_m;
+  const Vec3d o = frame.T_W_C.translation();
+  const std::vector<float> cosines = config_.normal_projection
+                                         ? incidenceCosines(frame.depth, K_)
+                                         : std::vector<float>(frame.depth.size(), 1.0f);
+  for (int pv = 0; pv < K_.height; ++pv) {
+    for (int pu = 0; pu < K_.width; ++pu) {
+      const float d = frame.depth.at(pu, pv);
+      if (!validDepth(d) || d < config_.min_range_m) continue;
+      const Vec3d dir = frame.T_W_C.linear() * K_.pixelRay(pu, pv);  // planar depth 1
+      const bool clearing = d > config_.max_range_m;
+      if (clearing && !config_.carve_beyond_max_range) continue;
+      const Vec3d p = o + double(clearing ? config_.max_range_m : d) * dir;
+      const Vec3d unit = dir.normalized();
+      const double cos_inc = cosines[size_t(pv) * size_t(K_.width) + size_t(pu)];
+      // The update reaches -truncation at truncation / cos behind the point along the ray.
+      const Vec3d end = clearing ? p : Vec3d(p + (mc.truncation_m / cos_inc) * unit);
+      const double dist_p = (p - o).norm();
+      const float depth = float(clearing ? config_.max_range_m : d);
+      const Rgb color = pixelColor(frame, pu, pv);
+      traverseCells(o + config_.min_range_m * dir, end, v, [&](const Vec3i& cell) {
+        // Voxblox's distance: along the ray, from the voxel centre's projection to the point.
+        const double along_v = (voxelCenter(cell, v) - o).dot(unit);
+        const float sdf = clearing ? rule.truncation : float((dist_p - along_v) * cos_inc);
+        rule.apply(sdf, depth, color, &map->layer().allocateVoxel(cell));
+        return true;
+      });
+    }
+  }
+}
+
+}  // namespace foresight

@@ -1,0 +1,304 @@
+// The measured map on analytic scenes: distances against closed-form SDFs, the fast integrator
+// against the per-ray reference, invalid input, threads, serialisation, surface extraction.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "analytic_scenes.h"
+#include "foresight/common/random.h"
+#include "foresight/mapping/map_serialization.h"
+#include "foresight/mapping/mesh_extraction.h"
+#include "foresight/mapping/tsdf_integrator.h"
+#include "foresight/sim/rgbd_camera.h"
+
+namespace foresight {
+namespace {
+
+constexpr double kV = 0.08;
+
+// A 6 x 5 x 3 m room with a pillar (radius 0.4) and a ball (radius 0.5).
+struct AnalyticRoom {
+  Vec3d lo{0, 0, 0}, hi{6, 5, 3};
+  Vec2d pillar{4.2, 1.5};
+  double pillar_r = 0.4;
+  Vec3d ball{1.6, 3.4, 1.2};
+  double ball_r = 0.5;
+
+  // Signed distance to the nearest surface, positive in free space.
+  double sdf(const Vec3d& p) const {
+    const Vec3d in_lo = p - lo, in_hi = hi - p;
+    double room = std::min(in_lo.minCoeff(), in_hi.minCoeff());
+    if (room < 0) {  // inside a wall: distance to the free box
+      const Vec3d q = p.cwiseMax(lo).cwiseMin(hi);
+      room = -(p - q).norm();
+    }
+    const double cyl = std::hypot(p.x() - pillar.x(), p.y() - pillar.y()) - pillar_r;
+    const double sph = (p - ball).norm() - ball_r;
+    return std::min({room, cyl, sph});
+  }
+
+  Scene scene() const {
+    const double t = 0.2;
+    std::vector<SceneObject> o;
+    o.push_back(test::boxObject("floor", SemanticClass::kFloor, Vec3d(-t, -t, -t), Vec3d(6 + t, 5 + t, 0)));
+    o.push_back(test::boxObject("ceiling", SemanticClass::kCeiling, Vec3d(-t, -t, 3), Vec3d(6 + t, 5 + t, 3 + t)));
+    o.push_back(test::boxObject("w0", SemanticClass::kWall, Vec3d(-t, 0, 0), Vec3d(0, 5, 3)));
+    o.push_back(test::boxObject("w1", SemanticClass::kWall, Vec3d(6, 0, 0), Vec3d(6 + t, 5, 3)));
+    o.push_back(test::boxObject("w2", SemanticClass::kWall, Vec3d(-t, -t, 0), Vec3d(6 + t, 0, 3)));
+    o.push_back(test::boxObject("w3", SemanticClass::kWall, Vec3d(-t, 5, 0), Vec3d(6 + t, 5 + t, 3)));
+    SceneObject p;
+    p.name = "pillar";
+    p.semantic_class = SemanticClass::kFurniture;
+    p.mesh = makeCylinder(Vec3d(pillar.x(), pillar.y(), 0), pillar_r, 3.0, 96);
+    o.push_back(p);
+    SceneObject b;
+    b.name = "ball";
+    b.semantic_class = SemanticClass::kObjects;
+    b.mesh = makeSphere(ball, ball_r, 48, 96);
+    o.push_back(b);
+    return test::sceneOf("analytic_room", o, Vec3d(-0.5, -0.5, -0.5), Vec3d(6.5, 5.5, 3.5));
+  }
+
+  std::vector<Transform> poses(int n, uint64_t seed) const {
+    Rng rng(seed);
+    std::vector<Transform> out;
+    while (int(out.size()) < n) {
+      const Vec3d p(rng.uniform(0.5, 5.5), rng.uniform(0.5, 4.5), rng.uniform(0.8, 2.2));
+      if (sdf(p) < 0.5) continue;
+      Transform T_W_B = Transform::Identity();
+      T_W_B.translation() = p;
+      T_W_B.linear() = (Eigen::AngleAxisd(rng.uniform(-M_PI, M_PI), Vec3d::UnitZ()) *
+                        Eigen::AngleAxisd(rng.uniform(-0.3, 0.3), Vec3d::UnitY()))
+                           .toRotationMatrix();
+      out.push_back(T_W_B * defaultCameraMount());
+    }
+    return out;
+  }
+};
+
+RgbdCameraConfig cameraConfig(int width, int height) {
+  RgbdCameraConfig c;
+  c.intrinsics = CameraIntrinsics::fromHorizontalFov(width, height, M_PI / 2);
+  c.noise.enabled = false;
+  return c;
+}
+
+TEST(TsdfIntegrator, DistancesMatchTheAnalyticSdfWithinHalfAVoxel) {
+  const AnalyticRoom room;
+  const Scene scene = room.scene();
+  const RgbdCameraConfig cc = cameraConfig(320, 240);
+  const RgbdCamera camera(scene, cc);
+  TsdfMap map{TsdfMapConfig{}};
+  const ProjectiveTsdfIntegrator integrator(TsdfIntegratorConfig{}, cc.intrinsics);
+  const auto poses = room.poses(50, 3);
+  for (size_t i = 0; i < poses.size(); ++i) integrator.integrate(camera.render(poses[i], 0, i), &map);
+  double sum2 = 0;
+  int64_t n = 0;
+  const double trunc = map.config().truncation_m;
+  for (const Vec3i& b : map.layer().sortedBlockIndices()) {
+    const auto* block = map.layer().block(b);
+    for (int l = 0; l < kVoxelsPerBlock; ++l) {
+      const TsdfVoxel& v = block->voxels[size_t(l)];
+      if (v.weight < map.config().min_weight) continue;
+      const double truth = room.sdf(voxelCenter(voxelOfLocal(b, l), kV));
+      if (std::abs(truth) >= trunc || std::abs(v.distance) >= trunc) continue;  // the band
+      sum2 += (v.distance - truth) * (v.distance - truth);
+      ++n;
+    }
+  }
+  ASSERT_GT(n, 20000) << "the band must be well observed";
+  const double rmse = std::sqrt(sum2 / n);
+  EXPECT_LT(rmse, 0.5 * kV) << "RMSE " << rmse << " m over " << n << " voxels";
+  std::printf("TSDF band RMSE %.4f m over %lld voxels (normal projection)\n", rmse, (long long)n);
+}
+
+// Under Voxblox's along-ray distance the two schemes agree on >= 99 % of states. With normal
+// projection (the default) they agree on ~98.3 %: the per-ray reference smears distances across
+// silhouettes (a voxel beside an object gets the negative distance of rays that hit the object
+// just before it), which the per-voxel projection does not; see the distance test for which is
+// closer to the truth.
+TEST(TsdfIntegrator, FastAndReferenceAgreeOnStates) {
+  const AnalyticRoom room;
+  const Scene scene = room.scene();
+  const RgbdCameraConfig cc = cameraConfig(320, 240);
+  const RgbdCamera camera(scene, cc);
+  TsdfMap fast{TsdfMapConfig{}}, ref{TsdfMapConfig{}};
+  TsdfIntegratorConfig c;
+  c.normal_projection = false;
+  const ProjectiveTsdfIntegrator a(c, cc.intrinsics);
+  const RaycastTsdfIntegrator b(c, cc.intrinsics);
+  const auto poses = room.poses(12, 8);
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const RgbdFrame f = camera.render(poses[i], 0, i);
+    a.integrate(f, &fast);
+    b.integrate(f, &ref);
+  }
+  // States are compared where both integrators observed the voxel; the reference also observes
+  // a shell around the frustum that its rays cross but whose centres project outside the image.
+  int64_t both = 0, agree = 0, only_one = 0;
+  for (const TsdfMap* m : {&fast, &ref}) {
+    for (const Vec3i& bi : m->layer().sortedBlockIndices()) {
+      for (int l = 0; l < kVoxelsPerBlock; ++l) {
+        const Vec3i v = voxelOfLocal(bi, l);
+        const VoxelState sf = fast.state(v), sr = ref.state(v);
+        if (sf == VoxelState::kUnknown && sr == VoxelState::kUnknown) continue;
+        // Count each voxel once: from the fast map, or from the reference if fast lacks it.
+        if (m == &ref && sf != VoxelState::kUnknown) continue;
+        if (sf == VoxelState::kUnknown || sr == VoxelState::kUnknown) {
+          ++only_one;
+        } else {
+          ++both;
+          agree += sf == sr;
+        }
+      }
+    }
+  }
+  const double fraction = double(agree) / double(both);
+  EXPECT_GE(fraction, 0.99) << agree << " agree of " << both << " observed by both, " << only_one
+                            << " by one only";
+  EXPECT_LT(only_one, both / 5);
+  EXPECT_GT(both, 100000);
+}
+
+TEST(TsdfIntegrator, IgnoresInvalidDepths) {
+  const CameraIntrinsics K = CameraIntrinsics::fromHorizontalFov(64, 48, M_PI / 2);
+  RgbdFrame f;
+  f.depth = DepthImage(64, 48, 0.0f);
+  const float bad[] = {0.0f, -1.0f, std::nanf(""), std::numeric_limits<float>::infinity(), 0.05f};
+  for (size_t i = 0; i < f.depth.size(); ++i) f.depth.data[i] = bad[i % 5];
+  TsdfIntegratorConfig c;
+  TsdfMap map{TsdfMapConfig{}};
+  ProjectiveTsdfIntegrator(c, K).integrate(f, &map);
+  RaycastTsdfIntegrator(c, K).integrate(f, &map);
+  EXPECT_EQ(map.observedVoxelCount(), 0u);
+  // Valid pixels among invalid ones: the map stays finite, and only the valid rays count.
+  for (size_t i = 0; i < f.depth.size(); i += 7) f.depth.data[i] = 2.0f;
+  ProjectiveTsdfIntegrator(c, K).integrate(f, &map);
+  EXPECT_GT(map.observedVoxelCount(), 0u);
+  for (const Vec3i& b : map.layer().sortedBlockIndices()) {
+    for (const auto& v : map.layer().block(b)->voxels) {
+      ASSERT_TRUE(std::isfinite(v.distance) && std::isfinite(v.weight));
+    }
+  }
+  // Beyond max range with carving off: nothing.
+  TsdfMap far{TsdfMapConfig{}};
+  c.carve_beyond_max_range = false;
+  RgbdFrame g;
+  g.depth = DepthImage(64, 48, 7.0f);
+  ProjectiveTsdfIntegrator(c, K).integrate(g, &far);
+  EXPECT_EQ(far.observedVoxelCount(), 0u);
+}
+
+TEST(TsdfIntegrator, ResultDoesNotDependOnThreadCount) {
+  const AnalyticRoom room;
+  const Scene scene = room.scene();
+  RgbdCameraConfig cc = cameraConfig(320, 240);
+  cc.noise.enabled = true;
+  const RgbdCamera camera(scene, cc);
+  const auto poses = room.poses(6, 21);
+  std::string first;
+  for (int threads : {1, 2, 3}) {
+    TsdfIntegratorConfig c;
+    c.num_threads = threads;
+    TsdfMap map{TsdfMapConfig{}};
+    const ProjectiveTsdfIntegrator integrator(c, cc.intrinsics);
+    for (size_t i = 0; i < poses.size(); ++i) integrator.integrate(camera.render(poses[i], 5, i), &map);
+    const std::string bytes = serializeTsdfMap(map);
+    if (first.empty()) first = bytes;
+    EXPECT_EQ(bytes, first) << threads << " threads";
+  }
+}
+
+TsdfMap smallMap() {
+  const AnalyticRoom room;
+  const Scene scene = room.scene();
+  const RgbdCameraConfig cc = cameraConfig(320, 240);
+  const RgbdCamera camera(scene, cc);
+  TsdfMap map{TsdfMapConfig{}};
+  const ProjectiveTsdfIntegrator integrator(TsdfIntegratorConfig{}, cc.intrinsics);
+  const auto poses = room.poses(6, 2);
+  for (size_t i = 0; i < poses.size(); ++i) integrator.integrate(camera.render(poses[i], 0, i), &map);
+  return map;
+}
+
+TEST(MapSerialization, RoundTripsBitExactlyAndRejectsDamage) {
+  const TsdfMap map = smallMap();
+  const std::string bytes = serializeTsdfMap(map);
+  const TsdfMap back = deserializeTsdfMap(bytes);
+  EXPECT_EQ(serializeTsdfMap(back), bytes);
+  EXPECT_EQ(back.layer().numBlocks(), map.layer().numBlocks());
+  auto error = [](const std::string& b) {
+    try {
+      deserializeTsdfMap(b);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  std::string flipped = bytes;
+  flipped[bytes.size() / 2] ^= 0x10;
+  EXPECT_NE(error(flipped).find("checksum"), std::string::npos);
+  EXPECT_NE(error(bytes.substr(0, bytes.size() - 100)), "");
+  EXPECT_NE(error(bytes.substr(0, 10)), "");
+  EXPECT_NE(error("not a map at all"), "");
+  std::string version = bytes;
+  version[8] = 9;
+  EXPECT_NE(error(version).find("version 9"), std::string::npos);
+}
+
+TEST(MeshExtraction, SurfaceLiesOnTheAnalyticSurfaceAndFacesFreeSpace) {
+  const AnalyticRoom room;
+  const TsdfMap map = smallMap();
+  const ColoredTriangleMesh mesh = extractSurfaceMesh(map);
+  ASSERT_GT(mesh.triangles.size(), 1000u);
+  double sum2 = 0;
+  int facing = 0;
+  for (const auto& t : mesh.triangles) {
+    const Vec3d a = mesh.vertices[t[0]].cast<double>(), b = mesh.vertices[t[1]].cast<double>(),
+                c = mesh.vertices[t[2]].cast<double>();
+    const Vec3d centroid = (a + b + c) / 3.0;
+    sum2 += room.sdf(centroid) * room.sdf(centroid);
+    const Vec3d n = (b - a).cross(c - a);
+    if (n.norm() < 1e-12) continue;
+    facing += room.sdf(centroid + 0.05 * n.normalized()) > room.sdf(centroid - 0.05 * n.normalized());
+  }
+  EXPECT_LT(std::sqrt(sum2 / mesh.triangles.size()), 0.5 * kV);
+  std::printf("surface RMSE %.4f m over %zu triangles\n", std::sqrt(sum2 / mesh.triangles.size()),
+              mesh.triangles.size());
+  EXPECT_GT(double(facing) / mesh.triangles.size(), 0.95);
+}
+
+TEST(TraverseCells, VisitsTheCellsADenseSamplingFinds) {
+  Rng rng(4);
+  for (int trial = 0; trial < 300; ++trial) {
+    const Vec3d a(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2));
+    const Vec3d b = a + Vec3d(rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5));
+    std::vector<Vec3i> visited;
+    traverseCells(a, b, kV, [&](const Vec3i& c) {
+      visited.push_back(c);
+      return true;
+    });
+    std::vector<Vec3i> sampled;
+    const int steps = 20000;
+    for (int k = 0; k <= steps; ++k) {
+      const Vec3i c = voxelIndexOf(a + (b - a) * (double(k) / steps), kV);
+      if (sampled.empty() || sampled.back() != c) sampled.push_back(c);
+    }
+    // Dense sampling can skip a cell the segment only grazes; every sampled cell is visited in
+    // the same order, and visited cells are 6-connected.
+    size_t j = 0;
+    for (const Vec3i& c : sampled) {
+      while (j < visited.size() && visited[j] != c) ++j;
+      ASSERT_LT(j, visited.size()) << "trial " << trial;
+    }
+    for (size_t k = 1; k < visited.size(); ++k) {
+      ASSERT_EQ((visited[k] - visited[k - 1]).cwiseAbs().sum(), 1);
+    }
+    EXPECT_EQ(visited.front(), voxelIndexOf(a, kV));
+    EXPECT_EQ(visited.back(), voxelIndexOf(b, kV));
+  }
+}
+
+}  // namespace
+}  // namespace foresight
