@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <thread>
+#include <unordered_set>
 
 #include "foresight/common/check.h"
 
@@ -90,13 +91,15 @@ bool validDepth(float d) { return std::isfinite(d) && d > 0.0f; }
 
 // |cos| of the incidence angle per pixel, from the normal of the back-projected neighbours;
 // 1 where a neighbour is missing or across a depth jump (no plane to project on).
-std::vector<float> incidenceCosines(const DepthImage& depth, const CameraIntrinsics& K) {
-  std::vector<float> out(depth.size(), 1.0f);
+// Rows [row_begin, row_end) of the map; rows are independent, so threads may split them.
+void incidenceCosineRows(const DepthImage& depth, const CameraIntrinsics& K, int row_begin,
+                         int row_end, std::vector<float>* cosines) {
+  std::vector<float>& out = *cosines;
   auto point = [&](int u, int v) {
     const float d = depth.at(u, v);
     return Eigen::Vector3f(float((u + 0.5 - K.cx) / K.fx) * d, float((v + 0.5 - K.cy) / K.fy) * d, d);
   };
-  for (int v = 1; v + 1 < depth.height; ++v) {
+  for (int v = std::max(1, row_begin); v < std::min(row_end, depth.height - 1); ++v) {
     for (int u = 1; u + 1 < depth.width; ++u) {
       const float d = depth.at(u, v);
       const float l = depth.at(u - 1, v), r = depth.at(u + 1, v);
@@ -111,6 +114,22 @@ std::vector<float> incidenceCosines(const DepthImage& depth, const CameraIntrins
       if (nn > 0.0f) out[size_t(v) * size_t(depth.width) + size_t(u)] = std::max(0.1f, std::abs(n.dot(ray)) / nn);
     }
   }
+}
+
+// Runs body(k) for k in [0, threads) on that many threads (the caller's thread is one of them).
+template <typename F>
+void parallelFor(int threads, const F& body) {
+  std::vector<std::thread> pool;
+  for (int k = 1; k < threads; ++k) pool.emplace_back([&, k] { body(k); });
+  body(0);
+  for (auto& t : pool) t.join();
+}
+
+std::vector<float> incidenceCosines(const DepthImage& depth, const CameraIntrinsics& K, int threads) {
+  std::vector<float> out(depth.size(), 1.0f);
+  parallelFor(threads, [&](int k) {
+    incidenceCosineRows(depth, K, depth.height * k / threads, depth.height * (k + 1) / threads, &out);
+  });
   return out;
 }
 
@@ -155,7 +174,7 @@ void ProjectiveTsdfIntegrator::integrate(const RgbdFrame& frame, TsdfMap* map) c
 
   // 1. Blocks the frame's rays reach: a block-level walk along every 4th pixel's ray (rays
   //    4 px apart are < 7 cm apart at 5 m, against 1.28 m blocks) and along the image border.
-  std::vector<Vec3i> blocks;
+  std::unordered_set<Vec3i, BlockIndexHash> block_set;
   const Vec3d o = frame.T_W_C.translation();
   auto addRay = [&](int u, int v) {
     const float d = frame.depth.at(u, v);
@@ -170,7 +189,7 @@ void ProjectiveTsdfIntegrator::integrate(const RgbdFrame& frame, TsdfMap* map) c
     }
     const Vec3d dir = frame.T_W_C.linear() * K_.pixelRay(u, v);
     traverseCells(o + config_.min_range_m * dir, o + t_end * dir, block_m, [&](const Vec3i& b) {
-      blocks.push_back(b);
+      block_set.insert(b);
       return true;
     });
   };
@@ -179,10 +198,10 @@ void ProjectiveTsdfIntegrator::integrate(const RgbdFrame& frame, TsdfMap* map) c
     addRay(K_.width - 1, v);
   }
   for (int u = 0; u < K_.width; u += 4) addRay(u, K_.height - 1);
+  std::vector<Vec3i> blocks(block_set.begin(), block_set.end());
   std::sort(blocks.begin(), blocks.end(), [](const Vec3i& a, const Vec3i& b) {
     return std::tie(a.z(), a.y(), a.x()) < std::tie(b.z(), b.y(), b.x());
   });
-  blocks.erase(std::unique(blocks.begin(), blocks.end()), blocks.end());
   std::vector<Block<TsdfVoxel>*> targets;
   targets.reserve(blocks.size());
   for (const Vec3i& b : blocks) targets.push_back(map->layer().allocateBlock(b));
@@ -195,7 +214,7 @@ void ProjectiveTsdfIntegrator::integrate(const RgbdFrame& frame, TsdfMap* map) c
   const float fx = float(K_.fx), fy = float(K_.fy), cx = float(K_.cx), cy = float(K_.cy);
   const float vs = float(mc.voxel_size_m);
   const std::vector<float> cosines = config_.normal_projection
-                                         ? incidenceCosines(frame.depth, K_)
+                                         ? incidenceCosines(frame.depth, K_, config_.num_threads)
                                          : std::vector<float>(frame.depth.size(), 1.0f);
   auto processBlock = [&](Block<TsdfVoxel>* block) {
     const Eigen::Vector3f origin_W = (block->index * kBlockSizeVoxels).cast<float>() * vs;
@@ -229,15 +248,11 @@ void ProjectiveTsdfIntegrator::integrate(const RgbdFrame& frame, TsdfMap* map) c
     for (auto* b : targets) processBlock(b);
     return;
   }
-  std::vector<std::thread> pool;
-  for (int k = 0; k < threads; ++k) {
-    pool.emplace_back([&, k] {
-      const size_t begin = targets.size() * size_t(k) / size_t(threads);
-      const size_t end = targets.size() * size_t(k + 1) / size_t(threads);
-      for (size_t i = begin; i < end; ++i) processBlock(targets[i]);
-    });
-  }
-  for (auto& th : pool) th.join();
+  parallelFor(threads, [&](int k) {
+    const size_t begin = targets.size() * size_t(k) / size_t(threads);
+    const size_t end = targets.size() * size_t(k + 1) / size_t(threads);
+    for (size_t i = begin; i < end; ++i) processBlock(targets[i]);
+  });
 }
 
 RaycastTsdfIntegrator::RaycastTsdfIntegrator(const TsdfIntegratorConfig& config,
@@ -255,7 +270,7 @@ void RaycastTsdfIntegrator::integrate(const RgbdFrame& frame, TsdfMap* map) cons
   const double v = mc.voxel_size_m;
   const Vec3d o = frame.T_W_C.translation();
   const std::vector<float> cosines = config_.normal_projection
-                                         ? incidenceCosines(frame.depth, K_)
+                                         ? incidenceCosines(frame.depth, K_, 1)
                                          : std::vector<float>(frame.depth.size(), 1.0f);
   for (int pv = 0; pv < K_.height; ++pv) {
     for (int pu = 0; pu < K_.width; ++pu) {

@@ -1,5 +1,11 @@
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
-add_executable(foresight main.cc scene_commands.cc render_command.cc bench_commands.cc)
+find_package(Open3D REQUIRED)
+find_package(octomap REQUIRED)
+add_executable(foresight main.cc scene_commands.cc render_command.cc bench_commands.cc
+               bench_mapping.cc)
 target_link_libraries(foresight PRIVATE foresight::pipeline CLI11::CLI11 spdlog::spdlog)
+# The reference implementations of `bench mapping` only; no other file sees them.
+target_link_libraries(foresight PRIVATE Open3D::Open3D ${OCTOMAP_LIBRARIES})
+target_include_directories(foresight SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 foresight_configure_target(foresight)

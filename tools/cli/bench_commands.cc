@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "bench_mapping.h"
 #include "commands.h"
 #include "common_options.h"
 #include "foresight/common/random.h"
@@ -102,6 +103,18 @@ void benchSim(const ForesightConfig& c, double duration_s) {
 void registerBenchCommands(CLI::App& app, Action* run) {
   CLI::App* bench = app.add_subcommand("bench", "measure speed against references in one run");
   bench->require_subcommand(1);
+  {
+    auto* map_cmd = bench->add_subcommand(
+        "mapping", "TSDF integration vs Open3D and OctoMap on the same frames, with map quality");
+    auto opts = std::make_shared<ConfigOptions>();
+    auto frames = std::make_shared<int>(300);
+    auto stride = std::make_shared<int>(10);
+    addConfigOptions(map_cmd, opts.get());
+    map_cmd->add_option("--frames", *frames, "frames along the loop")->check(CLI::Range(2, 100000));
+    map_cmd->add_option("--reference-stride", *stride, "raycast reference on every N-th frame")
+        ->check(CLI::Range(1, 100000));
+    map_cmd->callback([=] { *run = [=] { benchMapping(resolveConfig(*opts), *frames, *stride); }; });
+  }
   {
     auto* sim_cmd = bench->add_subcommand("sim", "quadrotor physics + controller speed");
     auto opts = std::make_shared<ConfigOptions>();
