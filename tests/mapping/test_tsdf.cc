@@ -84,15 +84,23 @@ RgbdCameraConfig cameraConfig(int width, int height) {
   return c;
 }
 
-TEST(TsdfIntegrator, DistancesMatchTheAnalyticSdfWithinHalfAVoxel) {
+// The analytic room seen from `n` seeded poses at 320x240 without noise, integrated by the
+// projective integrator with default settings.
+TsdfMap integratedRoom(int n, uint64_t seed) {
   const AnalyticRoom room;
   const Scene scene = room.scene();
   const RgbdCameraConfig cc = cameraConfig(320, 240);
   const RgbdCamera camera(scene, cc);
   TsdfMap map{TsdfMapConfig{}};
   const ProjectiveTsdfIntegrator integrator(TsdfIntegratorConfig{}, cc.intrinsics);
-  const auto poses = room.poses(50, 3);
+  const auto poses = room.poses(n, seed);
   for (size_t i = 0; i < poses.size(); ++i) integrator.integrate(camera.render(poses[i], 0, i), &map);
+  return map;
+}
+
+TEST(TsdfIntegrator, DistancesMatchTheAnalyticSdfWithinHalfAVoxel) {
+  const AnalyticRoom room;
+  const TsdfMap map = integratedRoom(50, 3);
   double sum2 = 0;
   int64_t n = 0;
   const double trunc = map.config().truncation_m;
@@ -210,17 +218,7 @@ TEST(TsdfIntegrator, ResultDoesNotDependOnThreadCount) {
   }
 }
 
-TsdfMap smallMap() {
-  const AnalyticRoom room;
-  const Scene scene = room.scene();
-  const RgbdCameraConfig cc = cameraConfig(320, 240);
-  const RgbdCamera camera(scene, cc);
-  TsdfMap map{TsdfMapConfig{}};
-  const ProjectiveTsdfIntegrator integrator(TsdfIntegratorConfig{}, cc.intrinsics);
-  const auto poses = room.poses(6, 2);
-  for (size_t i = 0; i < poses.size(); ++i) integrator.integrate(camera.render(poses[i], 0, i), &map);
-  return map;
-}
+TsdfMap smallMap() { return integratedRoom(6, 2); }
 
 TEST(MapSerialization, RoundTripsBitExactlyAndRejectsDamage) {
   const TsdfMap map = smallMap();
