@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <thread>
-#include <unordered_set>
 
 #include "foresight/common/check.h"
 
@@ -22,8 +21,9 @@ void fuseTsdfVoxel(float sdf, float weight, const Rgb& color, float max_weight, 
   const float w_sum = v->weight + weight;
   v->distance = (v->distance * v->weight + sdf * weight) / w_sum;
   const float a = weight / w_sum;
+  // Values stay in [0, 255], so +0.5 and truncation round, cheaper than std::lround.
   auto mix = [a](uint8_t old, uint8_t now) {
-    return uint8_t(std::lround(float(old) + a * (float(now) - float(old))));
+    return uint8_t(float(old) + a * (float(now) - float(old)) + 0.5f);
   };
   v->color = {mix(v->color.r, color.r), mix(v->color.g, color.g), mix(v->color.b, color.b)};
   v->weight = std::min(w_sum, max_weight);
@@ -89,33 +89,6 @@ struct UpdateRule {
 
 bool validDepth(float d) { return std::isfinite(d) && d > 0.0f; }
 
-// |cos| of the incidence angle per pixel, from the normal of the back-projected neighbours;
-// 1 where a neighbour is missing or across a depth jump (no plane to project on).
-// Rows [row_begin, row_end) of the map; rows are independent, so threads may split them.
-void incidenceCosineRows(const DepthImage& depth, const CameraIntrinsics& K, int row_begin,
-                         int row_end, std::vector<float>* cosines) {
-  std::vector<float>& out = *cosines;
-  auto point = [&](int u, int v) {
-    const float d = depth.at(u, v);
-    return Eigen::Vector3f(float((u + 0.5 - K.cx) / K.fx) * d, float((v + 0.5 - K.cy) / K.fy) * d, d);
-  };
-  for (int v = std::max(1, row_begin); v < std::min(row_end, depth.height - 1); ++v) {
-    for (int u = 1; u + 1 < depth.width; ++u) {
-      const float d = depth.at(u, v);
-      const float l = depth.at(u - 1, v), r = depth.at(u + 1, v);
-      const float t = depth.at(u, v - 1), b = depth.at(u, v + 1);
-      if (!validDepth(d) || !validDepth(l) || !validDepth(r) || !validDepth(t) || !validDepth(b)) continue;
-      // A jump of more than 10 % of the depth between neighbours is an edge, not a slope.
-      const float jump = 0.1f * d;
-      if (std::abs(l - r) > 2 * jump || std::abs(t - b) > 2 * jump) continue;
-      const Eigen::Vector3f n = (point(u + 1, v) - point(u - 1, v)).cross(point(u, v + 1) - point(u, v - 1));
-      const Eigen::Vector3f ray = point(u, v);
-      const float nn = n.norm() * ray.norm();
-      if (nn > 0.0f) out[size_t(v) * size_t(depth.width) + size_t(u)] = std::max(0.1f, std::abs(n.dot(ray)) / nn);
-    }
-  }
-}
-
 // Runs body(k) for k in [0, threads) on that many threads (the caller's thread is one of them).
 template <typename F>
 void parallelFor(int threads, const F& body) {
@@ -125,13 +98,57 @@ void parallelFor(int threads, const F& body) {
   for (auto& t : pool) t.join();
 }
 
-std::vector<float> incidenceCosines(const DepthImage& depth, const CameraIntrinsics& K, int threads) {
-  std::vector<float> out(depth.size(), 1.0f);
-  parallelFor(threads, [&](int k) {
-    incidenceCosineRows(depth, K, depth.height * k / threads, depth.height * (k + 1) / threads, &out);
-  });
-  return out;
-}
+// |cos| of the incidence angle on a grid of 4x4-pixel cells: the normal at each cell centre
+// from the back-projected pixels 2 px to either side (a 4 px baseline keeps the estimate usable
+// under depth noise, where 1 px neighbours at 5 m are 1.6 cm apart for 15 mm of noise), 1 where
+// a neighbour is missing or across a depth jump (no plane to project on).
+constexpr int kCosineCell = 4;
+
+class IncidenceCosines {
+ public:
+  IncidenceCosines() = default;
+  IncidenceCosines(const DepthImage& depth, const CameraIntrinsics& K, int threads)
+      : cols_((depth.width + kCosineCell - 1) / kCosineCell),
+        rows_((depth.height + kCosineCell - 1) / kCosineCell),
+        cos_(size_t(cols_) * size_t(rows_), 1.0f) {
+    std::vector<float> xs(size_t(depth.width)), ys(size_t(depth.height));
+    for (int u = 0; u < depth.width; ++u) xs[size_t(u)] = float((u + 0.5 - K.cx) / K.fx);
+    for (int v = 0; v < depth.height; ++v) ys[size_t(v)] = float((v + 0.5 - K.cy) / K.fy);
+    auto point = [&](int u, int v, float d) {
+      return Eigen::Vector3f(xs[size_t(u)] * d, ys[size_t(v)] * d, d);
+    };
+    const int h = kCosineCell / 2;
+    parallelFor(threads, [&](int k) {
+      for (int j = rows_ * k / threads; j < rows_ * (k + 1) / threads; ++j) {
+        for (int i = 0; i < cols_; ++i) {
+          const int u = i * kCosineCell + h, v = j * kCosineCell + h;
+          if (u - h < 0 || v - h < 0 || u + h >= depth.width || v + h >= depth.height) continue;
+          const float d = depth.at(u, v);
+          const float l = depth.at(u - h, v), r = depth.at(u + h, v);
+          const float t = depth.at(u, v - h), b = depth.at(u, v + h);
+          if (!validDepth(d) || !validDepth(l) || !validDepth(r) || !validDepth(t) || !validDepth(b)) continue;
+          // A jump of more than 10 % of the depth across the baseline is an edge, not a slope.
+          if (std::abs(l - r) > 0.2f * d || std::abs(t - b) > 0.2f * d) continue;
+          const Eigen::Vector3f n = (point(u + h, v, r) - point(u - h, v, l))
+                                        .cross(point(u, v + h, b) - point(u, v - h, t));
+          const Eigen::Vector3f ray = point(u, v, d);
+          const float nn = n.norm() * ray.norm();
+          if (nn > 0.0f) cos_[size_t(j) * size_t(cols_) + size_t(i)] = std::max(0.1f, std::abs(n.dot(ray)) / nn);
+        }
+      }
+    });
+  }
+  float at(int u, int v) const {
+    if (cos_.empty()) return 1.0f;
+    return cos_[size_t(v / kCosineCell) * size_t(cols_) + size_t(u / kCosineCell)];
+  }
+
+ private:
+  int cols_ = 0, rows_ = 0;
+  std::vector<float> cos_;  // empty: normal projection off, every cosine 1
+};
+
+
 
 // Depth at continuous image coordinates (pixel centres at i + 0.5): bilinear between the four
 // nearest pixels when they are valid and on one surface, else the nearest pixel. Bilinear keeps
@@ -172,11 +189,23 @@ void ProjectiveTsdfIntegrator::integrate(const RgbdFrame& frame, TsdfMap* map) c
   const double block_m = mc.voxel_size_m * kBlockSizeVoxels;
   const float min_r = float(config_.min_range_m), max_r = float(config_.max_range_m);
 
-  // 1. Blocks the frame's rays reach: a block-level walk along every 4th pixel's ray (rays
-  //    4 px apart are < 7 cm apart at 5 m, against 1.28 m blocks) and along the image border.
-  std::unordered_set<Vec3i, BlockIndexHash> block_set;
+  // 1. Blocks the frame's rays reach: a block-level walk along every 8th pixel's ray and the
+  //    image border (rays 8 px apart are < 13 cm apart at 5 m, against 1.28 m blocks), marked
+  //    in a dense flag grid over the frustum's bounding box, one per thread, then OR-ed and read
+  //    in (z, y, x) order: sorted without sorting.
   const Vec3d o = frame.T_W_C.translation();
-  auto addRay = [&](int u, int v) {
+  const double reach = config_.max_range_m + mc.truncation_m;
+  Aabb frustum;
+  frustum.extend(o);
+  for (const auto& corner : {Vec2d(0, 0), Vec2d(K_.width, 0), Vec2d(0, K_.height),
+                             Vec2d(K_.width, K_.height)}) {
+    const Vec3d ray((corner.x() - K_.cx) / K_.fx, (corner.y() - K_.cy) / K_.fy, 1.0);
+    frustum.extend(o + frame.T_W_C.linear() * (reach * ray));
+  }
+  const VoxelBox grid = VoxelBox::covering(frustum, block_m);
+  const int threads = std::max(1, config_.num_threads);
+  std::vector<std::vector<uint8_t>> marks(size_t(threads), std::vector<uint8_t>(size_t(grid.count()), 0));
+  auto addRay = [&](int u, int v, std::vector<uint8_t>* mark) {
     const float d = frame.depth.at(u, v);
     if (!validDepth(d) || d < min_r) return;
     double t_end;
@@ -189,19 +218,25 @@ void ProjectiveTsdfIntegrator::integrate(const RgbdFrame& frame, TsdfMap* map) c
     }
     const Vec3d dir = frame.T_W_C.linear() * K_.pixelRay(u, v);
     traverseCells(o + config_.min_range_m * dir, o + t_end * dir, block_m, [&](const Vec3i& b) {
-      block_set.insert(b);
+      if (grid.contains(b)) (*mark)[size_t(grid.linear(b))] = 1;
       return true;
     });
   };
-  for (int v = 0; v < K_.height; v += 4) {
-    for (int u = 0; u < K_.width; u += 4) addRay(u, v);
-    addRay(K_.width - 1, v);
-  }
-  for (int u = 0; u < K_.width; u += 4) addRay(u, K_.height - 1);
-  std::vector<Vec3i> blocks(block_set.begin(), block_set.end());
-  std::sort(blocks.begin(), blocks.end(), [](const Vec3i& a, const Vec3i& b) {
-    return std::tie(a.z(), a.y(), a.x()) < std::tie(b.z(), b.y(), b.x());
+  constexpr int kStride = 8;
+  parallelFor(threads, [&](int k) {
+    std::vector<uint8_t>* mark = &marks[size_t(k)];
+    for (int v = K_.height * k / threads; v < K_.height * (k + 1) / threads; ++v) {
+      if (v % kStride != 0 && v != K_.height - 1) continue;
+      for (int u = 0; u < K_.width; u += kStride) addRay(u, v, mark);
+      addRay(K_.width - 1, v, mark);
+    }
   });
+  std::vector<Vec3i> blocks;
+  for (int64_t l = 0; l < grid.count(); ++l) {
+    bool any = false;
+    for (const auto& m : marks) any = any || m[size_t(l)];
+    if (any) blocks.push_back(grid.fromLinear(l));
+  }
   std::vector<Block<TsdfVoxel>*> targets;
   targets.reserve(blocks.size());
   for (const Vec3i& b : blocks) targets.push_back(map->layer().allocateBlock(b));
@@ -213,16 +248,22 @@ void ProjectiveTsdfIntegrator::integrate(const RgbdFrame& frame, TsdfMap* map) c
   const Eigen::Vector3f t = T_C_W.translation().cast<float>();
   const float fx = float(K_.fx), fy = float(K_.fy), cx = float(K_.cx), cy = float(K_.cy);
   const float vs = float(mc.voxel_size_m);
-  const std::vector<float> cosines = config_.normal_projection
-                                         ? incidenceCosines(frame.depth, K_, config_.num_threads)
-                                         : std::vector<float>(frame.depth.size(), 1.0f);
+  const IncidenceCosines cosines = config_.normal_projection
+                                       ? IncidenceCosines(frame.depth, K_, config_.num_threads)
+                                       : IncidenceCosines();
+  const Eigen::Vector3f step_x = R.col(0) * vs;
   auto processBlock = [&](Block<TsdfVoxel>* block) {
     const Eigen::Vector3f origin_W = (block->index * kBlockSizeVoxels).cast<float>() * vs;
+    Eigen::Vector3f c_C = Eigen::Vector3f::Zero();
     for (int local = 0; local < kVoxelsPerBlock; ++local) {
-      const int x = local % kBlockSizeVoxels, y = (local / kBlockSizeVoxels) % kBlockSizeVoxels,
-                z = local / (kBlockSizeVoxels * kBlockSizeVoxels);
-      const Eigen::Vector3f c_W = origin_W + vs * Eigen::Vector3f(x + 0.5f, y + 0.5f, z + 0.5f);
-      const Eigen::Vector3f c_C = R * c_W + t;
+      const int x = local % kBlockSizeVoxels;
+      if (x == 0) {  // start of a row: full transform; along the row: one addition per voxel
+        const int y = (local / kBlockSizeVoxels) % kBlockSizeVoxels,
+                  z = local / (kBlockSizeVoxels * kBlockSizeVoxels);
+        c_C = R * (origin_W + vs * Eigen::Vector3f(0.5f, y + 0.5f, z + 0.5f)) + t;
+      } else {
+        c_C += step_x;
+      }
       const float zc = c_C.z();
       if (zc < min_r) continue;
       const float uf = fx * c_C.x() / zc + cx, vf = fy * c_C.y() / zc + cy;
@@ -233,7 +274,7 @@ void ProjectiveTsdfIntegrator::integrate(const RgbdFrame& frame, TsdfMap* map) c
       const float along = c_C.norm() / zc;  // ray length per unit of planar depth
       float sdf, depth;
       if (d <= max_r) {
-        sdf = (d - zc) * along * cosines[size_t(v) * size_t(K_.width) + size_t(u)];
+        sdf = (d - zc) * along * cosines.at(u, v);
         depth = d;
       } else {
         if (!config_.carve_beyond_max_range || zc > max_r) continue;
@@ -243,14 +284,14 @@ void ProjectiveTsdfIntegrator::integrate(const RgbdFrame& frame, TsdfMap* map) c
       rule.apply(sdf, depth, pixelColor(frame, u, v), &block->voxels[size_t(local)]);
     }
   };
-  const int threads = std::min<int>(config_.num_threads, int(targets.size()));
-  if (threads <= 1) {
+  const int workers = std::min<int>(threads, int(targets.size()));
+  if (workers <= 1) {
     for (auto* b : targets) processBlock(b);
     return;
   }
-  parallelFor(threads, [&](int k) {
-    const size_t begin = targets.size() * size_t(k) / size_t(threads);
-    const size_t end = targets.size() * size_t(k + 1) / size_t(threads);
+  parallelFor(workers, [&](int k) {
+    const size_t begin = targets.size() * size_t(k) / size_t(workers);
+    const size_t end = targets.size() * size_t(k + 1) / size_t(workers);
     for (size_t i = begin; i < end; ++i) processBlock(targets[i]);
   });
 }
@@ -269,9 +310,8 @@ void RaycastTsdfIntegrator::integrate(const RgbdFrame& frame, TsdfMap* map) cons
   const UpdateRule rule(config_, mc);
   const double v = mc.voxel_size_m;
   const Vec3d o = frame.T_W_C.translation();
-  const std::vector<float> cosines = config_.normal_projection
-                                         ? incidenceCosines(frame.depth, K_, 1)
-                                         : std::vector<float>(frame.depth.size(), 1.0f);
+  const IncidenceCosines cosines =
+      config_.normal_projection ? IncidenceCosines(frame.depth, K_, 1) : IncidenceCosines();
   for (int pv = 0; pv < K_.height; ++pv) {
     for (int pu = 0; pu < K_.width; ++pu) {
       const float d = frame.depth.at(pu, pv);
@@ -281,7 +321,7 @@ void RaycastTsdfIntegrator::integrate(const RgbdFrame& frame, TsdfMap* map) cons
       if (clearing && !config_.carve_beyond_max_range) continue;
       const Vec3d p = o + double(clearing ? config_.max_range_m : d) * dir;
       const Vec3d unit = dir.normalized();
-      const double cos_inc = cosines[size_t(pv) * size_t(K_.width) + size_t(pu)];
+      const double cos_inc = cosines.at(pu, pv);
       // The update reaches -truncation at truncation / cos behind the point along the ray.
       const Vec3d end = clearing ? p : Vec3d(p + (mc.truncation_m / cos_inc) * unit);
       const double dist_p = (p - o).norm();
