@@ -110,7 +110,8 @@ class IncidenceCosines {
   IncidenceCosines(const DepthImage& depth, const CameraIntrinsics& K, int threads)
       : cols_((depth.width + kCosineCell - 1) / kCosineCell),
         rows_((depth.height + kCosineCell - 1) / kCosineCell),
-        cos_(size_t(cols_) * size_t(rows_), 1.0f) {
+        cos_(size_t(cols_) * size_t(rows_), 1.0f),
+        normals_(size_t(cols_) * size_t(rows_), Eigen::Vector3f::Zero()) {
     std::vector<float> xs(size_t(depth.width)), ys(size_t(depth.height));
     for (int u = 0; u < depth.width; ++u) xs[size_t(u)] = float((u + 0.5 - K.cx) / K.fx);
     for (int v = 0; v < depth.height; ++v) ys[size_t(v)] = float((v + 0.5 - K.cy) / K.fy);
@@ -133,7 +134,12 @@ class IncidenceCosines {
                                         .cross(point(u, v + h, b) - point(u, v - h, t));
           const Eigen::Vector3f ray = point(u, v, d);
           const float nn = n.norm() * ray.norm();
-          if (nn > 0.0f) cos_[size_t(j) * size_t(cols_) + size_t(i)] = std::max(0.1f, std::abs(n.dot(ray)) / nn);
+          if (nn > 0.0f) {
+            const size_t cell = size_t(j) * size_t(cols_) + size_t(i);
+            cos_[cell] = std::max(0.1f, std::abs(n.dot(ray)) / nn);
+            // Unit normal in the camera frame, facing the camera (the free side).
+            normals_[cell] = (n.dot(ray) > 0.0f ? -n : n).normalized();
+          }
         }
       }
     });
@@ -142,10 +148,16 @@ class IncidenceCosines {
     if (cos_.empty()) return 1.0f;
     return cos_[size_t(v / kCosineCell) * size_t(cols_) + size_t(u / kCosineCell)];
   }
+  /// Camera-frame unit normal at the pixel's cell, zero where none could be estimated.
+  const Eigen::Vector3f& normal(int u, int v) const {
+    return normals_[size_t(v / kCosineCell) * size_t(cols_) + size_t(u / kCosineCell)];
+  }
+  bool empty() const { return cos_.empty(); }
 
  private:
   int cols_ = 0, rows_ = 0;
   std::vector<float> cos_;  // empty: normal projection off, every cosine 1
+  std::vector<Eigen::Vector3f> normals_;
 };
 
 
@@ -170,6 +182,92 @@ float sampleDepth(const DepthImage& depth, float uf, float vf) {
 
 Rgb pixelColor(const RgbdFrame& f, int u, int v) {
   return f.color.size() == f.depth.size() ? f.color.at(u, v) : Rgb{128, 128, 128};
+}
+
+}  // namespace
+
+namespace {
+
+// The voxel holding each measured point gets the point-to-plane distance of its centre to the
+// measured surface. Centre projection alone misses voxels a surface only clips near a convex
+// edge (the underside of a lintel, a table's edge): the ray through their centre passes the
+// edge and reports free space. Serial in pixel order, so deterministic; every 2nd pixel.
+constexpr int kSurfaceRowStride = 2;  // every 2nd row: 0.9965 vs 0.9970 free precision for half the cost
+
+struct SurfaceUpdate {
+  Block<TsdfVoxel>* block;
+  int local;
+  int owner;  // the thread that applies it
+  float sdf, depth;
+  Rgb color;
+};
+
+// Voxels holding measured points get the point-to-plane distance of their centre to the
+// measured surface. Centre projection alone misses voxels a surface only clips near a convex
+// edge (the underside of a lintel, a table's edge): the ray through their centre passes the
+// edge and reports free space. Updates are computed in parallel over rows, then applied by
+// threads that each own a share of the blocks, every thread in pixel order: deterministic.
+void surfacePointPass(const RgbdFrame& frame, const CameraIntrinsics& K,
+                      const IncidenceCosines& cosines, const UpdateRule& rule, float min_r,
+                      float max_r, int threads, TsdfMap* map) {
+  const double v = map->config().voxel_size_m;
+  const Mat3d R = frame.T_W_C.linear();
+  const Vec3d o = frame.T_W_C.translation();
+  std::vector<std::vector<SurfaceUpdate>> updates(static_cast<size_t>(threads));
+  std::vector<std::vector<std::pair<Vec3i, SurfaceUpdate>>> missing(static_cast<size_t>(threads));
+  const Eigen::Matrix3f Rf = R.cast<float>();
+  const Eigen::Vector3f of = o.cast<float>();
+  const float vf = float(v);
+  parallelFor(threads, [&](int k) {
+    for (int pv = K.height * k / threads; pv < K.height * (k + 1) / threads; ++pv) {
+      if (pv % kSurfaceRowStride != 0) continue;
+      Vec3i last_voxel(std::numeric_limits<int>::min(), 0, 0);
+      Vec3i last_block(std::numeric_limits<int>::min(), 0, 0);
+      Block<TsdfVoxel>* block = nullptr;
+      int owner = 0;
+      const float y = float((pv + 0.5 - K.cy) / K.fy);
+      for (int pu = 0; pu < K.width; ++pu) {
+        const float d = frame.depth.at(pu, pv);
+        if (!validDepth(d) || d < min_r || d > max_r) continue;
+        const Eigen::Vector3f& n_C = cosines.normal(pu, pv);
+        if (n_C.squaredNorm() == 0.0f) continue;
+        const Eigen::Vector3f p_C(float((pu + 0.5 - K.cx) / K.fx) * d, y * d, d);
+        const Eigen::Vector3f p_W = Rf * p_C + of;
+        const Vec3i voxel(int(std::floor(p_W.x() / vf)), int(std::floor(p_W.y() / vf)),
+                          int(std::floor(p_W.z() / vf)));
+        if (voxel == last_voxel) continue;  // neighbours in a row mostly share the voxel
+        last_voxel = voxel;
+        const Vec3i b = blockIndexOf(voxel);
+        if (b != last_block) {
+          // Read-only lookups may run concurrently; allocation happens after the join.
+          block = map->layer().block(b);
+          owner = int(BlockIndexHash{}(b) % size_t(threads));
+          last_block = b;
+        }
+        const Eigen::Vector3f c_W = (voxel.cast<float>() + Eigen::Vector3f::Constant(0.5f)) * vf;
+        const float sdf = (Rf * n_C).dot(c_W - p_W);
+        const SurfaceUpdate u{block, localLinearIndex(voxel), owner, sdf, d, pixelColor(frame, pu, pv)};
+        if (block) {
+          updates[size_t(k)].push_back(u);
+        } else {
+          missing[size_t(k)].emplace_back(voxel, u);
+        }
+      }
+    }
+  });
+  for (auto& list : missing) {  // rare: points in blocks no ray walk reached
+    for (auto& [voxel, u] : list) u.block = map->layer().allocateBlock(blockIndexOf(voxel));
+  }
+  parallelFor(threads, [&](int k) {
+    for (int list = 0; list < threads; ++list) {
+      for (const SurfaceUpdate& u : updates[size_t(list)]) {
+        if (u.owner == k) rule.apply(u.sdf, u.depth, u.color, &u.block->voxels[size_t(u.local)]);
+      }
+      for (const auto& [voxel, u] : missing[size_t(list)]) {
+        if (u.owner == k) rule.apply(u.sdf, u.depth, u.color, &u.block->voxels[size_t(u.local)]);
+      }
+    }
+  });
 }
 
 }  // namespace
@@ -287,13 +385,16 @@ void ProjectiveTsdfIntegrator::integrate(const RgbdFrame& frame, TsdfMap* map) c
   const int workers = std::min<int>(threads, int(targets.size()));
   if (workers <= 1) {
     for (auto* b : targets) processBlock(b);
-    return;
+  } else {
+    parallelFor(workers, [&](int k) {
+      const size_t begin = targets.size() * size_t(k) / size_t(workers);
+      const size_t end = targets.size() * size_t(k + 1) / size_t(workers);
+      for (size_t i = begin; i < end; ++i) processBlock(targets[i]);
+    });
   }
-  parallelFor(workers, [&](int k) {
-    const size_t begin = targets.size() * size_t(k) / size_t(workers);
-    const size_t end = targets.size() * size_t(k + 1) / size_t(workers);
-    for (size_t i = begin; i < end; ++i) processBlock(targets[i]);
-  });
+  if (!cosines.empty() && config_.surface_point_updates) {
+    surfacePointPass(frame, K_, cosines, rule, min_r, max_r, threads, map);
+  }
 }
 
 RaycastTsdfIntegrator::RaycastTsdfIntegrator(const TsdfIntegratorConfig& config,

@@ -41,6 +41,10 @@ struct TsdfIntegratorConfig {
   /// overestimates the distance by 1/cos at oblique views (RMSE 0.9 voxel vs 0.4 on the analytic
   /// room test).
   bool normal_projection = true;
+  /// With normal projection: also update the voxel holding each measured point with the
+  /// point-to-plane distance of its centre, so voxels that a surface only clips near an edge
+  /// are not reported free (projective only).
+  bool surface_point_updates = true;
   int num_threads = 2;
 
   void validate(const std::string& prefix) const;
