@@ -70,5 +70,21 @@ simulator:                         # DESIGN.md §4; vehicle after RotorS' Firefl
     max_desired_rate_rad_s: 4.0
     drag_feedforward: true
 
+mapping:                           # the measured map (DESIGN.md §5); voxel = ground_truth.voxel_size_m
+  truncation_m: 0.32               # 4 voxels (thesis Table 4.2)
+  min_weight: 0.0001               # below: unobserved
+  occupied_distance_m: 0           # <= 0: one voxel
+  integrator:
+    min_range_m: 0.1
+    max_range_m: 5.0               # planar depth used for mapping
+    carve_beyond_max_range: true   # deeper returns clear free space up to max_range_m
+    weighting: inverse_square      # constant | inverse_square
+    weight_dropoff: true
+    dropoff_epsilon_m: 0           # <= 0: one voxel
+    max_weight: 10000
+    normal_projection: true        # point-to-plane distances (see mapping/tsdf_integrator.h)
+    surface_point_updates: true
+    num_threads: 2
+
 snapshot:
   top_down_width_px: 1200

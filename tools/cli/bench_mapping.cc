@@ -16,6 +16,7 @@
 #include "bench_mapping.h"
 #include "foresight/mapping/map_metrics.h"
 #include "foresight/mapping/tsdf_integrator.h"
+#include "foresight/pipeline/camera_paths.h"
 #include "foresight/pipeline/scene_io.h"
 #include "foresight/sim/rgbd_camera.h"
 
@@ -23,26 +24,6 @@ namespace foresight::cli {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// A loop around the start room's centre at 1.5 m, looking outwards and sweeping: a fixed,
-// deterministic path that sees walls, furniture and the doorways.
-std::vector<Transform> loopPoses(const Scene& scene, const Transform& T_B_C, int n) {
-  Aabb room = scene.bounds;
-  if (!scene.rooms.empty()) room = scene.rooms.front().interior;
-  const Vec3d c = room.center();
-  const double rx = 0.3 * room.size().x(), ry = 0.3 * room.size().y();
-  std::vector<Transform> out;
-  for (int k = 0; k < n; ++k) {
-    const double s = 2 * M_PI * k / n;
-    Transform T_W_B = Transform::Identity();
-    T_W_B.translation() = Vec3d(c.x() + rx * std::cos(s), c.y() + ry * std::sin(s), 1.5);
-    T_W_B.linear() = (Eigen::AngleAxisd(s + 0.8 * std::sin(3 * s), Vec3d::UnitZ()) *
-                      Eigen::AngleAxisd(0.15 * std::sin(5 * s), Vec3d::UnitY()))
-                         .toRotationMatrix();
-    out.push_back(T_W_B * T_B_C);
-  }
-  return out;
-}
 
 class Open3dStates : public VoxelStateQuery {
  public:
@@ -101,11 +82,10 @@ void benchMapping(const ForesightConfig& c, int frames, int reference_stride) {
   const GroundTruth gt = computeGroundTruth(scene, c.ground_truth);
   RgbdCameraConfig cam_cfg = c.camera;
   const RgbdCamera camera(scene, cam_cfg);
-  const auto poses = loopPoses(scene, c.camera.T_B_C, frames);
+  const auto poses = roomLoopPoses(scene, c.camera.T_B_C, frames);
   const CameraIntrinsics& K = cam_cfg.intrinsics;
-  TsdfMapConfig map_cfg;
-  map_cfg.voxel_size_m = c.ground_truth.voxel_size_m;
-  TsdfIntegratorConfig int_cfg;
+  const TsdfMapConfig map_cfg = c.mapping.mapConfig(c.ground_truth.voxel_size_m);
+  const TsdfIntegratorConfig int_cfg = c.mapping.integrator;
   const double max_range = int_cfg.max_range_m, trunc = map_cfg.truncation_m, v = map_cfg.voxel_size_m;
   std::printf("scene '%s'; %d frames %dx%d on a loop in '%s'; voxel %.2f m, truncation %.2f m, "
               "max range %.1f m\n",

@@ -11,5 +11,6 @@ using Action = std::function<void()>;
 void registerSceneCommands(CLI::App& app, Action* run);
 void registerRenderCommand(CLI::App& app, Action* run);
 void registerBenchCommands(CLI::App& app, Action* run);
+void registerMapCommands(CLI::App& app, Action* run);
 
 }  // namespace foresight::cli

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   foresight::cli::registerSceneCommands(app, &run);
   foresight::cli::registerRenderCommand(app, &run);
   foresight::cli::registerBenchCommands(app, &run);
+  foresight::cli::registerMapCommands(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

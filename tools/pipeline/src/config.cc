@@ -22,6 +22,8 @@ void ForesightConfig::validate() const {
   ground_truth.validate("ground_truth");
   camera.validate("camera");
   simulator.validate("simulator");
+  mapping.mapConfig(ground_truth.voxel_size_m).validate("mapping");
+  mapping.integrator.validate("mapping.integrator");
   snapshot.validate("snapshot");
 }
 
@@ -149,6 +151,55 @@ void readSimulator(YamlReader r, SimulatorConfig* s) {
   r.finish();
 }
 
+void readMapping(YamlReader r, MappingConfig* m) {
+  r.read("truncation_m", &m->truncation_m);
+  r.read("min_weight", &m->min_weight);
+  r.read("occupied_distance_m", &m->occupied_distance_m);
+  YamlReader i = r.child("integrator");
+  TsdfIntegratorConfig& c = m->integrator;
+  i.read("min_range_m", &c.min_range_m);
+  i.read("max_range_m", &c.max_range_m);
+  i.read("carve_beyond_max_range", &c.carve_beyond_max_range);
+  std::string weighting = c.weighting == TsdfWeighting::kConstant ? "constant" : "inverse_square";
+  i.read("weighting", &weighting);
+  if (weighting == "constant") {
+    c.weighting = TsdfWeighting::kConstant;
+  } else if (weighting == "inverse_square") {
+    c.weighting = TsdfWeighting::kInverseSquare;
+  } else {
+    i.fail("weighting", "got '" + weighting + "', allowed: constant, inverse_square");
+  }
+  i.read("weight_dropoff", &c.weight_dropoff);
+  i.read("dropoff_epsilon_m", &c.dropoff_epsilon_m);
+  i.read("max_weight", &c.max_weight);
+  i.read("normal_projection", &c.normal_projection);
+  i.read("surface_point_updates", &c.surface_point_updates);
+  i.read("num_threads", &c.num_threads);
+  i.finish();
+  r.finish();
+}
+
+void emitMapping(YAML::Emitter& out, const MappingConfig& m) {
+  out << YAML::Key << "mapping" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "truncation_m" << YAML::Value << m.truncation_m;
+  out << YAML::Key << "min_weight" << YAML::Value << m.min_weight;
+  out << YAML::Key << "occupied_distance_m" << YAML::Value << m.occupied_distance_m;
+  const TsdfIntegratorConfig& c = m.integrator;
+  out << YAML::Key << "integrator" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "min_range_m" << YAML::Value << c.min_range_m;
+  out << YAML::Key << "max_range_m" << YAML::Value << c.max_range_m;
+  out << YAML::Key << "carve_beyond_max_range" << YAML::Value << c.carve_beyond_max_range;
+  out << YAML::Key << "weighting" << YAML::Value
+      << (c.weighting == TsdfWeighting::kConstant ? "constant" : "inverse_square");
+  out << YAML::Key << "weight_dropoff" << YAML::Value << c.weight_dropoff;
+  out << YAML::Key << "dropoff_epsilon_m" << YAML::Value << c.dropoff_epsilon_m;
+  out << YAML::Key << "max_weight" << YAML::Value << c.max_weight;
+  out << YAML::Key << "normal_projection" << YAML::Value << c.normal_projection;
+  out << YAML::Key << "surface_point_updates" << YAML::Value << c.surface_point_updates;
+  out << YAML::Key << "num_threads" << YAML::Value << c.num_threads;
+  out << YAML::EndMap << YAML::EndMap;
+}
+
 void emitVec3(YAML::Emitter& out, const std::string& key, const Vec3d& v) {
   out << YAML::Key << key << YAML::Value << YAML::Flow << std::vector<double>{v.x(), v.y(), v.z()};
 }
@@ -205,6 +256,7 @@ ForesightConfig parseConfig(const std::string& yaml_text, const std::string& sou
   gt.finish();
   readCamera(r.child("camera"), &c.camera);
   readSimulator(r.child("simulator"), &c.simulator);
+  readMapping(r.child("mapping"), &c.mapping);
   YamlReader snap = r.child("snapshot");
   snap.read("top_down_width_px", &c.snapshot.top_down_width_px);
   snap.finish();
@@ -275,6 +327,7 @@ std::string configToYaml(const ForesightConfig& c) {
   out << YAML::Key << "dropout_full_deg" << YAML::Value << cam.noise.dropout_full_deg;
   out << YAML::EndMap << YAML::EndMap;
   emitSimulator(out, c.simulator);
+  emitMapping(out, c.mapping);
   out << YAML::Key << "snapshot" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "top_down_width_px" << YAML::Value << c.snapshot.top_down_width_px;
   out << YAML::EndMap << YAML::EndMap;

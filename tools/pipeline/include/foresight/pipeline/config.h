@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include "foresight/mapping/tsdf_integrator.h"
 #include "foresight/scenes/ground_truth.h"
 #include "foresight/scenes/house_generator.h"
 #include "foresight/sim/rgbd_camera.h"
@@ -19,6 +20,23 @@ struct SceneSourceConfig {
   uint64_t seed = 1;
 };
 
+/// The measured map (DESIGN.md §5). Its voxel size is the grid's, `ground_truth.voxel_size_m`.
+struct MappingConfig {
+  double truncation_m = 0.32;
+  double min_weight = 1e-4;
+  double occupied_distance_m = 0.0;  ///< <= 0: one voxel
+  TsdfIntegratorConfig integrator;
+
+  TsdfMapConfig mapConfig(double voxel_size_m) const {
+    TsdfMapConfig m;
+    m.voxel_size_m = voxel_size_m;
+    m.truncation_m = truncation_m;
+    m.min_weight = min_weight;
+    m.occupied_distance_m = occupied_distance_m;
+    return m;
+  }
+};
+
 struct SnapshotConfig {
   int top_down_width_px = 1200;
   void validate(const std::string& prefix) const;
@@ -31,6 +49,7 @@ struct ForesightConfig {
   GroundTruthConfig ground_truth;
   RgbdCameraConfig camera;
   SimulatorConfig simulator;
+  MappingConfig mapping;
   SnapshotConfig snapshot;
 
   /// Throws std::invalid_argument naming the field.

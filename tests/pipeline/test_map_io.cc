@@ -1,0 +1,100 @@
+// Map files: the binary map and the surface PLY on disk, and the CLI around them.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+
+#include "foresight/mapping/map_serialization.h"
+#include "foresight/pipeline/atomic_file.h"
+#include "foresight/pipeline/map_io.h"
+#include "foresight/pipeline/scene_io.h"
+#include "test_paths.h"
+
+namespace foresight {
+namespace {
+
+// A map with a few hand-set voxels in two blocks, and a two-triangle surface.
+TsdfMap handMap() {
+  TsdfMap m{TsdfMapConfig{}};
+  for (int i = 0; i < 40; ++i) {
+    TsdfVoxel& v = m.layer().allocateVoxel(Vec3i(i, -i, 2 * i));
+    v.distance = 0.01f * float(i);
+    v.weight = 1.0f + float(i);
+    v.color = {uint8_t(i), 2, 3};
+  }
+  return m;
+}
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(MapIo, MapFileRoundTripsAndDamageIsNamed) {
+  test::TempDir tmp;
+  const auto path = tmp.path() / "m.fsmap";
+  const TsdfMap m = handMap();
+  writeTsdfMapFile(path, m);
+  EXPECT_EQ(serializeTsdfMap(readTsdfMapFile(path)), serializeTsdfMap(m));
+  std::string bytes = readFile(path);
+  bytes[bytes.size() / 3] ^= 0x01;
+  writeFileAtomic(path, bytes);
+  const std::string e = errorOf([&] { readTsdfMapFile(path); });
+  EXPECT_NE(e.find(path.string() + ": checksum mismatch"), std::string::npos) << e;
+  EXPECT_NE(errorOf([&] { readTsdfMapFile(tmp.path() / "none.fsmap"); }).find("none.fsmap"),
+            std::string::npos);
+}
+
+TEST(MapIo, SurfacePlyIsReadableByAssimp) {
+  test::TempDir tmp;
+  ColoredTriangleMesh mesh;
+  mesh.vertices = {Vec3f(0, 0, 0), Vec3f(1, 0, 0), Vec3f(0, 1, 0), Vec3f(1, 1, 0.5f)};
+  mesh.colors = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}, {9, 9, 9}};
+  mesh.triangles = {Eigen::Vector3i(0, 1, 2), Eigen::Vector3i(1, 3, 2)};
+  writeColoredMeshPly(tmp.path() / "s.ply", mesh);
+  std::ofstream(tmp.path() / "l.json") << R"({"objects": {"surface": "wall"}})";
+  MeshImportOptions o;
+  o.labels = tmp.path() / "l.json";
+  const Scene s = importMesh(tmp.path() / "s.ply", o);
+  ASSERT_EQ(s.objects.size(), 1u);
+  EXPECT_EQ(s.objects[0].mesh.triangles.size(), 2u);
+  const Aabb b = s.objects[0].mesh.bounds();
+  EXPECT_FLOAT_EQ(float(b.max.z()), 0.5f);
+  EXPECT_FLOAT_EQ(float(b.max.x()), 1.0f);
+}
+
+int runCli(const std::string& args, std::string* output) {
+  const std::string cmd = std::string(FORESIGHT_CLI_PATH) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), p)) output->append(buf.data(), n);
+  const int status = pclose(p);
+  return WEXITSTATUS(status);
+}
+
+TEST(MapIo, CliBuildsMapsAndRejectsCorruptFiles) {
+  test::TempDir tmp;
+  std::string out;
+  ASSERT_EQ(runCli("map build --preset apartment --frames 3 --out " + tmp.path().string(), &out), 0)
+      << out;
+  for (const char* f : {"config.yaml", "measured_map.fsmap", "measured_surface.ply", "map_metrics.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(tmp.path() / f)) << f;
+  }
+  const auto map = tmp.path() / "measured_map.fsmap";
+  out.clear();
+  EXPECT_EQ(runCli("map info " + map.string(), &out), 0) << out;
+  EXPECT_NE(out.find("checksum ok"), std::string::npos);
+  std::string bytes = readFile(map);
+  writeFileAtomic(map, bytes.substr(0, bytes.size() / 2));
+  out.clear();
+  EXPECT_EQ(runCli("map info " + map.string(), &out), 2);
+  EXPECT_NE(out.find(map.string()), std::string::npos) << out;
+}
+
+}  // namespace
+}  // namespace foresight
