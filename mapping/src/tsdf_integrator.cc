@@ -148,9 +148,14 @@ class IncidenceCosines {
     if (cos_.empty()) return 1.0f;
     return cos_[size_t(v / kCosineCell) * size_t(cols_) + size_t(u / kCosineCell)];
   }
-  /// Camera-frame unit normal at the pixel's cell, zero where none could be estimated.
-  const Eigen::Vector3f& normal(int u, int v) const {
+  /// World-frame unit normal at the pixel's cell (after toWorld), zero where none could be
+  /// estimated.
+  const Eigen::Vector3f& worldNormal(int u, int v) const {
     return normals_[size_t(v / kCosineCell) * size_t(cols_) + size_t(u / kCosineCell)];
+  }
+  /// Rotates the camera-frame normals into the world once per cell (not once per pixel).
+  void toWorld(const Eigen::Matrix3f& R_W_C) {
+    for (auto& n : normals_) n = R_W_C * n;
   }
   bool empty() const { return cos_.empty(); }
 
@@ -213,28 +218,36 @@ void surfacePointPass(const RgbdFrame& frame, const CameraIntrinsics& K,
   const double v = map->config().voxel_size_m;
   const Mat3d R = frame.T_W_C.linear();
   const Vec3d o = frame.T_W_C.translation();
-  std::vector<std::vector<SurfaceUpdate>> updates(static_cast<size_t>(threads));
+  // updates[producer * threads + owner]: each applier reads only its own lists, in producer
+  // order, which is pixel order.
+  std::vector<std::vector<SurfaceUpdate>> updates(static_cast<size_t>(threads * threads));
   std::vector<std::vector<std::pair<Vec3i, SurfaceUpdate>>> missing(static_cast<size_t>(threads));
   const Eigen::Matrix3f Rf = R.cast<float>();
   const Eigen::Vector3f of = o.cast<float>();
-  const float vf = float(v);
+  const Eigen::Vector3f col0 = Rf.col(0), col1 = Rf.col(1), col2 = Rf.col(2);
+  const float vf = float(v), inv_v = 1.0f / vf;
+  std::vector<float> xs(size_t(K.width));
+  for (int u = 0; u < K.width; ++u) xs[size_t(u)] = float((u + 0.5 - K.cx) / K.fx);
   parallelFor(threads, [&](int k) {
+    for (int j = 0; j < threads; ++j) {
+      updates[size_t(k * threads + j)].reserve(size_t(K.width * K.height / threads / threads / 4));
+    }
     for (int pv = K.height * k / threads; pv < K.height * (k + 1) / threads; ++pv) {
       if (pv % kSurfaceRowStride != 0) continue;
       Vec3i last_voxel(std::numeric_limits<int>::min(), 0, 0);
       Vec3i last_block(std::numeric_limits<int>::min(), 0, 0);
       Block<TsdfVoxel>* block = nullptr;
       int owner = 0;
-      const float y = float((pv + 0.5 - K.cy) / K.fy);
+      const Eigen::Vector3f row = float((pv + 0.5 - K.cy) / K.fy) * col1 + col2;
       for (int pu = 0; pu < K.width; ++pu) {
         const float d = frame.depth.at(pu, pv);
         if (!validDepth(d) || d < min_r || d > max_r) continue;
-        const Eigen::Vector3f& n_C = cosines.normal(pu, pv);
-        if (n_C.squaredNorm() == 0.0f) continue;
-        const Eigen::Vector3f p_C(float((pu + 0.5 - K.cx) / K.fx) * d, y * d, d);
-        const Eigen::Vector3f p_W = Rf * p_C + of;
-        const Vec3i voxel(int(std::floor(p_W.x() / vf)), int(std::floor(p_W.y() / vf)),
-                          int(std::floor(p_W.z() / vf)));
+        const Eigen::Vector3f& n_W = cosines.worldNormal(pu, pv);
+        if (n_W.squaredNorm() == 0.0f) continue;
+        // R (d (x_u, y_v, 1)) + o with the row's terms factored out.
+        const Eigen::Vector3f p_W = d * (xs[size_t(pu)] * col0 + row) + of;
+        const Vec3i voxel(int(std::floor(p_W.x() * inv_v)), int(std::floor(p_W.y() * inv_v)),
+                          int(std::floor(p_W.z() * inv_v)));
         if (voxel == last_voxel) continue;  // neighbours in a row mostly share the voxel
         last_voxel = voxel;
         const Vec3i b = blockIndexOf(voxel);
@@ -245,10 +258,10 @@ void surfacePointPass(const RgbdFrame& frame, const CameraIntrinsics& K,
           last_block = b;
         }
         const Eigen::Vector3f c_W = (voxel.cast<float>() + Eigen::Vector3f::Constant(0.5f)) * vf;
-        const float sdf = (Rf * n_C).dot(c_W - p_W);
+        const float sdf = n_W.dot(c_W - p_W);
         const SurfaceUpdate u{block, localLinearIndex(voxel), owner, sdf, d, pixelColor(frame, pu, pv)};
         if (block) {
-          updates[size_t(k)].push_back(u);
+          updates[size_t(k * threads + owner)].push_back(u);
         } else {
           missing[size_t(k)].emplace_back(voxel, u);
         }
@@ -260,8 +273,8 @@ void surfacePointPass(const RgbdFrame& frame, const CameraIntrinsics& K,
   }
   parallelFor(threads, [&](int k) {
     for (int list = 0; list < threads; ++list) {
-      for (const SurfaceUpdate& u : updates[size_t(list)]) {
-        if (u.owner == k) rule.apply(u.sdf, u.depth, u.color, &u.block->voxels[size_t(u.local)]);
+      for (const SurfaceUpdate& u : updates[size_t(list * threads + k)]) {
+        rule.apply(u.sdf, u.depth, u.color, &u.block->voxels[size_t(u.local)]);
       }
       for (const auto& [voxel, u] : missing[size_t(list)]) {
         if (u.owner == k) rule.apply(u.sdf, u.depth, u.color, &u.block->voxels[size_t(u.local)]);
@@ -346,9 +359,10 @@ void ProjectiveTsdfIntegrator::integrate(const RgbdFrame& frame, TsdfMap* map) c
   const Eigen::Vector3f t = T_C_W.translation().cast<float>();
   const float fx = float(K_.fx), fy = float(K_.fy), cx = float(K_.cx), cy = float(K_.cy);
   const float vs = float(mc.voxel_size_m);
-  const IncidenceCosines cosines = config_.normal_projection
-                                       ? IncidenceCosines(frame.depth, K_, config_.num_threads)
-                                       : IncidenceCosines();
+  IncidenceCosines cosines = config_.normal_projection
+                                 ? IncidenceCosines(frame.depth, K_, config_.num_threads)
+                                 : IncidenceCosines();
+  cosines.toWorld(frame.T_W_C.linear().cast<float>());
   const Eigen::Vector3f step_x = R.col(0) * vs;
   auto processBlock = [&](Block<TsdfVoxel>* block) {
     const Eigen::Vector3f origin_W = (block->index * kBlockSizeVoxels).cast<float>() * vs;

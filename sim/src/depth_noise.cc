@@ -21,11 +21,17 @@ double axialSigma(const DepthNoiseConfig& config, double depth_m) {
   return config.sigma_a_m + config.sigma_b_per_m * dz * dz;
 }
 
-float applyDepthNoise(const DepthNoiseConfig& config, float depth_m, double cos_incidence,
-                      uint64_t seed, uint64_t frame, uint64_t pixel) {
+DepthNoiseModel::DepthNoiseModel(const DepthNoiseConfig& config)
+    : config_(config), cos_dropout_start_(std::cos(config.dropout_start_deg * M_PI / 180.0)) {}
+
+float DepthNoiseModel::apply(float depth_m, double cos_incidence, uint64_t seed, uint64_t frame,
+                             uint64_t pixel) const {
+  const DepthNoiseConfig& config = config_;
   if (!config.enabled || depth_m <= 0.0f) return depth_m;
-  const double angle_deg = std::acos(std::clamp(cos_incidence, 0.0, 1.0)) * 180.0 / M_PI;
-  if (angle_deg >= config.dropout_start_deg) {
+  // The angle is needed only inside the dropout band: compare cosines first (acos and its
+  // callers were ~10 % of a noisy frame in perf).
+  if (cos_incidence <= cos_dropout_start_) {
+    const double angle_deg = std::acos(std::clamp(cos_incidence, 0.0, 1.0)) * 180.0 / M_PI;
     const double span = config.dropout_full_deg - config.dropout_start_deg;
     const double p_drop = span > 0.0 ? (angle_deg - config.dropout_start_deg) / span : 1.0;
     if (toUnit(hash64(seed, frame, pixel, 0)) < p_drop) return 0.0f;

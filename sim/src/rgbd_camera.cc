@@ -120,6 +120,7 @@ RgbdFrame RgbdCamera::render(const Transform& T_W_C, uint64_t noise_seed, uint64
   const int tiles_y = (K.height + kTile - 1) / kTile;
   const Impl& impl = *impl_;
 
+  const DepthNoiseModel noise(config_.noise);
   // Writes the result of the ray through (u, v) with world direction d (camera z = 1).
   auto shade = [&](int u, int v, float t, unsigned geom, const Vec3f& d, float ngx, float ngy,
                    float ngz) {
@@ -128,7 +129,7 @@ RgbdFrame RgbdCamera::render(const Transform& T_W_C, uint64_t noise_seed, uint64
     const float nd = n.squaredNorm() * d.squaredNorm();
     const float cos_inc = nd > 0.0f ? std::abs(n.dot(d)) / std::sqrt(nd) : 1.0f;
     const uint64_t pixel = uint64_t(v) * uint64_t(K.width) + uint64_t(u);
-    const float depth = applyDepthNoise(config_.noise, t, cos_inc, noise_seed, frame_index, pixel);
+    const float depth = noise.apply(t, cos_inc, noise_seed, frame_index, pixel);
     if (depth <= 0.0f || depth >= tfar) return;
     frame.depth.at(u, v) = depth;
     const Rgb c = impl.colors[geom];

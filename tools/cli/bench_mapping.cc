@@ -70,7 +70,7 @@ struct Row {
 };
 
 void printRow(const Row& r) {
-  std::printf("%-26s %6d %10.1f %10.1f %9.4f %9.4f %9.4f %9.4f\n", r.name.c_str(), r.frames,
+  std::printf("%-26s %6d %10.1f %10.1f %9.5f %9.5f %9.5f %9.5f\n", r.name.c_str(), r.frames,
               r.ms_per_frame, r.memory_mb, r.m.precision_free, r.m.recall_occupied,
               r.m.recall_occupied_all, r.m.coverage);
 }

@@ -21,10 +21,19 @@ struct DepthNoiseConfig {
 /// Axial standard deviation at planar depth z (metres).
 double axialSigma(const DepthNoiseConfig& config, double depth_m);
 
-/// Noisy depth of one pixel, a pure function of its inputs so that a frame does not depend on
-/// the thread schedule: `seed` is the episode's, `frame` and `pixel` count. `cos_incidence` is
-/// |cos| of the angle between the ray and the surface normal. Returns 0 for a dropped pixel.
-float applyDepthNoise(const DepthNoiseConfig& config, float depth_m, double cos_incidence,
-                      uint64_t seed, uint64_t frame, uint64_t pixel);
+/// The noise model with its per-config constants computed once.
+class DepthNoiseModel {
+ public:
+  explicit DepthNoiseModel(const DepthNoiseConfig& config);
+  /// Noisy depth of one pixel, a pure function of its inputs so that a frame does not depend on
+  /// the thread schedule: `seed` is the episode's, `frame` and `pixel` count. `cos_incidence` is
+  /// |cos| of the angle between the ray and the surface normal. Returns 0 for a dropped pixel.
+  float apply(float depth_m, double cos_incidence, uint64_t seed, uint64_t frame,
+              uint64_t pixel) const;
+
+ private:
+  DepthNoiseConfig config_;
+  double cos_dropout_start_;
+};
 
 }  // namespace foresight
