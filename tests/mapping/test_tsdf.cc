@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "analytic_scenes.h"
 #include "foresight/common/random.h"
@@ -17,13 +18,14 @@ namespace {
 
 constexpr double kV = 0.08;
 
-// A 6 x 5 x 3 m room with a pillar (radius 0.4) and a ball (radius 0.5).
+// A 6 x 5 x 3 m room, optionally with a pillar (radius 0.4) and a ball (radius 0.5).
 struct AnalyticRoom {
   Vec3d lo{0, 0, 0}, hi{6, 5, 3};
   Vec2d pillar{4.2, 1.5};
   double pillar_r = 0.4;
   Vec3d ball{1.6, 3.4, 1.2};
   double ball_r = 0.5;
+  bool with_pillar = true, with_ball = true;
 
   // Signed distance to the nearest surface, positive in free space.
   double sdf(const Vec3d& p) const {
@@ -33,8 +35,9 @@ struct AnalyticRoom {
       const Vec3d q = p.cwiseMax(lo).cwiseMin(hi);
       room = -(p - q).norm();
     }
-    const double cyl = std::hypot(p.x() - pillar.x(), p.y() - pillar.y()) - pillar_r;
-    const double sph = (p - ball).norm() - ball_r;
+    const double inf = std::numeric_limits<double>::infinity();
+    const double cyl = with_pillar ? std::hypot(p.x() - pillar.x(), p.y() - pillar.y()) - pillar_r : inf;
+    const double sph = with_ball ? (p - ball).norm() - ball_r : inf;
     return std::min({room, cyl, sph});
   }
 
@@ -47,16 +50,20 @@ struct AnalyticRoom {
     o.push_back(test::boxObject("w1", SemanticClass::kWall, Vec3d(6, 0, 0), Vec3d(6 + t, 5, 3)));
     o.push_back(test::boxObject("w2", SemanticClass::kWall, Vec3d(-t, -t, 0), Vec3d(6 + t, 0, 3)));
     o.push_back(test::boxObject("w3", SemanticClass::kWall, Vec3d(-t, 5, 0), Vec3d(6 + t, 5 + t, 3)));
-    SceneObject p;
-    p.name = "pillar";
-    p.semantic_class = SemanticClass::kFurniture;
-    p.mesh = makeCylinder(Vec3d(pillar.x(), pillar.y(), 0), pillar_r, 3.0, 96);
-    o.push_back(p);
-    SceneObject b;
-    b.name = "ball";
-    b.semantic_class = SemanticClass::kObjects;
-    b.mesh = makeSphere(ball, ball_r, 48, 96);
-    o.push_back(b);
+    if (with_pillar) {
+      SceneObject p;
+      p.name = "pillar";
+      p.semantic_class = SemanticClass::kFurniture;
+      p.mesh = makeCylinder(Vec3d(pillar.x(), pillar.y(), 0), pillar_r, 3.0, 96);
+      o.push_back(p);
+    }
+    if (with_ball) {
+      SceneObject b;
+      b.name = "ball";
+      b.semantic_class = SemanticClass::kObjects;
+      b.mesh = makeSphere(ball, ball_r, 48, 96);
+      o.push_back(b);
+    }
     return test::sceneOf("analytic_room", o, Vec3d(-0.5, -0.5, -0.5), Vec3d(6.5, 5.5, 3.5));
   }
 
@@ -86,8 +93,7 @@ RgbdCameraConfig cameraConfig(int width, int height) {
 
 // The analytic room seen from `n` seeded poses at 320x240 without noise, integrated by the
 // projective integrator with default settings.
-TsdfMap integratedRoom(int n, uint64_t seed) {
-  const AnalyticRoom room;
+TsdfMap integratedRoom(int n, uint64_t seed, const AnalyticRoom& room = AnalyticRoom{}) {
   const Scene scene = room.scene();
   const RgbdCameraConfig cc = cameraConfig(320, 240);
   const RgbdCamera camera(scene, cc);
@@ -98,9 +104,14 @@ TsdfMap integratedRoom(int n, uint64_t seed) {
   return map;
 }
 
-TEST(TsdfIntegrator, DistancesMatchTheAnalyticSdfWithinHalfAVoxel) {
-  const AnalyticRoom room;
-  const TsdfMap map = integratedRoom(50, 3);
+// The box room alone, with the cylinder, with the sphere: 50 poses each.
+class AnalyticDistance : public ::testing::TestWithParam<int> {};
+
+TEST_P(AnalyticDistance, MatchesTheClosedFormSdfWithinHalfAVoxel) {
+  AnalyticRoom room;
+  room.with_pillar = GetParam() == 1;
+  room.with_ball = GetParam() == 2;
+  const TsdfMap map = integratedRoom(50, 3, room);
   double sum2 = 0;
   int64_t n = 0;
   const double trunc = map.config().truncation_m;
@@ -120,6 +131,12 @@ TEST(TsdfIntegrator, DistancesMatchTheAnalyticSdfWithinHalfAVoxel) {
   EXPECT_LT(rmse, 0.5 * kV) << "RMSE " << rmse << " m over " << n << " voxels";
   std::printf("TSDF band RMSE %.4f m over %lld voxels (normal projection)\n", rmse, (long long)n);
 }
+
+INSTANTIATE_TEST_SUITE_P(Scenes, AnalyticDistance, ::testing::Values(0, 1, 2),
+                         [](const auto& p) {
+                           return std::string(p.param == 0 ? "box_room"
+                                              : p.param == 1 ? "cylinder" : "sphere");
+                         });
 
 // Under Voxblox's along-ray distance the two schemes agree on >= 99 % of states. With normal
 // projection (the default) they agree on ~98.3 %: the per-ray reference smears distances across
