@@ -98,13 +98,30 @@ RgbdCamera::~RgbdCamera() = default;
 
 RgbdFrame RgbdCamera::render(const Transform& T_W_C, uint64_t noise_seed, uint64_t frame_index,
                              TraceMode mode) const {
-  const CameraIntrinsics& K = config_.intrinsics;
   RgbdFrame frame;
+  renderInto(T_W_C, noise_seed, frame_index, &frame, mode);
+  return frame;
+}
+
+namespace {
+template <typename T>
+void ensureSize(Image<T>* image, int width, int height) {
+  if (image->width == width && image->height == height) return;
+  *image = Image<T>(width, height);
+}
+}  // namespace
+
+void RgbdCamera::renderInto(const Transform& T_W_C, uint64_t noise_seed, uint64_t frame_index,
+                            RgbdFrame* out, TraceMode mode) const {
+  const CameraIntrinsics& K = config_.intrinsics;
+  RgbdFrame& frame = *out;
   frame.T_W_C = T_W_C;
-  frame.depth = DepthImage(K.width, K.height, 0.0f);
-  frame.color = ColorImage(K.width, K.height, Rgb{});
-  frame.labels = LabelImage(K.width, K.height, kUnknownLabel);
-  frame.object_ids = ObjectIdImage(K.width, K.height, -1);
+  // Every pixel is written below, so buffers are reused as they are (no fill, no page faults:
+  // allocating and zeroing four fresh images cost more than Embree's tracing).
+  ensureSize(&frame.depth, K.width, K.height);
+  ensureSize(&frame.color, K.width, K.height);
+  ensureSize(&frame.labels, K.width, K.height);
+  ensureSize(&frame.object_ids, K.width, K.height);
 
   // Ray directions in float: d(u, v) = x_u * R.col(0) + y_v * R.col(1) + R.col(2), with the
   // pixel terms tabulated once per frame (this loop runs 300k times a frame).
@@ -124,13 +141,19 @@ RgbdFrame RgbdCamera::render(const Transform& T_W_C, uint64_t noise_seed, uint64
   // Writes the result of the ray through (u, v) with world direction d (camera z = 1).
   auto shade = [&](int u, int v, float t, unsigned geom, const Vec3f& d, float ngx, float ngy,
                    float ngz) {
-    if (geom == RTC_INVALID_GEOMETRY_ID || !(t < tfar)) return;
+    auto invalid = [&] {
+      frame.depth.at(u, v) = 0.0f;
+      frame.color.at(u, v) = Rgb{};
+      frame.labels.at(u, v) = kUnknownLabel;
+      frame.object_ids.at(u, v) = -1;
+    };
+    if (geom == RTC_INVALID_GEOMETRY_ID || !(t < tfar)) return invalid();
     const Vec3f n(ngx, ngy, ngz);
     const float nd = n.squaredNorm() * d.squaredNorm();
     const float cos_inc = nd > 0.0f ? std::abs(n.dot(d)) / std::sqrt(nd) : 1.0f;
     const uint64_t pixel = uint64_t(v) * uint64_t(K.width) + uint64_t(u);
     const float depth = noise.apply(t, cos_inc, noise_seed, frame_index, pixel);
-    if (depth <= 0.0f || depth >= tfar) return;
+    if (depth <= 0.0f || depth >= tfar) return invalid();
     frame.depth.at(u, v) = depth;
     const Rgb c = impl.colors[geom];
     const float s = 0.35f + 0.65f * cos_inc;
@@ -206,7 +229,7 @@ RgbdFrame RgbdCamera::render(const Transform& T_W_C, uint64_t noise_seed, uint64
     const unsigned int csr = _mm_getcsr();
     for (int tile = 0; tile < tiles; ++tile) traceTile(tile);
     _mm_setcsr(csr);  // the caller's floating-point mode is not ours to change
-    return frame;
+    return;
   }
   const unsigned int csr = _mm_getcsr();
   tbb::task_arena arena(config_.num_threads);
@@ -216,7 +239,6 @@ RgbdFrame RgbdCamera::render(const Transform& T_W_C, uint64_t noise_seed, uint64
     });
   });
   _mm_setcsr(csr);
-  return frame;
 }
 
 }  // namespace foresight

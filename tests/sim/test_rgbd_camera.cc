@@ -240,6 +240,26 @@ TEST(RgbdCamera, SingleRaysAgreeWithPackets) {
   EXPECT_EQ(differ, 0);
 }
 
+TEST(RgbdCamera, RenderIntoAReusedFrameEqualsAFreshRender) {
+  const Scene scene = randomScene(5);
+  const RgbdCamera camera(scene, smallCamera(true));
+  const Transform a = lookFrom(Vec3d(0, 0, 0), 0.3, 0.0), b = lookFrom(Vec3d(0.5, 0.2, 0.1), 2.5, 0.3);
+  RgbdFrame reused;
+  camera.renderInto(a, 3, 1, &reused);
+  camera.renderInto(b, 3, 2, &reused);  // pixels valid in a but not in b must be reset
+  const RgbdFrame fresh = camera.render(b, 3, 2);
+  EXPECT_EQ(reused.depth.data, fresh.depth.data);
+  EXPECT_EQ(reused.labels.data, fresh.labels.data);
+  EXPECT_EQ(reused.object_ids.data, fresh.object_ids.data);
+  for (size_t i = 0; i < fresh.color.size(); ++i) ASSERT_TRUE(reused.color.data[i] == fresh.color.data[i]);
+  EXPECT_TRUE(reused.T_W_C.isApprox(b));
+  int valid_a = 0;
+  for (float d : camera.render(a, 3, 1).depth.data) valid_a += d > 0;
+  int valid_b = 0;
+  for (float d : fresh.depth.data) valid_b += d > 0;
+  EXPECT_NE(valid_a, valid_b) << "the two views must differ for the test to mean anything";
+}
+
 TEST(RgbdCameraConfig, RejectsBadValuesByName) {
   RgbdCameraConfig c;
   c.num_threads = 0;

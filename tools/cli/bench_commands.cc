@@ -45,11 +45,12 @@ Timing timeRuns(const Scene& scene, RgbdCameraConfig config, int threads, TraceM
   const RgbdCamera camera(scene, config);
   // The BVH build leaves TBB workers spinning for a moment; let them sleep before timing.
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  for (int i = 0; i < 3; ++i) camera.render(poses[size_t(i) % poses.size()], 0, 0, mode);  // warm-up
+  RgbdFrame frame;  // reused, as a render loop does
+  for (int i = 0; i < 3; ++i) camera.renderInto(poses[size_t(i) % poses.size()], 0, 0, &frame, mode);
   std::vector<double> ms;
   for (size_t i = 0; i < poses.size(); ++i) {
     const auto t0 = std::chrono::steady_clock::now();
-    camera.render(poses[i], 0, i, mode);
+    camera.renderInto(poses[i], 0, i, &frame, mode);
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                      .count());
   }

@@ -46,6 +46,10 @@ class RgbdCamera {
   /// differences between Embree's packet and single-ray kernels.
   RgbdFrame render(const Transform& T_W_C, uint64_t noise_seed, uint64_t frame_index,
                    TraceMode mode = TraceMode::kPacket16) const;
+  /// The same into `frame`, reusing its buffers when they have the camera's size (every pixel
+  /// is overwritten): what a render loop should call.
+  void renderInto(const Transform& T_W_C, uint64_t noise_seed, uint64_t frame_index,
+                  RgbdFrame* frame, TraceMode mode = TraceMode::kPacket16) const;
 
   const RgbdCameraConfig& config() const { return config_; }
 
