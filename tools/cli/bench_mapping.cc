@@ -92,6 +92,7 @@ void benchMapping(const ForesightConfig& c, int frames, int reference_stride) {
               scene.name.c_str(), frames, K.width, K.height,
               scene.rooms.empty() ? "scene" : scene.rooms.front().name.c_str(), v, trunc, max_range);
   std::vector<Row> rows;
+  RgbdFrame f;  // reused by every method's render loop
 
   auto timeForesight = [&](const std::string& name, bool reference, int threads, int stride) {
     TsdfIntegratorConfig ic = int_cfg;
@@ -102,7 +103,7 @@ void benchMapping(const ForesightConfig& c, int frames, int reference_stride) {
     double total = 0;
     int n = 0;
     for (size_t i = 0; i < poses.size(); i += size_t(stride)) {
-      const RgbdFrame f = camera.render(poses[i], c.seed, i);
+      camera.renderInto(poses[i], c.seed, i, &f);
       const auto t0 = Clock::now();
       if (reference) {
         slow.integrate(f, &map);
@@ -127,7 +128,7 @@ void benchMapping(const ForesightConfig& c, int frames, int reference_stride) {
                                                       K.cy - 0.5);
     double total = 0;
     for (size_t i = 0; i < poses.size(); ++i) {
-      const RgbdFrame f = camera.render(poses[i], c.seed, i);
+      camera.renderInto(poses[i], c.seed, i, &f);
       open3d::geometry::Image depth, color;
       depth.Prepare(K.width, K.height, 1, 4);
       color.Prepare(K.width, K.height, 3, 1);
@@ -148,7 +149,7 @@ void benchMapping(const ForesightConfig& c, int frames, int reference_stride) {
     octomap::OcTree tree(v);
     double total = 0;
     for (size_t i = 0; i < poses.size(); ++i) {
-      const RgbdFrame f = camera.render(poses[i], c.seed, i);
+      camera.renderInto(poses[i], c.seed, i, &f);
       octomap::Pointcloud cloud;
       for (int pv = 0; pv < K.height; ++pv) {
         for (int pu = 0; pu < K.width; ++pu) {

@@ -56,8 +56,10 @@ void registerMapCommands(CLI::App& app, Action* run) {
         TsdfMap tsdf(c.mapping.mapConfig(c.ground_truth.voxel_size_m));
         const ProjectiveTsdfIntegrator integrator(c.mapping.integrator, c.camera.intrinsics);
         const auto poses = roomLoopPoses(scene, c.camera.T_B_C, *frames);
+        RgbdFrame frame;
         for (size_t i = 0; i < poses.size(); ++i) {
-          integrator.integrate(camera.render(poses[i], c.seed, i), &tsdf);
+          camera.renderInto(poses[i], c.seed, i, &frame);
+          integrator.integrate(frame, &tsdf);
         }
         const MapMetrics m = computeMapMetrics(tsdf, gt);
         const ColoredTriangleMesh mesh = extractSurfaceMesh(tsdf);
