@@ -6,6 +6,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
+#include <stdexcept>
 #include <string>
 
 namespace foresight::test {
@@ -39,6 +41,16 @@ inline std::filesystem::path sharedDir() {
 }
 
 inline bool sharedRequired() { return std::getenv("FORESIGHT_REQUIRE_SHARED") != nullptr; }
+
+/// The message of the std::invalid_argument `f` throws, or "" if it throws none.
+inline std::string invalidArgumentMessage(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
 
 }  // namespace foresight::test
 

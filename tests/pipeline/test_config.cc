@@ -7,12 +7,7 @@ namespace foresight {
 namespace {
 
 std::string errorOf(const std::string& yaml) {
-  try {
-    parseConfig(yaml, "cfg.yaml");
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return test::invalidArgumentMessage([&] { parseConfig(yaml, "cfg.yaml"); });
 }
 
 TEST(Config, DefaultFileParsesToTheBuiltInDefaults) {

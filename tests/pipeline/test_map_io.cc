@@ -26,14 +26,7 @@ TsdfMap handMap() {
   return m;
 }
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string errorOf(const std::function<void()>& f) { return test::invalidArgumentMessage(f); }
 
 TEST(MapIo, MapFileRoundTripsAndDamageIsNamed) {
   test::TempDir tmp;

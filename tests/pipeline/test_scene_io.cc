@@ -17,14 +17,7 @@ void write(const fs::path& p, const std::string& text) {
   std::ofstream(p) << text;
 }
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string errorOf(const std::function<void()>& f) { return test::invalidArgumentMessage(f); }
 
 TEST(SceneIo, SaveLoadRoundTripsExactly) {
   test::TempDir tmp;
