@@ -39,21 +39,6 @@ RotorLayout::RotorLayout(double arm_length_m) {
 
 namespace {
 
-// Rows: collective thrust, torque x, y, z; columns: rotors.
-Eigen::Matrix4d allocationMatrix(const QuadrotorConfig& q) {
-  const RotorLayout layout(q.arm_length_m);
-  const double km_over_kf = q.torque_coefficient / q.thrust_coefficient;
-  Eigen::Matrix4d A;
-  for (int i = 0; i < 4; ++i) {
-    const Vec3d& p = layout.position_B[size_t(i)];
-    A(0, i) = 1.0;
-    A(1, i) = p.y();   // thrust along +z at (x, y): torque = p x f = (y f, -x f, 0)
-    A(2, i) = -p.x();
-    A(3, i) = layout.yaw_sign[size_t(i)] * km_over_kf;
-  }
-  return A;
-}
-
 // Largest s in [0, 1] with lo <= base + s * delta <= hi elementwise (base already inside).
 double fitScale(const Eigen::Vector4d& base, const Eigen::Vector4d& delta, double lo, double hi) {
   double s = 1.0;
@@ -66,29 +51,37 @@ double fitScale(const Eigen::Vector4d& base, const Eigen::Vector4d& delta, doubl
 
 }  // namespace
 
-Eigen::Vector4d wrenchFromThrusts(const QuadrotorConfig& q, const Eigen::Vector4d& f) {
-  return allocationMatrix(q) * f;
+RotorMixer::RotorMixer(const QuadrotorConfig& q)
+    : f_min_(q.thrust_coefficient * q.min_rotor_speed_rad_s * q.min_rotor_speed_rad_s),
+      f_max_(q.thrust_coefficient * q.max_rotor_speed_rad_s * q.max_rotor_speed_rad_s) {
+  const RotorLayout layout(q.arm_length_m);
+  const double km_over_kf = q.torque_coefficient / q.thrust_coefficient;
+  for (int i = 0; i < 4; ++i) {
+    const Vec3d& p = layout.position_B[size_t(i)];
+    A_(0, i) = 1.0;
+    A_(1, i) = p.y();  // thrust along +z at (x, y): torque = p x f = (y f, -x f, 0)
+    A_(2, i) = -p.x();
+    A_(3, i) = layout.yaw_sign[size_t(i)] * km_over_kf;
+  }
+  A_inv_ = A_.inverse();
 }
 
-Eigen::Vector4d allocateThrusts(const QuadrotorConfig& q, double thrust_N, const Vec3d& torque_B) {
-  const Eigen::Matrix4d A_inv = allocationMatrix(q).inverse();
-  const double f_max = q.thrust_coefficient * q.max_rotor_speed_rad_s * q.max_rotor_speed_rad_s;
-  const double f_min = q.thrust_coefficient * q.min_rotor_speed_rad_s * q.min_rotor_speed_rad_s;
-  const double thrust = std::isfinite(thrust_N) ? std::clamp(thrust_N, 4 * f_min, 4 * f_max)
-                                                : 4 * f_min;
+Eigen::Vector4d RotorMixer::allocate(double thrust_N, const Vec3d& torque_B) const {
+  const double thrust = std::isfinite(thrust_N) ? std::clamp(thrust_N, 4 * f_min_, 4 * f_max_)
+                                                : 4 * f_min_;
   const Vec3d tau = torque_B.allFinite() ? torque_B : Vec3d::Zero();
   // 1. Roll/pitch torque keeps the vehicle upright: scaled down only if its spread alone does
   //    not fit between the rotor limits.
-  Eigen::Vector4d roll_pitch = A_inv * Eigen::Vector4d(0, tau.x(), tau.y(), 0);
+  Eigen::Vector4d roll_pitch = A_inv_ * Eigen::Vector4d(0, tau.x(), tau.y(), 0);
   const double spread = roll_pitch.maxCoeff() - roll_pitch.minCoeff();
-  if (spread > f_max - f_min) roll_pitch *= (f_max - f_min) / spread;
+  if (spread > f_max_ - f_min_) roll_pitch *= (f_max_ - f_min_) / spread;
   // 2. Collective thrust: as commanded where the roll/pitch mix leaves room, else the nearest.
-  const double per_rotor = std::clamp(0.25 * thrust, f_min - roll_pitch.minCoeff(),
-                                      f_max - roll_pitch.maxCoeff());
+  const double per_rotor = std::clamp(0.25 * thrust, f_min_ - roll_pitch.minCoeff(),
+                                      f_max_ - roll_pitch.maxCoeff());
   const Eigen::Vector4d f = Eigen::Vector4d::Constant(per_rotor) + roll_pitch;
   // 3. Yaw torque gets the headroom that is left (thrust priority over yaw).
-  const Eigen::Vector4d yaw = A_inv * Eigen::Vector4d(0, 0, 0, tau.z());
-  return (f + fitScale(f, yaw, f_min, f_max) * yaw).cwiseMax(f_min).cwiseMin(f_max);
+  const Eigen::Vector4d yaw = A_inv_ * Eigen::Vector4d(0, 0, 0, tau.z());
+  return (f + fitScale(f, yaw, f_min_, f_max_) * yaw).cwiseMax(f_min_).cwiseMin(f_max_);
 }
 
 Eigen::Vector4d stepMotors(const QuadrotorConfig& q, const Eigen::Vector4d& w,

@@ -22,7 +22,7 @@ void Se3ControllerConfig::validate(const std::string& prefix) const {
 }
 
 Se3Controller::Se3Controller(const QuadrotorConfig& vehicle, const Se3ControllerConfig& config)
-    : vehicle_(vehicle), config_(config) {
+    : vehicle_(vehicle), config_(config), mixer_(vehicle) {
   vehicle_.validate("vehicle");
   config_.validate("controller");
 }
@@ -113,7 +113,7 @@ ControlOutput Se3Controller::compute(const VehicleState& s, const TrajectoryPoin
                                 config_.angular_rate_gain.cwiseProduct(e_W)) +
                  W.cross(JW) - J.cwiseProduct(hat(W) * W_d_B);
 
-  const Eigen::Vector4d f = allocateThrusts(vehicle_, out.thrust_N, out.torque_B);
+  const Eigen::Vector4d f = mixer_.allocate(out.thrust_N, out.torque_B);
   for (int i = 0; i < 4; ++i) {
     out.rotor_speed_cmd[i] = std::sqrt(std::max(0.0, f[i]) / vehicle_.thrust_coefficient);
   }

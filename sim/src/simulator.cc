@@ -45,6 +45,7 @@ Simulator::Simulator(const Scene& scene, const SimulatorConfig& config, const Tr
     : config_(config),
       world_(std::make_unique<World>()),
       controller_(config.vehicle, config.controller),
+      mixer_(config.vehicle),
       T_W_B0_(T_W_B0) {
   config_.validate("simulator");
   World& w = *world_;
@@ -151,7 +152,7 @@ void Simulator::step() {
 
   // Forces and torques from the rotors, re-applied every step (Bullet clears them).
   const Eigen::Vector4d f = q.thrust_coefficient * rotor_speeds_.cwiseProduct(rotor_speeds_);
-  const Eigen::Vector4d wrench = wrenchFromThrusts(q, f);
+  const Eigen::Vector4d wrench = mixer_.wrench(f);
   const Mat3d& R = s.R_W_B;
   const Mat3d P = R * Eigen::Vector3d(1, 1, 0).asDiagonal() * R.transpose();
   const Vec3d drag_W = -q.rotor_drag_coefficient * rotor_speeds_.sum() * (P * s.velocity_W);

@@ -30,15 +30,16 @@ const Scene kEmpty{};
 
 TEST(Allocation, RoundTripsFeasibleWrenchesAndKeepsThrustOverYaw) {
   const QuadrotorConfig q;
-  const Eigen::Vector4d f = allocateThrusts(q, 15.0, Vec3d(0.2, -0.1, 0.05));
-  const Eigen::Vector4d w = wrenchFromThrusts(q, f);
+  const RotorMixer mixer(q);
+  const Eigen::Vector4d f = mixer.allocate(15.0, Vec3d(0.2, -0.1, 0.05));
+  const Eigen::Vector4d w = mixer.wrench(f);
   EXPECT_NEAR(w[0], 15.0, 1e-9);
   EXPECT_NEAR(w[1], 0.2, 1e-9);
   EXPECT_NEAR(w[2], -0.1, 1e-9);
   EXPECT_NEAR(w[3], 0.05, 1e-9);
   // An impossible yaw torque at hover thrust: the collective thrust is kept, yaw gets less.
-  const Eigen::Vector4d g = allocateThrusts(q, 14.7, Vec3d(0, 0, 50.0));
-  const Eigen::Vector4d wg = wrenchFromThrusts(q, g);
+  const Eigen::Vector4d g = mixer.allocate(14.7, Vec3d(0, 0, 50.0));
+  const Eigen::Vector4d wg = mixer.wrench(g);
   EXPECT_NEAR(wg[0], 14.7, 1e-9);
   EXPECT_GT(wg[3], 0.0);
   EXPECT_LT(wg[3], 50.0);
@@ -47,7 +48,7 @@ TEST(Allocation, RoundTripsFeasibleWrenchesAndKeepsThrustOverYaw) {
     EXPECT_GE(g[i], 0.0);
     EXPECT_LE(g[i], f_max + 1e-12);
   }
-  const Eigen::Vector4d nan = allocateThrusts(q, std::nan(""), Vec3d(std::nan(""), 0, 0));
+  const Eigen::Vector4d nan = mixer.allocate(std::nan(""), Vec3d(std::nan(""), 0, 0));
   EXPECT_TRUE(nan.allFinite());
 }
 

@@ -46,14 +46,27 @@ struct RotorLayout {
   explicit RotorLayout(double arm_length_m);
 };
 
-/// Wrench (collective thrust along body z, body torques) of rotor thrusts `f` (N).
-Eigen::Vector4d wrenchFromThrusts(const QuadrotorConfig& q, const Eigen::Vector4d& f);
+/// Maps between rotor thrusts and the body wrench. The allocation matrix and its inverse are
+/// built once per vehicle, not once per control step.
+class RotorMixer {
+ public:
+  explicit RotorMixer(const QuadrotorConfig& q);
 
-/// Rotor thrusts for a commanded collective thrust and body torque, each in [f_min, f_max].
-/// Saturation order: roll/pitch torque first (scaled down only if it cannot fit at all, since
-/// losing it loses the attitude), then the collective thrust (moved as little as the roll/pitch
-/// mix needs), then yaw with what is left (thrust priority over yaw).
-Eigen::Vector4d allocateThrusts(const QuadrotorConfig& q, double thrust_N, const Vec3d& torque_B);
+  /// Wrench (collective thrust along body z, body torques) of rotor thrusts `f` (N).
+  Eigen::Vector4d wrench(const Eigen::Vector4d& f) const { return A_ * f; }
+
+  /// Rotor thrusts for a commanded collective thrust and body torque, each in [f_min, f_max].
+  /// Saturation order: roll/pitch torque first (scaled down only if it cannot fit at all,
+  /// since losing it loses the attitude), then the collective thrust (moved as little as the
+  /// roll/pitch mix needs), then yaw with what is left (thrust priority over yaw). Non-finite
+  /// commands give minimum thrust and no torque.
+  Eigen::Vector4d allocate(double thrust_N, const Vec3d& torque_B) const;
+
+ private:
+  Eigen::Matrix4d A_;      ///< rows: collective thrust, torque x, y, z; columns: rotors
+  Eigen::Matrix4d A_inv_;
+  double f_min_, f_max_;   ///< per-rotor thrust limits (N)
+};
 
 /// First-order motor response over dt, exact for a constant command.
 Eigen::Vector4d stepMotors(const QuadrotorConfig& q, const Eigen::Vector4d& w,

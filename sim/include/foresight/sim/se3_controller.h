@@ -67,6 +67,7 @@ class Se3Controller {
  private:
   QuadrotorConfig vehicle_;
   Se3ControllerConfig config_;
+  RotorMixer mixer_;
 };
 
 }  // namespace foresight

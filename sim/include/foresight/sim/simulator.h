@@ -78,6 +78,7 @@ class Simulator {
   std::unique_ptr<World> world_;
   std::vector<SemanticClass> object_classes_;
   Se3Controller controller_;
+  RotorMixer mixer_;
   ReferenceFunction reference_;
   bool open_loop_ = false;
   Eigen::Vector4d open_loop_cmd_ = Eigen::Vector4d::Zero();
