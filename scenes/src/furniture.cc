@@ -124,7 +124,7 @@ Furniture makeShelf(Rng& rng) {
 Furniture makeTvUnit(Rng& rng) {
   Furniture f = makeCabinet(rng, "tv_unit", rng.uniform(1.3, 1.8), rng.uniform(0.38, 0.45),
                             rng.uniform(0.42, 0.55));
-  f.surfaces.clear();  // the TV stands on it; buildMesh of the TV uses the top directly
+  f.surfaces.clear();  // its top holds the TV, which the generator places itself
   return f;
 }
 

@@ -134,7 +134,7 @@ void registerBenchCommands(CLI::App& app, Action* run) {
       const ForesightConfig c = resolveConfig(*opts);
       const Scene scene = resolveScene(c.scene);
       const auto poses = benchPoses(scene, c.camera.T_B_C, *frames, c.seed);
-      std::printf("scene '%s': %zu triangles; %dx%d, %d frames per row (median)\n",
+      std::printf("scene '%s': %zu triangles; %dx%d, noise off, %d frames per row (median)\n",
                   scene.name.c_str(), scene.triangleCount(), c.camera.intrinsics.width,
                   c.camera.intrinsics.height, *frames);
       std::printf("%-10s %8s %12s %10s %10s\n", "mode", "threads", "ms/frame", "frames/s",
