@@ -27,3 +27,18 @@ target_compile_definitions(test_pipeline PRIVATE
 add_dependencies(test_pipeline foresight)
 foresight_test(test_mapping SOURCES mapping/test_tsdf.cc mapping/test_map_metrics.cc
                DEPS foresight::mapping foresight::sim)
+foresight_test(test_inference SOURCES inference/test_ssc_encoder.cc inference/test_ssc_evaluation.cc
+               DEPS foresight::inference foresight::sim)
+# PALNet against the reference outputs: seconds per forward pass, so labelled `torch` (Release
+# only) instead of `unit`; its own main() sets the allocator up as the CLI does.
+find_package(Torch REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(test_palnet inference/test_palnet.cc)
+target_link_libraries(test_palnet PRIVATE foresight::inference foresight::pipeline
+                      ${TORCH_LIBRARIES} GTest::gtest nlohmann_json::nlohmann_json)
+target_include_directories(test_palnet PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${PROJECT_SOURCE_DIR}/inference/src)
+target_compile_definitions(test_palnet PRIVATE FORESIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+foresight_configure_target(test_palnet)
+gtest_discover_tests(test_palnet PROPERTIES LABELS torch DISCOVERY_TIMEOUT 60
+                     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

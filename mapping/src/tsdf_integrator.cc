@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <thread>
 
 #include "foresight/common/check.h"
+#include "foresight/common/parallel.h"
 
 namespace foresight {
 
@@ -88,15 +88,6 @@ struct UpdateRule {
 };
 
 bool validDepth(float d) { return std::isfinite(d) && d > 0.0f; }
-
-// Runs body(k) for k in [0, threads) on that many threads (the caller's thread is one of them).
-template <typename F>
-void parallelFor(int threads, const F& body) {
-  std::vector<std::thread> pool;
-  for (int k = 1; k < threads; ++k) pool.emplace_back([&, k] { body(k); });
-  body(0);
-  for (auto& t : pool) t.join();
-}
 
 // |cos| of the incidence angle on a grid of 4x4-pixel cells: the normal at each cell centre
 // from the back-projected pixels 2 px to either side (a 4 px baseline keeps the estimate usable

@@ -67,4 +67,20 @@ void writeDepthPng16(const std::filesystem::path& path, const DepthImage& depth)
   writeMat(path, m);
 }
 
+DepthImage readDepthPng16(const std::filesystem::path& path, double metres_per_unit) {
+  const cv::Mat m = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+  if (m.empty()) throw std::invalid_argument(path.string() + ": not a readable PNG image");
+  if (m.type() != CV_16UC1) {
+    throw std::invalid_argument(path.string() +
+                                ": expected a single-channel 16-bit depth image");
+  }
+  DepthImage depth(m.cols, m.rows);
+  for (int v = 0; v < m.rows; ++v) {
+    for (int u = 0; u < m.cols; ++u) {
+      depth.at(u, v) = float(double(m.at<uint16_t>(v, u)) * metres_per_unit);
+    }
+  }
+  return depth;
+}
+
 }  // namespace foresight

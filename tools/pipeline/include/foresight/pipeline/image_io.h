@@ -13,5 +13,8 @@ ColorImage colorizeDepth(const DepthImage& depth, double max_depth_m);
 ColorImage colorizeLabels(const LabelImage& labels);
 /// Depth as 16-bit PNG in millimetres (the usual RGB-D convention), 0 = invalid.
 void writeDepthPng16(const std::filesystem::path& path, const DepthImage& depth);
+/// Reads a single-channel 16-bit depth PNG; each unit is `metres_per_unit` (0 stays invalid).
+/// Throws std::invalid_argument naming the file if it is not one.
+DepthImage readDepthPng16(const std::filesystem::path& path, double metres_per_unit = 0.001);
 
 }  // namespace foresight

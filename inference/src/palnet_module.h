@@ -1,0 +1,41 @@
+#pragma once
+/// PALNet (Li et al. 2019) as ethz-asl's SSC_PALNet defines it, in libtorch C++ modules:
+/// shared/models/palnet_layers.md is the specification, parameter names included. Private to
+/// inference/ (and its torch tests): nothing else sees libtorch.
+#include <torch/torch.h>
+
+#include <filesystem>
+#include <string>
+
+namespace foresight::palnet {
+
+class PalnetImpl : public torch::nn::Module {
+ public:
+  PalnetImpl();
+
+  /// depth [1,1,H,W] metres; tsdf [1,1,240,144,240] flipped TSDF in tensor order; position
+  /// int64 [1,H·W] flat voxel index per pixel (0 where none). Returns logits [1,12,60,36,60].
+  torch::Tensor forward(const torch::Tensor& depth, const torch::Tensor& tsdf,
+                        const torch::Tensor& position);
+
+ private:
+  torch::nn::Sequential conv2d_depth_, res_depth_;
+  torch::nn::Conv3d pool1_{nullptr}, reduction2_1_{nullptr}, reduction3_1_{nullptr};
+  torch::nn::Sequential conv2_1_, conv3_1_;
+  torch::nn::Conv3d pool2_{nullptr}, reduction2_2_{nullptr}, reduction3_2_{nullptr};
+  torch::nn::Sequential conv2_2_, conv3_2_;
+  torch::nn::Sequential conv3_3_, conv3_5_, conv3_7_;
+  torch::nn::Conv3d conv4_1_{nullptr}, conv4_2_{nullptr}, fc12_{nullptr};
+};
+TORCH_MODULE(Palnet);
+
+/// Copies the tensors of a weight file (a pickled {name: tensor} dict, as in shared/models/)
+/// into `net` with a strict check: a missing, extra, mis-shaped or non-float32 tensor throws
+/// std::invalid_argument naming the file and the tensor.
+void loadWeights(Palnet& net, const std::filesystem::path& file);
+
+/// Reads a pickled {name: tensor} dict; throws std::invalid_argument naming the file when it is
+/// missing, unreadable or not such a dict.
+c10::Dict<c10::IValue, c10::IValue> readTensorDict(const std::filesystem::path& file);
+
+}  // namespace foresight::palnet

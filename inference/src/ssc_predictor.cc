@@ -1,0 +1,83 @@
+#include "foresight/inference/ssc_predictor.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "foresight/common/check.h"
+#include "foresight/common/semantic_class.h"
+
+namespace foresight {
+
+void SscPredictorConfig::validate(const std::string& prefix) const {
+  placement.validate(prefix + ".placement");
+  encoder.validate(prefix + ".encoder");
+  requireInRange(prefix + ".view_min_range_m", view_min_range_m, 0.0, 100.0);
+  requireAbove(prefix + ".view_max_range_m", view_max_range_m, view_min_range_m);
+}
+
+void softmaxOverClasses(std::vector<float>& logits, int num_classes) {
+  FORESIGHT_CHECK(num_classes > 0 && logits.size() % size_t(num_classes) == 0,
+                  "logit count is not a multiple of the class count");
+  const size_t n = logits.size() / size_t(num_classes);
+  for (size_t i = 0; i < n; ++i) {
+    float m = logits[i];
+    for (int c = 1; c < num_classes; ++c) m = std::max(m, logits[size_t(c) * n + i]);
+    double sum = 0.0;
+    for (int c = 0; c < num_classes; ++c) {
+      float& x = logits[size_t(c) * n + i];
+      x = std::exp(x - m);
+      sum += x;
+    }
+    const float inv = float(1.0 / sum);
+    for (int c = 0; c < num_classes; ++c) logits[size_t(c) * n + i] *= inv;
+  }
+}
+
+uint8_t SscPrediction::argmaxClass(int64_t coarse) const {
+  int best = 0;
+  float best_p = probability(0, coarse);
+  for (int c = 1; c < kNumSemanticClasses; ++c) {
+    const float p = probability(c, coarse);
+    if (p > best_p) {
+      best = c;
+      best_p = p;
+    }
+  }
+  return uint8_t(best);
+}
+
+SscPredictor::SscPredictor(const SscPredictorConfig& config, const CameraIntrinsics& intrinsics,
+                           double map_voxel_m, std::unique_ptr<SceneCompletionModel> model)
+    : config_(config),
+      intrinsics_(intrinsics),
+      map_voxel_m_(map_voxel_m),
+      model_(std::move(model)) {
+  FORESIGHT_CHECK(model_ != nullptr, "SscPredictor needs a model");
+}
+
+SscVolume SscPredictor::place(const Transform& T_W_C) const {
+  return placeSscVolume(T_W_C, config_.placement, map_voxel_m_);
+}
+
+SscInput SscPredictor::encode(const RgbdFrame& frame, const SscVolume& volume) const {
+  return encodeSscFrame(frame.depth, intrinsics_, frame.T_W_C, volume, config_.encoder);
+}
+
+SscPrediction SscPredictor::complete(const SscInput& input, const Transform& T_W_C) {
+  std::vector<float> logits = model_->predictLogits(input);
+  FORESIGHT_CHECK(int64_t(logits.size()) == kNumSemanticClasses * kSscCoarseCount,
+                  "model returned the wrong number of logits");
+  softmaxOverClasses(logits, kNumSemanticClasses);
+  return SscPrediction{input.volume, std::move(logits),
+                       coarseViewMask(input.volume, intrinsics_, T_W_C, config_.view_min_range_m,
+                                      config_.view_max_range_m)};
+}
+
+SscPrediction SscPredictor::predict(const RgbdFrame& frame, SscInput* encoded) {
+  SscInput input = encode(frame, place(frame.T_W_C));
+  SscPrediction p = complete(input, frame.T_W_C);
+  if (encoded) *encoded = std::move(input);
+  return p;
+}
+
+}  // namespace foresight
