@@ -86,5 +86,23 @@ mapping:                           # the measured map (DESIGN.md §5); voxel = g
     surface_point_updates: true
     num_threads: 2
 
+ssc:                               # scene completion (DESIGN.md §9)
+  model: none                      # none | palnet; none never loads a network
+  weights: ""                      # weight file, relative to this file's folder
+  num_threads: 2                   # libtorch threads
+  rate_hz: 1                       # simulated rate of the network (thesis: ~1 FPS)
+  view_min_range_m: 0.1            # predictions are fused only inside the frustum, at
+  view_max_range_m: 5.0            #   planar depth [min, max]
+  placement:                       # the 4.8 x 2.88 x 4.8 m volume, snapped to the map grid
+    forward_offset_m: 0.0          # camera to the volume's near face along the heading
+    lateral_offset_m: 0.0          # volume centre right of the camera
+    floor_voxels_below: 1          # map voxels below the floor z = 0
+  encoder:                         # flipped TSDF (shared/models/ENCODING.md)
+    margin_m: 0.24                 # distance truncation of the NYU training data
+    min_depth_m: 0.5               # depth range of the sign test
+    max_depth_m: 8.0
+    sample_offset: 0.5             # sign test at the voxel centre (0: corner, as the reference)
+    num_threads: 2
+
 snapshot:
   top_down_width_px: 1200

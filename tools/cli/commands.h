@@ -12,5 +12,7 @@ void registerSceneCommands(CLI::App& app, Action* run);
 void registerRenderCommand(CLI::App& app, Action* run);
 void registerBenchCommands(CLI::App& app, Action* run);
 void registerMapCommands(CLI::App& app, Action* run);
+/// eval-ssc, and `bench ssc` (after registerBenchCommands).
+void registerSscCommands(CLI::App& app, Action* run);
 
 }  // namespace foresight::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   foresight::cli::registerRenderCommand(app, &run);
   foresight::cli::registerBenchCommands(app, &run);
   foresight::cli::registerMapCommands(app, &run);
+  foresight::cli::registerSscCommands(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,6 +1,11 @@
 #include "foresight/pipeline/camera_paths.h"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
+
+#include "foresight/common/check.h"
+#include "foresight/common/random.h"
 
 namespace foresight {
 
@@ -18,6 +23,88 @@ std::vector<Transform> roomLoopPoses(const Scene& scene, const Transform& T_B_C,
                       Eigen::AngleAxisd(0.15 * std::sin(5 * s), Vec3d::UnitY()))
                          .toRotationMatrix();
     out.push_back(T_W_B * T_B_C);
+  }
+  return out;
+}
+
+void ViewpointSamplerConfig::validate(const std::string& prefix) const {
+  requireInRange(prefix + ".min_height_m", min_height_m, 0.0, 10.0);
+  requireAbove(prefix + ".max_height_m", max_height_m, min_height_m);
+  requireInRange(prefix + ".clearance_m", clearance_m, 0.0, 2.0);
+  requireInRange(prefix + ".tilt_sigma_deg", tilt_sigma_deg, 0.0, 30.0);
+}
+
+namespace {
+
+bool clearOfObstacles(const GroundTruth& gt, const Vec3d& p, double r) {
+  const double v = gt.occupancy.voxel_size_m;
+  const Vec3i lo = voxelIndexOf(p - Vec3d::Constant(r), v), hi = voxelIndexOf(p + Vec3d::Constant(r), v);
+  for (int x = lo.x(); x <= hi.x(); ++x) {
+    for (int y = lo.y(); y <= hi.y(); ++y) {
+      for (int z = lo.z(); z <= hi.z(); ++z) {
+        const Vec3i i(x, y, z);
+        // Distance from p to the voxel's cube.
+        const Vec3d c0 = i.cast<double>() * v, c1 = c0 + Vec3d::Constant(v);
+        const Vec3d d = (c0 - p).cwiseMax(p - c1).cwiseMax(Vec3d::Zero());
+        if (d.norm() > r) continue;
+        if (!gt.occupancy.box.contains(i) || gt.occupancy.isOccupied(i)) return false;
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<Transform> sampleViewpoints(const Scene& scene, const GroundTruth& gt,
+                                        const Transform& T_B_C, int count, uint64_t seed,
+                                        const ViewpointSamplerConfig& config) {
+  config.validate("viewpoints");
+  std::vector<Aabb> rooms;
+  std::vector<double> cumulative_area;
+  double area = 0.0;
+  for (const Room& r : scene.rooms) {
+    rooms.push_back(r.interior);
+    area += std::max(0.0, r.interior.size().x() * r.interior.size().y());
+    cumulative_area.push_back(area);
+  }
+  if (rooms.empty()) {
+    rooms.push_back(scene.bounds);
+    cumulative_area.push_back(1.0);
+    area = 1.0;
+  }
+  Rng rng(hash64(seed, 0x766965u));
+  const double tilt_max = 3.0 * config.tilt_sigma_deg * M_PI / 180.0;
+  auto tilt = [&] {
+    return std::clamp(rng.normal() * config.tilt_sigma_deg * M_PI / 180.0, -tilt_max, tilt_max);
+  };
+  std::vector<Transform> out;
+  for (int k = 0; k < count; ++k) {
+    bool found = false;
+    for (int attempt = 0; attempt < 10000 && !found; ++attempt) {
+      const double pick = rng.uniform(0.0, area);
+      const size_t room = size_t(std::lower_bound(cumulative_area.begin(), cumulative_area.end(),
+                                                  pick) - cumulative_area.begin());
+      const Aabb& b = rooms[std::min(room, rooms.size() - 1)];
+      const Vec3d p(rng.uniform(b.min.x(), b.max.x()), rng.uniform(b.min.y(), b.max.y()),
+                    rng.uniform(config.min_height_m, config.max_height_m));
+      const double yaw = rng.uniform(-M_PI, M_PI), roll = tilt(), pitch = tilt();
+      if (gt.explorableAt(voxelIndexOf(p, gt.occupancy.voxel_size_m)) != Explorable::kFree) continue;
+      if (!clearOfObstacles(gt, p, config.clearance_m)) continue;
+      Transform T_W_B = Transform::Identity();
+      T_W_B.translation() = p;
+      T_W_B.linear() = (Eigen::AngleAxisd(yaw, Vec3d::UnitZ()) *
+                        Eigen::AngleAxisd(pitch, Vec3d::UnitY()) *
+                        Eigen::AngleAxisd(roll, Vec3d::UnitX()))
+                           .toRotationMatrix();
+      out.push_back(T_W_B * T_B_C);
+      found = true;
+    }
+    if (!found) {
+      throw std::runtime_error("scene '" + scene.name +
+                               "': no valid viewpoint found in 10000 tries (clearance " +
+                               std::to_string(config.clearance_m) + " m)");
+    }
   }
   return out;
 }

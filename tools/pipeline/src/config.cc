@@ -17,6 +17,12 @@ void SnapshotConfig::validate(const std::string& prefix) const {
   requireInRange(prefix + ".top_down_width_px", top_down_width_px, 64, 8192);
 }
 
+void SscConfig::validate(const std::string& prefix) const {
+  network.validate(prefix);
+  requireInRange(prefix + ".rate_hz", rate_hz, 0.001, 1000.0);
+  predictor.validate(prefix);
+}
+
 void ForesightConfig::validate() const {
   scene.generator.validate("scene");
   ground_truth.validate("ground_truth");
@@ -24,6 +30,7 @@ void ForesightConfig::validate() const {
   simulator.validate("simulator");
   mapping.mapConfig(ground_truth.voxel_size_m).validate("mapping");
   mapping.integrator.validate("mapping.integrator");
+  ssc.validate("ssc");
   snapshot.validate("snapshot");
 }
 
@@ -200,6 +207,52 @@ void emitMapping(YAML::Emitter& out, const MappingConfig& m) {
   out << YAML::EndMap << YAML::EndMap;
 }
 
+void readSsc(YamlReader r, SscConfig* s) {
+  r.read("model", &s->network.model);
+  r.read("weights", &s->network.weights);
+  r.read("num_threads", &s->network.num_threads);
+  r.read("rate_hz", &s->rate_hz);
+  SscPredictorConfig& p = s->predictor;
+  r.read("view_min_range_m", &p.view_min_range_m);
+  r.read("view_max_range_m", &p.view_max_range_m);
+  YamlReader pl = r.child("placement");
+  pl.read("forward_offset_m", &p.placement.forward_offset_m);
+  pl.read("lateral_offset_m", &p.placement.lateral_offset_m);
+  pl.read("floor_voxels_below", &p.placement.floor_voxels_below);
+  pl.finish();
+  YamlReader e = r.child("encoder");
+  e.read("margin_m", &p.encoder.margin_m);
+  e.read("min_depth_m", &p.encoder.min_depth_m);
+  e.read("max_depth_m", &p.encoder.max_depth_m);
+  e.read("sample_offset", &p.encoder.sample_offset);
+  e.read("num_threads", &p.encoder.num_threads);
+  e.finish();
+  r.finish();
+}
+
+void emitSsc(YAML::Emitter& out, const SscConfig& s) {
+  const SscPredictorConfig& p = s.predictor;
+  out << YAML::Key << "ssc" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "model" << YAML::Value << s.network.model;
+  out << YAML::Key << "weights" << YAML::Value << s.network.weights;
+  out << YAML::Key << "num_threads" << YAML::Value << s.network.num_threads;
+  out << YAML::Key << "rate_hz" << YAML::Value << s.rate_hz;
+  out << YAML::Key << "view_min_range_m" << YAML::Value << p.view_min_range_m;
+  out << YAML::Key << "view_max_range_m" << YAML::Value << p.view_max_range_m;
+  out << YAML::Key << "placement" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "forward_offset_m" << YAML::Value << p.placement.forward_offset_m;
+  out << YAML::Key << "lateral_offset_m" << YAML::Value << p.placement.lateral_offset_m;
+  out << YAML::Key << "floor_voxels_below" << YAML::Value << p.placement.floor_voxels_below;
+  out << YAML::EndMap;
+  out << YAML::Key << "encoder" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "margin_m" << YAML::Value << p.encoder.margin_m;
+  out << YAML::Key << "min_depth_m" << YAML::Value << p.encoder.min_depth_m;
+  out << YAML::Key << "max_depth_m" << YAML::Value << p.encoder.max_depth_m;
+  out << YAML::Key << "sample_offset" << YAML::Value << p.encoder.sample_offset;
+  out << YAML::Key << "num_threads" << YAML::Value << p.encoder.num_threads;
+  out << YAML::EndMap << YAML::EndMap;
+}
+
 void emitVec3(YAML::Emitter& out, const std::string& key, const Vec3d& v) {
   out << YAML::Key << key << YAML::Value << YAML::Flow << std::vector<double>{v.x(), v.y(), v.z()};
 }
@@ -257,6 +310,7 @@ ForesightConfig parseConfig(const std::string& yaml_text, const std::string& sou
   readCamera(r.child("camera"), &c.camera);
   readSimulator(r.child("simulator"), &c.simulator);
   readMapping(r.child("mapping"), &c.mapping);
+  readSsc(r.child("ssc"), &c.ssc);
   YamlReader snap = r.child("snapshot");
   snap.read("top_down_width_px", &c.snapshot.top_down_width_px);
   snap.finish();
@@ -276,7 +330,13 @@ ForesightConfig loadConfig(const std::filesystem::path& path) {
   } catch (const std::runtime_error& e) {
     throw std::invalid_argument(e.what());
   }
-  return parseConfig(text, path.string());
+  ForesightConfig c = parseConfig(text, path.string());
+  // A weight file named relative to the config is found next to it, wherever the run starts.
+  std::filesystem::path w(c.ssc.network.weights);
+  if (!w.empty() && w.is_relative()) {
+    c.ssc.network.weights = (path.parent_path() / w).lexically_normal().string();
+  }
+  return c;
 }
 
 std::string configToYaml(const ForesightConfig& c) {
@@ -328,6 +388,7 @@ std::string configToYaml(const ForesightConfig& c) {
   out << YAML::EndMap << YAML::EndMap;
   emitSimulator(out, c.simulator);
   emitMapping(out, c.mapping);
+  emitSsc(out, c.ssc);
   out << YAML::Key << "snapshot" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "top_down_width_px" << YAML::Value << c.snapshot.top_down_width_px;
   out << YAML::EndMap << YAML::EndMap;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include "foresight/inference/ssc_predictor.h"
 #include "foresight/mapping/tsdf_integrator.h"
 #include "foresight/scenes/ground_truth.h"
 #include "foresight/scenes/house_generator.h"
@@ -37,6 +38,18 @@ struct MappingConfig {
   }
 };
 
+/// Scene completion (DESIGN.md §9): the network, how often it runs, and its input encoding.
+struct SscConfig {
+  /// model "none" (default: the conventional approach, no network is ever loaded) or "palnet".
+  /// A relative weight path is resolved against the config file's folder by loadConfig.
+  SceneCompletionModelConfig network;
+  /// Simulated rate of the SSC model (the thesis's ~1 FPS network).
+  double rate_hz = 1.0;
+  SscPredictorConfig predictor;
+
+  void validate(const std::string& prefix) const;
+};
+
 struct SnapshotConfig {
   int top_down_width_px = 1200;
   void validate(const std::string& prefix) const;
@@ -50,6 +63,7 @@ struct ForesightConfig {
   RgbdCameraConfig camera;
   SimulatorConfig simulator;
   MappingConfig mapping;
+  SscConfig ssc;
   SnapshotConfig snapshot;
 
   /// Throws std::invalid_argument naming the field.

@@ -1,0 +1,182 @@
+// foresight eval-ssc: scene-completion networks scored against ground truth; and
+// foresight bench ssc: encoder and network time per frame on 1 and 2 threads.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include "commands.h"
+#include "common_options.h"
+#include "foresight/pipeline/atomic_file.h"
+#include "foresight/pipeline/scene_io.h"
+#include "foresight/pipeline/ssc_eval.h"
+#include "foresight/sim/rgbd_camera.h"
+
+namespace foresight::cli {
+namespace {
+
+struct ModelOptions {
+  std::vector<std::string> models;
+  std::vector<std::string> weights;
+  std::optional<int> threads;
+};
+
+void addModelOptions(CLI::App* cmd, ModelOptions* o) {
+  cmd->add_option("--model", o->models,
+                  "network to run (repeat for several; default: the config's ssc.model): " +
+                      sceneCompletionModelNames());
+  cmd->add_option("--weights", o->weights, "weight file of each --model, in the same order");
+  cmd->add_option("--threads", o->threads, "libtorch threads (default: ssc.num_threads)")
+      ->check(CLI::Range(1, 256));
+}
+
+std::vector<SscEvalModel> resolveModels(const ModelOptions& o, const ForesightConfig& c) {
+  std::vector<SscEvalModel> out;
+  if (o.models.empty()) {
+    if (!c.ssc.network.enabled()) {
+      throw std::invalid_argument(
+          "no scene-completion model: pass --model palnet --weights FILE, or set ssc.model in "
+          "the config");
+    }
+    out.push_back({c.ssc.network.model, c.ssc.network});
+  } else {
+    if (o.weights.size() != o.models.size()) {
+      throw std::invalid_argument("--weights: give one weight file per --model (" +
+                                  std::to_string(o.models.size()) + " models, " +
+                                  std::to_string(o.weights.size()) + " weight files)");
+    }
+    for (size_t i = 0; i < o.models.size(); ++i) {
+      SceneCompletionModelConfig m = c.ssc.network;
+      m.model = o.models[i];
+      m.weights = o.weights[i];
+      std::string label = o.models[i];
+      for (const auto& prev : out) {
+        if (prev.label == label) label += "#" + std::to_string(i + 1);
+      }
+      out.push_back({label, m});
+    }
+  }
+  for (auto& m : out) {
+    if (o.threads) m.config.num_threads = *o.threads;
+    m.config.validate("--model " + m.label);
+  }
+  return out;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+void registerSscCommands(CLI::App& app, Action* run) {
+  {
+    auto* cmd = app.add_subcommand(
+        "eval-ssc", "score scene-completion networks on frames from generated houses");
+    auto opts = std::make_shared<ConfigOptions>();
+    auto models = std::make_shared<ModelOptions>();
+    auto scenes = std::make_shared<int>(3);
+    auto frames = std::make_shared<int>(4);
+    auto pose_seed = std::make_shared<uint64_t>(1);
+    auto offsets = std::make_shared<std::vector<double>>();
+    auto out = std::make_shared<std::string>();
+    addConfigOptions(cmd, opts.get());
+    addModelOptions(cmd, models.get());
+    cmd->add_option("--scenes", *scenes, "houses, seeds scene-seed .. scene-seed + N - 1")
+        ->check(CLI::Range(1, 100000));
+    cmd->add_option("--frames-per-scene", *frames, "viewpoints per house")
+        ->check(CLI::Range(1, 100000));
+    cmd->add_option("--pose-seed", *pose_seed, "seed of the viewpoints");
+    cmd->add_option("--forward-offset", *offsets,
+                    "volume placements to compare (ssc.placement.forward_offset_m), repeatable");
+    cmd->add_option("--out", *out, "output folder (frames.csv, summary.csv, summary.md)")
+        ->required();
+    cmd->callback([=] {
+      *run = [=] {
+        SscEvalSpec spec;
+        spec.config = resolveConfig(*opts);
+        for (int i = 0; i < *scenes; ++i) spec.scene_seeds.push_back(spec.config.scene.seed + uint64_t(i));
+        spec.frames_per_scene = *frames;
+        spec.pose_seed = *pose_seed;
+        spec.forward_offsets = *offsets;
+        for (double o : spec.forward_offsets) {
+          SscPlacementConfig p;
+          p.forward_offset_m = o;
+          p.validate("--forward-offset");
+        }
+        const std::vector<SscEvalModel> m = resolveModels(*models, spec.config);
+        const SscEvalResult r = runSscEvaluation(
+            spec, m, [](const std::string& line) { std::printf("%s\n", line.c_str()); std::fflush(stdout); });
+        const std::string table = formatSscEvalTable(r);
+        writeSscEvalCsv(*out, r);
+        writeFileAtomic(std::filesystem::path(*out) / "summary.md", table);
+        writeFileAtomic(std::filesystem::path(*out) / "config.yaml", configToYaml(spec.config));
+        std::printf("\n%s\nwrote %s/{frames.csv,summary.csv,summary.md,config.yaml}\n",
+                    table.c_str(), out->c_str());
+      };
+    });
+  }
+  CLI::App* bench = app.get_subcommand("bench");
+  auto* cmd = bench->add_subcommand("ssc", "SSC encoder and network time per frame");
+  auto opts = std::make_shared<ConfigOptions>();
+  auto models = std::make_shared<ModelOptions>();
+  auto frames = std::make_shared<int>(3);
+  addConfigOptions(cmd, opts.get());
+  addModelOptions(cmd, models.get());
+  cmd->add_option("--frames", *frames, "frames timed per setting (median reported)")
+      ->check(CLI::Range(1, 1000));
+  cmd->callback([=] {
+    *run = [=] {
+      const ForesightConfig c = resolveConfig(*opts);
+      const Scene scene = resolveScene(c.scene);
+      const GroundTruth gt = computeGroundTruth(scene, c.ground_truth);
+      const RgbdCamera camera(scene, c.camera);
+      const auto poses = sampleViewpoints(scene, gt, c.camera.T_B_C, *frames, c.seed,
+                                          ViewpointSamplerConfig{});
+      std::vector<RgbdFrame> shots;
+      for (size_t i = 0; i < poses.size(); ++i) shots.push_back(camera.render(poses[i], c.seed, i));
+      std::printf("scene '%s', %d frames of %dx%d, median per frame\n\n", scene.name.c_str(),
+                  *frames, c.camera.intrinsics.width, c.camera.intrinsics.height);
+      std::printf("| stage | threads | ms/frame |\n|---|---|---|\n");
+      std::vector<SscInput> inputs;
+      for (int threads : {1, 2}) {
+        SscEncoderConfig e = c.ssc.predictor.encoder;
+        e.num_threads = threads;
+        std::vector<double> ms;
+        inputs.clear();
+        for (const RgbdFrame& f : shots) {
+          const SscVolume vol = placeSscVolume(f.T_W_C, c.ssc.predictor.placement,
+                                               c.ground_truth.voxel_size_m);
+          const auto t0 = std::chrono::steady_clock::now();
+          inputs.push_back(encodeSscFrame(f.depth, c.camera.intrinsics, f.T_W_C, vol, e));
+          ms.push_back(msSince(t0));
+        }
+        std::printf("| encode (flipped TSDF + pixel index) | %d | %.1f |\n", threads, median(ms));
+      }
+      std::vector<SscEvalModel> m;
+      if (!models->models.empty() || c.ssc.network.enabled()) m = resolveModels(*models, c);
+      for (const SscEvalModel& model : m) {
+        for (int threads : {1, 2}) {
+          SceneCompletionModelConfig mc = model.config;
+          mc.num_threads = threads;
+          auto net = loadSceneCompletionModel(mc);
+          net->predictLogits(inputs.front());  // warm-up: first-call allocations
+          std::vector<double> ms;
+          for (const SscInput& in : inputs) {
+            const auto t0 = std::chrono::steady_clock::now();
+            net->predictLogits(in);
+            ms.push_back(msSince(t0));
+          }
+          std::printf("| forward %s | %d | %.1f |\n", model.label.c_str(), threads, median(ms));
+        }
+      }
+      if (m.empty()) std::printf("\n(no network timed: pass --model palnet --weights FILE)\n");
+    };
+  });
+}
+
+}  // namespace foresight::cli
