@@ -38,7 +38,9 @@ target_link_libraries(test_palnet PRIVATE foresight::inference foresight::pipeli
                       ${TORCH_LIBRARIES} GTest::gtest nlohmann_json::nlohmann_json)
 target_include_directories(test_palnet PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/inference/src)
-target_compile_definitions(test_palnet PRIVATE FORESIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(test_palnet PRIVATE FORESIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           FORESIGHT_CLI_PATH="$<TARGET_FILE:foresight>")
+add_dependencies(test_palnet foresight)
 foresight_configure_target(test_palnet)
 gtest_discover_tests(test_palnet PROPERTIES LABELS torch DISCOVERY_TIMEOUT 60
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -1,6 +1,7 @@
 #include "foresight/inference/ssc_encoder.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "foresight/common/check.h"
@@ -20,13 +21,6 @@ void SscEncoderConfig::validate(const std::string& prefix) const {
 namespace {
 
 bool validDepth(float d) { return std::isfinite(d) && d > 0.0f; }
-
-// The camera-frame point of world point p (R^T (p − t)), in the reference's operation order.
-inline Vec3d worldToCamera(const Mat3d& R, const Vec3d& t, const Vec3d& p_W) {
-  const double x = p_W.x() - t.x(), y = p_W.y() - t.y(), z = p_W.z() - t.z();
-  return Vec3d(R(0, 0) * x + R(1, 0) * y + R(2, 0) * z, R(0, 1) * x + R(1, 1) * y + R(2, 1) * z,
-               R(0, 2) * x + R(1, 2) * y + R(2, 2) * z);
-}
 
 }  // namespace
 
@@ -82,32 +76,53 @@ SscInput encodeSscFrame(const DepthImage& depth, const CameraIntrinsics& K,
   const float region_sq = float(region) * float(region);
   std::vector<float> d2 = squaredDistanceTransform(surface, kSscFineDims, region_sq, threads);
 
-  // 3. Sign test and flip, written into the distance buffer.
+  // 3. Sign test and flip, written into the distance buffer. Camera coordinates are
+  //    R^T (p − t) summed over world x, y, z in that order, as the reference does, with the
+  //    per-axis products precomputed (the same operations, so the same roundings).
   const double unit = volume.fineVoxelM();
   const double off = config.sample_offset;
   const float min_d = float(config.min_depth_m), max_d = float(config.max_depth_m);
+  std::array<int, 3> tensor_axis_of_world{};
+  for (int n = 0; n < 3; ++n) tensor_axis_of_world[size_t(volume.worldAxis(n))] = n;
+  // prod[k][w][i]: R(w, k) · (p_w − t_w) for index i along the tensor axis of world axis w.
+  std::array<std::array<std::vector<double>, 3>, 3> prod;
+  for (int w = 0; w < 3; ++w) {
+    const int n = tensor_axis_of_world[size_t(w)];
+    for (int k = 0; k < 3; ++k) prod[size_t(k)][size_t(w)].resize(size_t(kSscFineDims[size_t(n)]));
+    for (int i = 0; i < kSscFineDims[size_t(n)]; ++i) {
+      Vec3d q = Vec3d::Zero();
+      q[n] = (double(i) + off) * unit;
+      const double d = volume.toWorld(q)[w] - t[w];
+      for (int k = 0; k < 3; ++k) prod[size_t(k)][size_t(w)][size_t(i)] = R(w, k) * d;
+    }
+  }
   parallelFor(threads, [&](int k) {
     const auto [a0, a1] = shareOf(kSscFineDims[0], k, threads);
+    std::array<int, 3> idx{};  // index along the tensor axis of world x, y, z
     for (int64_t a = a0; a < a1; ++a) {
       for (int b = 0; b < kSscFineDims[1]; ++b) {
         for (int c = 0; c < kSscFineDims[2]; ++c) {
-          const int64_t idx = SscVolume::fineTensorIndex(int(a), b, c);
-          float& out = d2[size_t(idx)];
-          if (surface[size_t(idx)]) {
+          const int64_t vox = SscVolume::fineTensorIndex(int(a), b, c);
+          float& out = d2[size_t(vox)];
+          if (surface[size_t(vox)]) {
             out = kSscSurface;
             continue;
           }
-          const Vec3d q((double(a) + off) * unit, (double(b) + off) * unit,
-                        (double(c) + off) * unit);
-          const Vec3d p_C = worldToCamera(R, t, volume.toWorld(q));
+          const int abc[3] = {int(a), b, c};
+          for (int w = 0; w < 3; ++w) idx[size_t(w)] = abc[tensor_axis_of_world[size_t(w)]];
+          auto cam = [&](int kk) {
+            const auto& pk = prod[size_t(kk)];
+            return (pk[0][size_t(idx[0])] + pk[1][size_t(idx[1])]) + pk[2][size_t(idx[2])];
+          };
           float flipped = kSscUnseen;
-          if (p_C.z() > 0.0) {
-            const double pu = std::floor(K.fx * (p_C.x() / p_C.z()) + K.cx);
-            const double pv = std::floor(K.fy * (p_C.y() / p_C.z()) + K.cy);
+          const double zc = cam(2);
+          if (zc > 0.0) {
+            const double pu = std::floor(K.fx * (cam(0) / zc) + K.cx);
+            const double pv = std::floor(K.fy * (cam(1) / zc) + K.cy);
             if (pu >= 0 && pu < W && pv >= 0 && pv < H) {
               const float dm = depth.data[size_t(pv) * size_t(W) + size_t(pu)];
               if (std::isfinite(dm) && dm >= min_d && dm <= max_d) {
-                const double diff = double(dm) - p_C.z();
+                const double diff = double(dm) - zc;
                 const double sign = std::abs(diff) < 1e-4 ? 1.0 : (diff > 0 ? 1.0 : -1.0);
                 const double mag =
                     out < region_sq ? std::min(1.0, double(std::sqrt(out)) / region) : 1.0;

@@ -259,6 +259,26 @@ TEST(PalnetWeights, WrongArchitectureNamesTheTensor) {
   EXPECT_NE(dtype.find("'fc12.bias' is Double, expected float32"), std::string::npos) << dtype;
 }
 
+TEST(EvalSscCommand, ScoresPalnetOnAGeneratedHouseAndWritesItsTables) {
+  FORESIGHT_REQUIRE_SHARED_DIR();
+  test::TempDir tmp;
+  const std::string cmd = std::string(FORESIGHT_CLI_PATH) +
+                          " eval-ssc --preset apartment --scenes 1 --frames-per-scene 1 "
+                          "--model palnet --weights " +
+                          (models() / "palnet_nyu.pt").string() + " --out " +
+                          tmp.path().string() + " > " + (tmp.path() / "log.txt").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  std::ifstream summary(tmp.path() / "summary.csv");
+  std::string header, row;
+  std::getline(summary, header);
+  std::getline(summary, row);
+  EXPECT_EQ(header.rfind("model,forward_offset_m,frames,evaluated_voxels,sc_precision", 0), 0u);
+  EXPECT_EQ(row.rfind("palnet,0,1,", 0), 0u) << row;
+  for (const char* f : {"frames.csv", "summary.md", "config.yaml"}) {
+    EXPECT_TRUE(std::filesystem::exists(tmp.path() / f)) << f;
+  }
+}
+
 }  // namespace
 }  // namespace foresight
 

@@ -76,6 +76,30 @@ TEST(Cli, BadInputExitsNonZeroNamingTheProblemAndKeepsResults) {
   }
 }
 
+TEST(Cli, EvalSscNeedsAModelAndReadableWeights) {
+  test::TempDir tmp;
+  const auto out = tmp.path() / "eval";
+  auto r = run("eval-ssc --scenes 1 --frames-per-scene 1 --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("no scene-completion model: pass --model palnet --weights FILE"),
+            std::string::npos)
+      << r.output;
+  r = run("eval-ssc --model palnet --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--weights: give one weight file per --model"), std::string::npos)
+      << r.output;
+  const auto missing = tmp.path() / "missing.pt";
+  r = run("eval-ssc --model palnet --weights " + missing.string() + " --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find(missing.string() + ": cannot open the weight file"), std::string::npos)
+      << r.output;
+  r = run("eval-ssc --model sscnet --weights x.pt --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("'sscnet' is not a model; allowed: none, palnet"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out)) << "nothing is written before the inputs are valid";
+}
+
 TEST(Cli, RenderWritesFrameAndSnapshots) {
   test::TempDir tmp;
   const auto r = run("render --config " + (test::sourceDir() / "config/default.yaml").string() +

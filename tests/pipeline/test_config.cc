@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "foresight/pipeline/config.h"
+#include "foresight/pipeline/ssc_setup.h"
 #include "test_paths.h"
 
 namespace foresight {
@@ -74,6 +77,48 @@ TEST(Config, VehicleParametersAreReadAndCheckedByName) {
             std::string::npos);
   EXPECT_NE(errorOf("simulator:\n  collision_policy: bounce\n").find("allowed: stop, continue"),
             std::string::npos);
+}
+
+TEST(Config, SceneCompletionSectionIsReadAndChecked) {
+  const ForesightConfig d;
+  EXPECT_EQ(d.ssc.network.model, "none");
+  const ForesightConfig c = parseConfig(
+      "ssc:\n  model: palnet\n  weights: /w/palnet.pt\n  rate_hz: 2\n  placement:\n"
+      "    forward_offset_m: 0.5\n  encoder:\n    margin_m: 0.04\n",
+      "cfg.yaml");
+  EXPECT_EQ(c.ssc.network.model, "palnet");
+  EXPECT_EQ(c.ssc.rate_hz, 2.0);
+  EXPECT_EQ(c.ssc.predictor.placement.forward_offset_m, 0.5);
+  EXPECT_EQ(c.ssc.predictor.encoder.margin_m, 0.04);
+  EXPECT_EQ(configToYaml(parseConfig(configToYaml(c), "back")), configToYaml(c));
+  EXPECT_NE(errorOf("ssc:\n  model: sscnet\n").find(
+                "cfg.yaml: ssc.model: 'sscnet' is not a model; allowed: none, palnet"),
+            std::string::npos)
+      << errorOf("ssc:\n  model: sscnet\n");
+  EXPECT_NE(errorOf("ssc:\n  model: palnet\n").find("cfg.yaml: ssc.weights: a weight file is required"),
+            std::string::npos);
+  EXPECT_NE(errorOf("ssc:\n  encoder:\n    sample_offset: 2\n").find("ssc.encoder.sample_offset"),
+            std::string::npos);
+  EXPECT_NE(errorOf("ssc:\n  placement:\n    floor_voxels_below: -1\n")
+                .find("ssc.placement.floor_voxels_below"),
+            std::string::npos);
+}
+
+TEST(Config, RelativeWeightsAreFoundNextToTheConfigFile) {
+  test::TempDir dir;
+  std::filesystem::create_directories(dir.path() / "exp");
+  std::ofstream(dir.path() / "exp" / "c.yaml") << "ssc:\n  model: palnet\n  weights: ../models/w.pt\n";
+  const ForesightConfig c = loadConfig(dir.path() / "exp" / "c.yaml");
+  EXPECT_EQ(c.ssc.network.weights, (dir.path() / "models" / "w.pt").string());
+}
+
+TEST(Config, WithoutAModelNoNetworkIsEverLoaded) {
+  ForesightConfig c;
+  c.ssc.network.weights = "/nonexistent/weights.pt";  // would fail if anything read it
+  EXPECT_EQ(makeSscPredictor(c), nullptr);
+  c.ssc.network.model = "palnet";
+  const std::string e = test::invalidArgumentMessage([&] { makeSscPredictor(c); });
+  EXPECT_NE(e.find("/nonexistent/weights.pt: cannot open the weight file"), std::string::npos) << e;
 }
 
 TEST(Config, MissingFileIsAnError) {

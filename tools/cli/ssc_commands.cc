@@ -2,9 +2,11 @@
 // foresight bench ssc: encoder and network time per frame on 1 and 2 threads.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "commands.h"
+#include "foresight/inference/distance_transform.h"
 #include "common_options.h"
 #include "foresight/pipeline/atomic_file.h"
 #include "foresight/pipeline/scene_io.h"
@@ -156,6 +158,17 @@ void registerSscCommands(CLI::App& app, Action* run) {
           ms.push_back(msSince(t0));
         }
         std::printf("| encode (flipped TSDF + pixel index) | %d | %.1f |\n", threads, median(ms));
+        // Its distance-transform stage alone, on the same surfaces.
+        std::vector<double> dt_ms;
+        for (const SscInput& in : inputs) {
+          std::vector<uint8_t> surface(in.tsdf.size());
+          for (size_t i = 0; i < surface.size(); ++i) surface[i] = in.tsdf[i] == kSscSurface;
+          const double r = std::round(e.margin_m / in.volume.fineVoxelM());
+          const auto t0 = std::chrono::steady_clock::now();
+          squaredDistanceTransform(surface, kSscFineDims, float(r * r), threads);
+          dt_ms.push_back(msSince(t0));
+        }
+        std::printf("| of which: distance transform | %d | %.1f |\n", threads, median(dt_ms));
       }
       std::vector<SscEvalModel> m;
       if (!models->models.empty() || c.ssc.network.enabled()) m = resolveModels(*models, c);
