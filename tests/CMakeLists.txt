@@ -26,6 +26,7 @@ target_compile_definitions(test_pipeline PRIVATE
                            FORESIGHT_CLI_PATH="$<TARGET_FILE:foresight>")
 add_dependencies(test_pipeline foresight)
 foresight_test(test_mapping SOURCES mapping/test_tsdf.cc mapping/test_map_metrics.cc
+               mapping/test_predicted_map.cc
                DEPS foresight::mapping foresight::sim)
 foresight_test(test_inference SOURCES inference/test_ssc_encoder.cc inference/test_ssc_evaluation.cc
                DEPS foresight::inference foresight::sim)

@@ -46,6 +46,25 @@ uint8_t SscPrediction::argmaxClass(int64_t coarse) const {
   return uint8_t(best);
 }
 
+std::vector<VoxelPrediction> fusionInputs(const SscPrediction& prediction, const Vec3d& camera_W) {
+  std::vector<VoxelPrediction> out;
+  for (int64_t l = 0; l < kSscCoarseCount; ++l) {
+    if (!prediction.in_view[size_t(l)]) continue;
+    const Vec3i k = SscVolume::coarseFromIndex(l);
+    VoxelPrediction p;
+    p.voxel = prediction.volume.mapVoxelOf(k);
+    p.p_occupied = prediction.occupancyProbability(l);
+    int best = 1;
+    for (int c = 2; c < kNumSemanticClasses; ++c) {
+      if (prediction.probability(c, l) > prediction.probability(best, l)) best = c;
+    }
+    p.occupied_class = uint8_t(best);
+    p.distance_m = float((prediction.volume.coarseCenter_W(k) - camera_W).norm());
+    out.push_back(p);
+  }
+  return out;
+}
+
 SscPredictor::SscPredictor(const SscPredictorConfig& config, const CameraIntrinsics& intrinsics,
                            double map_voxel_m, std::unique_ptr<SceneCompletionModel> model)
     : config_(config),

@@ -6,6 +6,7 @@
 #include "analytic_scenes.h"
 #include "foresight/inference/ssc_evaluation.h"
 #include "foresight/inference/scene_completion_model.h"
+#include "foresight/inference/ssc_predictor.h"
 
 namespace foresight {
 namespace {
@@ -108,6 +109,30 @@ TEST(SceneCompletionModelConfig, RejectsUnknownModelsAndMissingWeights) {
   EXPECT_THROW(c.validate("ssc"), std::invalid_argument);
   c.weights = "w.pt";
   EXPECT_NO_THROW(c.validate("ssc"));
+}
+
+TEST(FusionInputs, OnlyVoxelsInViewAreHandedToTheFusion) {
+  const SscVolume vol(Vec3d(-0.8, -0.8, -0.08), {0, 2, 1}, {1, 1, 1}, 0.02);
+  SscPrediction p{vol, std::vector<float>(size_t(kNumSemanticClasses * kSscCoarseCount), 0.0f),
+                  std::vector<uint8_t>(size_t(kSscCoarseCount), 0)};
+  // Voxel 7: 70 % sofa; voxel 11: 90 % empty; voxel 20: sofa but out of view.
+  auto setP = [&](int64_t l, int cls, float v) { p.probabilities[size_t(cls * kSscCoarseCount + l)] = v; };
+  setP(7, 0, 0.3f);
+  setP(7, int(SemanticClass::kSofa), 0.6f);
+  setP(7, int(SemanticClass::kTable), 0.1f);
+  setP(11, 0, 0.9f);
+  setP(11, int(SemanticClass::kWall), 0.1f);
+  setP(20, int(SemanticClass::kSofa), 1.0f);
+  p.in_view[7] = p.in_view[11] = 1;
+  const Vec3d cam(0.0, 0.0, 1.0);
+  const auto in = fusionInputs(p, cam);
+  ASSERT_EQ(in.size(), 2u);
+  EXPECT_EQ(in[0].voxel, vol.mapVoxelOf(SscVolume::coarseFromIndex(7)));
+  EXPECT_NEAR(in[0].p_occupied, 0.7f, 1e-6);
+  EXPECT_EQ(in[0].occupied_class, uint8_t(SemanticClass::kSofa));
+  EXPECT_NEAR(in[0].distance_m, (vol.coarseCenter_W(SscVolume::coarseFromIndex(7)) - cam).norm(), 1e-5);
+  EXPECT_NEAR(in[1].p_occupied, 0.1f, 1e-6);
+  EXPECT_EQ(in[1].occupied_class, uint8_t(SemanticClass::kWall));
 }
 
 TEST(Softmax, ProbabilitiesSumToOneAndKeepTheOrder) {

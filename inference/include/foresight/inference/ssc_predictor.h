@@ -5,6 +5,7 @@
 
 #include "foresight/common/image.h"
 #include "foresight/inference/scene_completion_model.h"
+#include "foresight/mapping/predicted_map.h"
 
 namespace foresight {
 
@@ -37,6 +38,10 @@ struct SscPrediction {
     return volume.mapVoxelOf(SscVolume::coarseFromIndex(coarse));
   }
 };
+
+/// The voxels of `prediction` a fusion may touch — only those in view — with p_occ, the most
+/// probable occupied class and the distance of the voxel centre from `camera_W`.
+std::vector<VoxelPrediction> fusionInputs(const SscPrediction& prediction, const Vec3d& camera_W);
 
 class SscPredictor {
  public:

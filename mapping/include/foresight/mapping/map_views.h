@@ -1,0 +1,65 @@
+#pragma once
+/// Map views (DESIGN.md §6, thesis Table 3.1): what one planning stage sees of the measured and
+/// predicted maps, and the six approaches that pick a view per stage.
+#include <string>
+#include <vector>
+
+#include "foresight/mapping/predicted_map.h"
+#include "foresight/mapping/tsdf_map.h"
+
+namespace foresight {
+
+enum class MapViewKind { kMeasured, kPredicted, kHierarchical, kHierarchical2 };
+
+/// Names: measured, predicted, hierarchical, hierarchical2.
+std::string mapViewName(MapViewKind k);
+MapViewKind parseMapView(const std::string& name, const std::string& field);
+
+/// Where a view's answer for a voxel came from.
+enum class VoxelSource : uint8_t { kNone = 0, kMeasured = 1, kPredicted = 2 };
+
+/// One view over a measured map and (except for `measured`) a predicted map. Views hold
+/// pointers: both maps must outlive them.
+class MapView : public VoxelStateQuery {
+ public:
+  /// `predicted` may be null only for kMeasured. `confidence_threshold` is hierarchical2's.
+  MapView(MapViewKind kind, const TsdfMap* measured, const PredictedMap* predicted,
+          double confidence_threshold = 0.95);
+
+  MapViewKind kind() const { return kind_; }
+  /// measured: the TSDF state. predicted: the predicted map's state. hierarchical: measured if
+  /// observed there, else predicted. hierarchical2: measured if observed, else the prediction
+  /// only where σ(|L|) ≥ threshold (free and occupied alike), else UNKNOWN.
+  VoxelState state(const Vec3i& voxel) const override;
+  /// The state and which map gave it.
+  VoxelState state(const Vec3i& voxel, VoxelSource* source) const;
+  /// Probability that the returned state is right: 1 for measured voxels, σ(|L|) for predicted
+  /// ones, 0.5 for UNKNOWN.
+  double confidence(const Vec3i& voxel) const;
+  uint8_t label(const Vec3i& voxel) const override;
+  bool hasLabels() const override { return predicted_ != nullptr; }
+
+ private:
+  MapViewKind kind_;
+  const TsdfMap* measured_;
+  const PredictedMap* predicted_;
+  float min_abs_log_odds_;
+};
+
+/// A planning approach: the view for traversability checks and the view for information gain.
+struct Approach {
+  std::string name;
+  MapViewKind traversability;
+  MapViewKind information;
+  /// True if the approach needs the predicted map (and so a scene-completion model).
+  bool usesPrediction() const {
+    return traversability != MapViewKind::kMeasured || information != MapViewKind::kMeasured;
+  }
+};
+
+/// The six approaches of Table 3.1, from conventional to over_optimistic.
+const std::vector<Approach>& allApproaches();
+/// Throws std::invalid_argument naming `field` and the allowed names.
+const Approach& approachByName(const std::string& name, const std::string& field);
+
+}  // namespace foresight

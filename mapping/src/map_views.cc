@@ -1,0 +1,105 @@
+#include "foresight/mapping/map_views.h"
+
+#include <cmath>
+
+#include "foresight/common/check.h"
+
+namespace foresight {
+
+std::string mapViewName(MapViewKind k) {
+  switch (k) {
+    case MapViewKind::kMeasured: return "measured";
+    case MapViewKind::kPredicted: return "predicted";
+    case MapViewKind::kHierarchical: return "hierarchical";
+    case MapViewKind::kHierarchical2: return "hierarchical2";
+  }
+  return "?";
+}
+
+MapViewKind parseMapView(const std::string& name, const std::string& field) {
+  for (MapViewKind k : {MapViewKind::kMeasured, MapViewKind::kPredicted, MapViewKind::kHierarchical,
+                        MapViewKind::kHierarchical2}) {
+    if (mapViewName(k) == name) return k;
+  }
+  throwInvalid(field, "got '" + name + "', allowed: measured, predicted, hierarchical, hierarchical2");
+}
+
+MapView::MapView(MapViewKind kind, const TsdfMap* measured, const PredictedMap* predicted,
+                 double confidence_threshold)
+    : kind_(kind),
+      measured_(measured),
+      predicted_(predicted),
+      min_abs_log_odds_(float(logit(confidence_threshold))) {
+  FORESIGHT_CHECK(measured_ != nullptr, "a map view needs the measured map");
+  FORESIGHT_CHECK(kind == MapViewKind::kMeasured || predicted_ != nullptr,
+                  "this map view needs the predicted map");
+}
+
+VoxelState MapView::state(const Vec3i& voxel) const {
+  VoxelSource s;
+  return state(voxel, &s);
+}
+
+VoxelState MapView::state(const Vec3i& voxel, VoxelSource* source) const {
+  *source = VoxelSource::kNone;
+  if (kind_ != MapViewKind::kPredicted) {
+    const VoxelState m = measured_->state(voxel);
+    if (m != VoxelState::kUnknown || kind_ == MapViewKind::kMeasured) {
+      if (m != VoxelState::kUnknown) *source = VoxelSource::kMeasured;
+      return m;
+    }
+  }
+  const VoxelState p = predicted_->state(voxel);
+  if (p == VoxelState::kUnknown) return p;
+  if (kind_ == MapViewKind::kHierarchical2 &&
+      std::abs(predicted_->logOdds(voxel)) < min_abs_log_odds_) {
+    return VoxelState::kUnknown;
+  }
+  *source = VoxelSource::kPredicted;
+  return p;
+}
+
+double MapView::confidence(const Vec3i& voxel) const {
+  VoxelSource s;
+  state(voxel, &s);
+  switch (s) {
+    case VoxelSource::kMeasured: return 1.0;
+    case VoxelSource::kPredicted: return sigmoid(std::abs(predicted_->logOdds(voxel)));
+    case VoxelSource::kNone: break;
+  }
+  return 0.5;
+}
+
+uint8_t MapView::label(const Vec3i& voxel) const {
+  VoxelSource s;
+  const VoxelState st = state(voxel, &s);
+  if (st == VoxelState::kUnknown) return kUnknownLabel;
+  if (st == VoxelState::kFree) return uint8_t(SemanticClass::kEmpty);
+  // Occupied: the predicted map's class where it has one (the TSDF has no classes).
+  if (predicted_ && predicted_->state(voxel) == VoxelState::kOccupied) return predicted_->label(voxel);
+  return kUnknownLabel;
+}
+
+const std::vector<Approach>& allApproaches() {
+  using K = MapViewKind;
+  static const std::vector<Approach> kApproaches = {
+      {"conventional", K::kMeasured, K::kMeasured},
+      {"conservative", K::kMeasured, K::kHierarchical},
+      {"conservative_plus", K::kMeasured, K::kPredicted},
+      {"cautiously_optimistic", K::kHierarchical2, K::kHierarchical2},
+      {"optimistic", K::kHierarchical, K::kHierarchical},
+      {"over_optimistic", K::kPredicted, K::kPredicted},
+  };
+  return kApproaches;
+}
+
+const Approach& approachByName(const std::string& name, const std::string& field) {
+  std::string names;
+  for (const Approach& a : allApproaches()) {
+    if (a.name == name) return a;
+    names += (names.empty() ? "" : ", ") + a.name;
+  }
+  throwInvalid(field, "got '" + name + "', allowed: " + names);
+}
+
+}  // namespace foresight
