@@ -104,5 +104,15 @@ ssc:                               # scene completion (DESIGN.md §9)
     sample_offset: 0.5             # sign test at the voxel centre (0: corner, as the reference)
     num_threads: 2
 
+fusion:                            # the predicted map (DESIGN.md §5, thesis eqs. 3.6-3.10)
+  strategy: weighted               # log_odds | naive | scfusion | weighted | counting
+  p_occupied_const: 0.675          # weighted / counting: constant occupied probability
+  p_free_const: 0.45               # weighted / counting: constant free probability
+  p_scfusion: 0.51                 # scfusion's constant (Wu et al. 2021)
+  clamp_min_probability: 0.12      # log-odds clamps
+  clamp_max_probability: 0.97
+  decay_distance_m: 0              # > 0: updates scaled by exp(-d / decay), d from the camera
+  confidence_threshold: 0.95       # hierarchical2 trusts sigma(|L|) >= this
+
 snapshot:
   top_down_width_px: 1200

@@ -16,6 +16,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libassimp-dev
   libopen3d-dev liboctomap-dev
+  gnuplot-nox
 )
 
 missing=()

@@ -21,7 +21,8 @@ foresight_test(test_sim SOURCES sim/test_rgbd_camera.cc sim/test_quadrotor.cc DE
 foresight_test(test_render SOURCES render/test_offscreen_renderer.cc
                DEPS foresight::render foresight::sim)
 foresight_test(test_pipeline SOURCES pipeline/test_config.cc pipeline/test_scene_io.cc
-               pipeline/test_cli.cc pipeline/test_map_io.cc DEPS foresight::pipeline)
+               pipeline/test_cli.cc pipeline/test_map_io.cc pipeline/test_fusion_study.cc
+               DEPS foresight::pipeline)
 target_compile_definitions(test_pipeline PRIVATE
                            FORESIGHT_CLI_PATH="$<TARGET_FILE:foresight>")
 add_dependencies(test_pipeline foresight)

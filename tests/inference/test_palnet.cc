@@ -279,6 +279,36 @@ TEST(EvalSscCommand, ScoresPalnetOnAGeneratedHouseAndWritesItsTables) {
   }
 }
 
+TEST(FusionStudyCommand, AShortTourIsReproducibleAndWritesEveryOutput) {
+  FORESIGHT_REQUIRE_SHARED_DIR();
+  test::TempDir tmp;
+  auto runOnce = [&](const std::string& name) {
+    const auto out = tmp.path() / name;
+    const std::string cmd = std::string(FORESIGHT_CLI_PATH) +
+                            " fusion-study --preset apartment --max-duration 3 --sample-period 1 "
+                            "--model palnet --weights " +
+                            (models() / "palnet_nyu.pt").string() + " --out " + out.string() +
+                            " > " + (tmp.path() / (name + ".log")).string() + " 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    return out;
+  };
+  const auto a = runOnce("a"), b = runOnce("b");
+  for (const char* f : {"config.yaml", "metrics.csv", "summary.md", "metrics.png",
+                        "ground_truth.png", "measured.png", "predicted_weighted.png",
+                        "predicted_scfusion.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(a / f)) << f;
+  }
+  auto read = [](const std::filesystem::path& p) {
+    std::ifstream f(p);
+    return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  };
+  const std::string metrics = read(a / "metrics.csv");
+  EXPECT_EQ(metrics, read(b / "metrics.csv")) << "same config and seed, same record";
+  // 4 completions (t = 0, 1, 2, 3 s) fused: the predicted maps hold voxels, SCFusion no free.
+  EXPECT_NE(read(a / "summary.md").find("4 scene completions"), std::string::npos);
+  EXPECT_NE(metrics.find("3.00,scfusion,predicted,all,"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace foresight
 

@@ -9,6 +9,7 @@
 #include "foresight/inference/distance_transform.h"
 #include "common_options.h"
 #include "foresight/pipeline/atomic_file.h"
+#include "foresight/pipeline/fusion_study.h"
 #include "foresight/pipeline/scene_io.h"
 #include "foresight/pipeline/ssc_eval.h"
 #include "foresight/sim/rgbd_camera.h"
@@ -119,6 +120,48 @@ void registerSscCommands(CLI::App& app, Action* run) {
         writeFileAtomic(std::filesystem::path(*out) / "config.yaml", configToYaml(spec.config));
         std::printf("\n%s\nwrote %s/{frames.csv,summary.csv,summary.md,config.yaml}\n",
                     table.c_str(), out->c_str());
+      };
+    });
+  }
+  {
+    auto* cmd = app.add_subcommand(
+        "fusion-study", "fly a scripted tour, fuse completions with every strategy, compare maps");
+    auto opts = std::make_shared<ConfigOptions>();
+    auto models = std::make_shared<ModelOptions>();
+    auto strategies = std::make_shared<std::vector<std::string>>();
+    auto period = std::make_shared<double>(10.0);
+    auto max_duration = std::make_shared<double>(0.0);
+    auto out = std::make_shared<std::string>();
+    addConfigOptions(cmd, opts.get());
+    addModelOptions(cmd, models.get());
+    cmd->add_option("--strategy", *strategies,
+                    "fusion strategies to compare (repeatable; default all five)");
+    cmd->add_option("--sample-period", *period, "simulated seconds between metric samples")
+        ->check(CLI::Range(0.1, 3600.0));
+    cmd->add_option("--max-duration", *max_duration, "stop the tour after this many seconds")
+        ->check(CLI::Range(0.0, 36000.0));
+    cmd->add_option("--out", *out, "output folder")->required();
+    cmd->callback([=] {
+      *run = [=] {
+        FusionStudySpec spec;
+        spec.config = resolveConfig(*opts);
+        if (!models->models.empty() || models->threads) {
+          const std::vector<SscEvalModel> m = resolveModels(*models, spec.config);
+          if (m.size() != 1) throw std::invalid_argument("--model: the fusion study runs one model");
+          spec.config.ssc.network = m.front().config;
+        }
+        if (!strategies->empty()) {
+          spec.strategies.clear();
+          for (const std::string& n : *strategies) spec.strategies.push_back(parseFusionStrategy(n, "--strategy"));
+        }
+        spec.sample_period_s = *period;
+        spec.max_duration_s = *max_duration;
+        const FusionStudySummary s = runFusionStudy(
+            spec, *out, [](const std::string& line) { std::printf("%s\n", line.c_str()); std::fflush(stdout); });
+        std::printf("\n%s\n%.1f s simulated in %.1f s wall (%d frames, %d completions, %d "
+                    "collisions); wrote %s/{summary.md,metrics.csv,metrics.png,*.png,config.yaml}\n",
+                    formatFusionStudyTable(s).c_str(), s.duration_s, s.wall_s, s.frames, s.ssc_runs,
+                    s.collisions, out->c_str());
       };
     });
   }

@@ -11,7 +11,8 @@ endforeach()
 foresight_library(pipeline
   SOURCES src/config.cc src/yaml_reader.cc src/atomic_file.cc src/scene_io.cc src/image_io.cc
           src/scene_report.cc src/map_io.cc
-          src/camera_paths.cc src/ssc_eval.cc src/ssc_setup.cc
+          src/camera_paths.cc src/ssc_eval.cc src/ssc_setup.cc src/plot.cc
+          src/map_snapshot.cc src/scripted_tour.cc src/fusion_study.cc
   PUBLIC_DEPS foresight::common foresight::scenes foresight::sim foresight::render foresight::mapping
               foresight::inference
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json assimp::assimp ${FORESIGHT_OPENCV_LIBRARIES})

@@ -31,6 +31,7 @@ void ForesightConfig::validate() const {
   mapping.mapConfig(ground_truth.voxel_size_m).validate("mapping");
   mapping.integrator.validate("mapping.integrator");
   ssc.validate("ssc");
+  fusion.validate("fusion");
   snapshot.validate("snapshot");
 }
 
@@ -230,6 +231,33 @@ void readSsc(YamlReader r, SscConfig* s) {
   r.finish();
 }
 
+void readFusion(YamlReader r, FusionConfig* f) {
+  std::string strategy = fusionStrategyName(f->strategy);
+  r.read("strategy", &strategy);
+  f->strategy = parseFusionStrategy(strategy, r.file() + ": " + r.field("strategy"));
+  r.read("p_occupied_const", &f->p_occupied_const);
+  r.read("p_free_const", &f->p_free_const);
+  r.read("p_scfusion", &f->p_scfusion);
+  r.read("clamp_min_probability", &f->clamp_min_probability);
+  r.read("clamp_max_probability", &f->clamp_max_probability);
+  r.read("decay_distance_m", &f->decay_distance_m);
+  r.read("confidence_threshold", &f->confidence_threshold);
+  r.finish();
+}
+
+void emitFusion(YAML::Emitter& out, const FusionConfig& f) {
+  out << YAML::Key << "fusion" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "strategy" << YAML::Value << fusionStrategyName(f.strategy);
+  out << YAML::Key << "p_occupied_const" << YAML::Value << f.p_occupied_const;
+  out << YAML::Key << "p_free_const" << YAML::Value << f.p_free_const;
+  out << YAML::Key << "p_scfusion" << YAML::Value << f.p_scfusion;
+  out << YAML::Key << "clamp_min_probability" << YAML::Value << f.clamp_min_probability;
+  out << YAML::Key << "clamp_max_probability" << YAML::Value << f.clamp_max_probability;
+  out << YAML::Key << "decay_distance_m" << YAML::Value << f.decay_distance_m;
+  out << YAML::Key << "confidence_threshold" << YAML::Value << f.confidence_threshold;
+  out << YAML::EndMap;
+}
+
 void emitSsc(YAML::Emitter& out, const SscConfig& s) {
   const SscPredictorConfig& p = s.predictor;
   out << YAML::Key << "ssc" << YAML::Value << YAML::BeginMap;
@@ -311,6 +339,7 @@ ForesightConfig parseConfig(const std::string& yaml_text, const std::string& sou
   readSimulator(r.child("simulator"), &c.simulator);
   readMapping(r.child("mapping"), &c.mapping);
   readSsc(r.child("ssc"), &c.ssc);
+  readFusion(r.child("fusion"), &c.fusion);
   YamlReader snap = r.child("snapshot");
   snap.read("top_down_width_px", &c.snapshot.top_down_width_px);
   snap.finish();
@@ -389,6 +418,7 @@ std::string configToYaml(const ForesightConfig& c) {
   emitSimulator(out, c.simulator);
   emitMapping(out, c.mapping);
   emitSsc(out, c.ssc);
+  emitFusion(out, c.fusion);
   out << YAML::Key << "snapshot" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "top_down_width_px" << YAML::Value << c.snapshot.top_down_width_px;
   out << YAML::EndMap << YAML::EndMap;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "foresight/inference/ssc_predictor.h"
+#include "foresight/mapping/predicted_map.h"
 #include "foresight/mapping/tsdf_integrator.h"
 #include "foresight/scenes/ground_truth.h"
 #include "foresight/scenes/house_generator.h"
@@ -64,6 +65,8 @@ struct ForesightConfig {
   SimulatorConfig simulator;
   MappingConfig mapping;
   SscConfig ssc;
+  /// The predicted map's fusion (DESIGN.md §5).
+  FusionConfig fusion;
   SnapshotConfig snapshot;
 
   /// Throws std::invalid_argument naming the field.

@@ -1,0 +1,115 @@
+// The fusion study's parts that need no network: the scripted tour, plots and map snapshots.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "foresight/pipeline/map_snapshot.h"
+#include "foresight/pipeline/plot.h"
+#include "foresight/pipeline/scripted_tour.h"
+#include "foresight/scenes/house_generator.h"
+#include "test_paths.h"
+
+namespace foresight {
+namespace {
+
+TEST(ScriptedTour, VisitsEveryRoomWithinTheLimitsAndClearOfObstacles) {
+  for (HousePreset preset : {HousePreset::kApartment, HousePreset::kHouse}) {
+    HouseGeneratorConfig g;
+    g.preset = preset;
+    const Scene scene = generateHouse(g, 2);
+    const GroundTruth gt = computeGroundTruth(scene, GroundTruthConfig{});
+    ScriptedTourConfig cfg;
+    const ScriptedTour tour(scene, gt, cfg);
+    EXPECT_EQ(tour.visitedRooms().size() + tour.skippedRooms().size(), scene.rooms.size());
+    EXPECT_GE(tour.visitedRooms().size(), scene.rooms.size() - 1) << housePresetName(preset);
+    double max_speed = 0, max_yaw_rate = 0, min_clearance = 1e9;
+    const double v = gt.occupancy.voxel_size_m;
+    for (double t = 0; t <= tour.duration(); t += 0.05) {
+      const TrajectoryPoint p = tour.at(t);
+      max_speed = std::max(max_speed, p.velocity_W.norm());
+      max_yaw_rate = std::max(max_yaw_rate, std::abs(p.yaw_rate_rad_s));
+      // Distance to the nearest occupied voxel cube, by brute force around the point.
+      const Vec3i c = voxelIndexOf(p.position_W, v);
+      for (int x = -5; x <= 5; ++x) {
+        for (int y = -5; y <= 5; ++y) {
+          for (int z = -5; z <= 5; ++z) {
+            const Vec3i i = c + Vec3i(x, y, z);
+            if (!gt.occupancy.isOccupied(i)) continue;
+            const Vec3d lo = i.cast<double>() * v, hi = lo + Vec3d::Constant(v);
+            const Vec3d d = (lo - p.position_W).cwiseMax(p.position_W - hi).cwiseMax(Vec3d::Zero());
+            min_clearance = std::min(min_clearance, d.norm());
+          }
+        }
+      }
+    }
+    EXPECT_LE(max_speed, cfg.speed_m_s + 1e-6);
+    EXPECT_LE(max_yaw_rate, cfg.yaw_rate_rad_s + 1e-6);
+    // The rise from the start pose is the only move that is not checked (the start has 0.5 m
+    // clearance by construction).
+    EXPECT_GE(min_clearance, cfg.clearance_m - 1e-9);
+    // Continuous: segment ends meet the next segment's start.
+    const auto& segs = tour.segments();
+    for (size_t k = 1; k < segs.size(); ++k) {
+      EXPECT_LT((segs[k].from - segs[k - 1].to).norm(), 1e-9);
+      EXPECT_NEAR(segs[k].t0, segs[k - 1].t0 + segs[k - 1].duration, 1e-9);
+    }
+  }
+}
+
+TEST(Plot, WritesAPngThroughGnuplot) {
+  test::TempDir dir;
+  PlotPanel p{"title with 'quotes'", "t [s]", "value", {}, 0, 1};
+  p.series.push_back({"a", {0, 1, 2}, {0.1, 0.5, std::nan("")}});
+  p.series.push_back({"b", {0, 1, 2}, {0.2, 0.3, 0.9}});
+  const auto png = dir.path() / "plot.png";
+  writePlotPng(png, {p, p}, 2, 400, 200);
+  std::ifstream f(png, std::ios::binary);
+  char magic[8] = {};
+  f.read(magic, 8);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+  for (const auto& e : std::filesystem::directory_iterator(dir.path())) {
+    EXPECT_EQ(e.path().filename(), "plot.png") << "no temporary files left";
+  }
+}
+
+// A 3-voxel map: two occupied voxels with classes, one free.
+class ToyMap : public VoxelStateQuery {
+ public:
+  VoxelState state(const Vec3i& v) const override {
+    if (v == Vec3i(2, 2, 0) || v == Vec3i(7, 7, 10)) return VoxelState::kOccupied;
+    return v == Vec3i(5, 5, 0) ? VoxelState::kFree : VoxelState::kUnknown;
+  }
+  uint8_t label(const Vec3i& v) const override {
+    return v == Vec3i(2, 2, 0) ? uint8_t(SemanticClass::kSofa) : uint8_t(SemanticClass::kChair);
+  }
+  bool hasLabels() const override { return true; }
+};
+
+TEST(MapSnapshot, OccupiedVoxelsAppearInTheirClassColourBelowTheCut) {
+  OffscreenRenderer renderer;
+  VoxelBox box;
+  box.dims = Vec3i(10, 10, 12);
+  Aabb region;
+  region.min = Vec3d(0, 0, 0);
+  region.max = Vec3d(0.8, 0.8, 1.0);
+  const RenderedImage img =
+      renderVoxelMapTopDown(renderer, ToyMap{}, box, 0.08, region, 100, 0.5, VoxelColoring::kClass);
+  const RenderView view = RenderView::topDown(region, 100);
+  const Vec3d centre_sofa(0.2, 0.2, 0.08), centre_chair(0.6, 0.6, 0.88);
+  auto pixelAt = [&](const Vec3d& p_W) {
+    const Vec3d p_C = view.T_W_C.inverse() * p_W;
+    return img.color.at(int(p_C.x() / view.ortho_m_per_px + view.intrinsics.cx),
+                        int(p_C.y() / view.ortho_m_per_px + view.intrinsics.cy));
+  };
+  const Rgb sofa = semanticClassColor(SemanticClass::kSofa);
+  const Rgb got = pixelAt(centre_sofa);
+  // Flat shading from above keeps a top face close to its colour.
+  EXPECT_NEAR(got.r, sofa.r, 40);
+  EXPECT_NEAR(got.g, sofa.g, 40);
+  EXPECT_NEAR(got.b, sofa.b, 40);
+  const Rgb bg = pixelAt(centre_chair);  // above the 0.5 m cut: not drawn
+  EXPECT_EQ(bg, (Rgb{255, 255, 255}));
+}
+
+}  // namespace
+}  // namespace foresight

@@ -1,0 +1,218 @@
+#include "foresight/pipeline/fusion_study.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+#include "foresight/mapping/tsdf_integrator.h"
+#include "foresight/pipeline/atomic_file.h"
+#include "foresight/pipeline/image_io.h"
+#include "foresight/pipeline/map_snapshot.h"
+#include "foresight/pipeline/plot.h"
+#include "foresight/pipeline/scene_io.h"
+#include "foresight/pipeline/ssc_setup.h"
+#include "foresight/render/scene_snapshot.h"
+#include "foresight/sim/rgbd_camera.h"
+#include "foresight/sim/simulator.h"
+
+namespace foresight {
+namespace {
+
+std::string num(double v, int digits = 4) {
+  if (std::isnan(v)) return "nan";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+const std::vector<MapViewKind> kPredictedViews = {MapViewKind::kPredicted, MapViewKind::kHierarchical,
+                                                  MapViewKind::kHierarchical2};
+
+void metricsCsvRow(std::ostringstream& f, const FusionStudyRow& r, const char* subset,
+                   const MapMetrics& m) {
+  f << num(r.time_s, 2) << ',' << r.strategy << ',' << r.view << ',' << subset << ','
+    << num(m.coverage, 6) << ',' << num(m.precision_free, 6) << ',' << num(m.recall_occupied, 6)
+    << ',' << num(m.recall_occupied_all, 6) << ',' << num(m.iou_occupied, 6) << ','
+    << num(m.miou, 6) << ',' << num(m.observed_fraction, 6) << ',' << m.tp_free << ','
+    << m.fp_free << ',' << m.tp_occupied << ',' << m.fp_occupied << ',' << m.unknown << ','
+    << m.explorable << '\n';
+}
+
+}  // namespace
+
+FusionStudySummary runFusionStudy(const FusionStudySpec& spec, const std::filesystem::path& out,
+                                  const std::function<void(const std::string&)>& progress) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  ForesightConfig cfg = spec.config;
+  cfg.simulator.collision_policy = CollisionPolicy::kContinue;
+  cfg.validate();
+  if (!cfg.ssc.network.enabled()) {
+    throw std::invalid_argument("fusion-study: needs a scene-completion model (ssc.model)");
+  }
+  if (spec.strategies.empty()) throw std::invalid_argument("fusion-study: no strategies");
+  if (!(spec.sample_period_s > 0)) throw std::invalid_argument("fusion-study: sample period <= 0");
+  std::unique_ptr<SscPredictor> predictor = makeSscPredictor(cfg);
+
+  const Scene scene = resolveScene(cfg.scene);
+  const GroundTruth gt = computeGroundTruth(scene, cfg.ground_truth);
+  const ScriptedTour tour(scene, gt, spec.tour);
+  const RgbdCamera camera(scene, cfg.camera);
+  const double voxel = cfg.ground_truth.voxel_size_m;
+  TsdfMap measured(cfg.mapping.mapConfig(voxel));
+  const ProjectiveTsdfIntegrator integrator(cfg.mapping.integrator, cfg.camera.intrinsics);
+  std::vector<std::unique_ptr<PredictedMap>> predicted;
+  for (FusionStrategyKind k : spec.strategies) {
+    FusionConfig f = cfg.fusion;
+    f.strategy = k;
+    predicted.push_back(std::make_unique<PredictedMap>(voxel, f));
+  }
+  Simulator sim(scene, cfg.simulator, scene.T_W_start);
+  sim.setReference([&tour](double t) { return tour.at(t); });
+
+  FusionStudySummary s;
+  s.visited_rooms = tour.visitedRooms();
+  s.skipped_rooms = tour.skippedRooms();
+  s.path_length_m = tour.pathLengthM();
+  double end = tour.duration() + 2.0;  // settle at the last point
+  if (spec.max_duration_s > 0) end = std::min(end, spec.max_duration_s);
+  const double camera_dt = 1.0 / cfg.camera.rate_hz, ssc_dt = 1.0 / cfg.ssc.rate_hz;
+  double next_ssc = 0.0, next_sample = spec.sample_period_s;
+  std::vector<Vec3d> path;
+  RgbdFrame frame;
+  auto sample = [&](double t) {
+    auto excluded = [&](const Vec3i& v) { return measured.state(v) != VoxelState::kUnknown; };
+    FusionStudyRow m{t, "-", "measured", computeMapMetrics(measured, gt), {}};
+    m.excluding_measured = computeMapMetrics(measured, gt, excluded);
+    std::ostringstream line;
+    line << "t " << num(t, 0) << " s: measured coverage " << num(m.all.coverage, 3);
+    s.rows.push_back(m);
+    for (size_t k = 0; k < predicted.size(); ++k) {
+      for (MapViewKind v : kPredictedViews) {
+        const MapView view(v, &measured, predicted[k].get(), cfg.fusion.confidence_threshold);
+        FusionStudyRow r{t, fusionStrategyName(spec.strategies[k]), mapViewName(v),
+                         computeMapMetrics(view, gt), {}};
+        r.excluding_measured = computeMapMetrics(view, gt, excluded);
+        if (v == MapViewKind::kPredicted) line << ", " << r.strategy << " IoU " << num(r.all.iou_occupied, 3);
+        s.rows.push_back(std::move(r));
+      }
+    }
+    if (progress) progress(line.str());
+  };
+  for (int64_t k = 0;; ++k) {
+    const double t = k * camera_dt;
+    if (t > end + 1e-9) break;
+    sim.advanceTo(t);
+    const Transform T_W_B = sim.T_W_B();
+    path.push_back(T_W_B.translation());
+    camera.renderInto(T_W_B * cfg.camera.T_B_C, cfg.seed, uint64_t(k), &frame);
+    frame.time_s = t;
+    integrator.integrate(frame, &measured);
+    ++s.frames;
+    if (t + 1e-9 >= next_ssc) {
+      const SscPrediction p = predictor->predict(frame);
+      const std::vector<VoxelPrediction> in = fusionInputs(p, frame.T_W_C.translation());
+      for (auto& map : predicted) map->fuse(in);
+      ++s.ssc_runs;
+      next_ssc += ssc_dt;
+    }
+    if (t + 1e-9 >= next_sample) {
+      sample(t);
+      next_sample += spec.sample_period_s;
+    }
+  }
+  s.duration_s = sim.time();
+  if (s.rows.empty() || s.rows.back().time_s < s.duration_s - 1e-9) sample(s.duration_s);
+  s.collisions = int(sim.collisions().size());
+
+  // ---- Outputs.
+  ensureDirectory(out);
+  writeFileAtomic(out / "config.yaml", configToYaml(cfg));
+  std::ostringstream csv;
+  csv << "time_s,strategy,view,subset,coverage,precision_free,recall_occupied,"
+         "recall_occupied_all,iou_occupied,miou,observed_fraction,tp_free,fp_free,tp_occupied,"
+         "fp_occupied,unknown,explorable\n";
+  for (const FusionStudyRow& r : s.rows) {
+    metricsCsvRow(csv, r, "all", r.all);
+    metricsCsvRow(csv, r, "excluding_measured", r.excluding_measured);
+  }
+  writeFileAtomic(out / "metrics.csv", csv.str());
+  s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  std::ostringstream md;
+  md << "# Fusion study: scene '" << scene.name << "'\n\n"
+     << "Tour " << num(s.duration_s, 1) << " s simulated, " << num(s.path_length_m, 1) << " m, "
+     << s.frames << " frames, " << s.ssc_runs << " scene completions (" << predictor->model().name()
+     << "), " << s.collisions << " collisions; rooms visited " << s.visited_rooms.size()
+     << ", skipped " << s.skipped_rooms.size() << ".\n\n"
+     << formatFusionStudyTable(s);
+  writeFileAtomic(out / "summary.md", md.str());
+
+  // Plot: per strategy over time.
+  auto seriesOf = [&](const std::string& strategy, const std::string& view, bool excl,
+                      double MapMetrics::*field) {
+    PlotSeries ps;
+    ps.label = strategy == "-" ? view : strategy + " " + view;
+    for (const FusionStudyRow& r : s.rows) {
+      if (r.strategy != strategy || r.view != view) continue;
+      ps.x.push_back(r.time_s);
+      ps.y.push_back((excl ? r.excluding_measured : r.all).*field);
+    }
+    return ps;
+  };
+  std::vector<PlotPanel> panels(4);
+  panels[0] = {"IoU of occupied, predicted map", "time [s]", "IoU", {}, 0, 1};
+  panels[1] = {"precision of free, predicted map", "time [s]", "precision", {}, 0, 1};
+  panels[2] = {"coverage: measured vs hierarchical", "time [s]", "coverage", {}, 0, 1};
+  panels[3] = {"IoU of occupied, excluding measured voxels", "time [s]", "IoU", {}, 0, 1};
+  panels[2].series.push_back(seriesOf("-", "measured", false, &MapMetrics::coverage));
+  for (FusionStrategyKind k : spec.strategies) {
+    const std::string n = fusionStrategyName(k);
+    panels[0].series.push_back(seriesOf(n, "predicted", false, &MapMetrics::iou_occupied));
+    panels[1].series.push_back(seriesOf(n, "predicted", false, &MapMetrics::precision_free));
+    panels[2].series.push_back(seriesOf(n, "hierarchical", false, &MapMetrics::coverage));
+    panels[3].series.push_back(seriesOf(n, "predicted", true, &MapMetrics::iou_occupied));
+  }
+  writePlotPng(out / "metrics.png", panels, 2, 1400, 1000);
+
+  // Snapshots.
+  OffscreenRenderer renderer;
+  const int width = cfg.snapshot.top_down_width_px;
+  const double cut = 2.2;  // below every generated ceiling (>= 2.5 m)
+  const RenderView view = RenderView::topDown(scene.bounds, width);
+  auto save = [&](const std::string& name, RenderedImage img) {
+    drawPathTopDown(view, path, {20, 20, 20}, &img.color);
+    writePng(out / name, img.color);
+  };
+  save("ground_truth.png", renderSceneTopDown(renderer, scene, width));
+  save("measured.png", renderVoxelMapTopDown(renderer, measured, gt.occupancy.box, voxel,
+                                             scene.bounds, width, cut, VoxelColoring::kHeight));
+  for (size_t k = 0; k < predicted.size(); ++k) {
+    save("predicted_" + fusionStrategyName(spec.strategies[k]) + ".png",
+         renderVoxelMapTopDown(renderer, *predicted[k], gt.occupancy.box, voxel, scene.bounds,
+                               width, cut, VoxelColoring::kClass));
+  }
+  return s;
+}
+
+std::string formatFusionStudyTable(const FusionStudySummary& s) {
+  if (s.rows.empty()) return "";
+  const double t_end = s.rows.back().time_s;
+  std::ostringstream md;
+  md << "At t = " << num(t_end, 0) << " s (percent; nan = undefined):\n\n"
+     << "| strategy | view | coverage | precision free | recall occupied | IoU occupied | mIoU | "
+        "IoU excl. measured | precision free excl. measured |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
+  for (const FusionStudyRow& r : s.rows) {
+    if (r.time_s != t_end) continue;
+    auto p = [](double v) { return std::isnan(v) ? std::string("nan") : num(100 * v, 1); };
+    md << "| " << r.strategy << " | " << r.view << " | " << p(r.all.coverage) << " | "
+       << p(r.all.precision_free) << " | " << p(r.all.recall_occupied) << " | "
+       << p(r.all.iou_occupied) << " | " << p(r.all.miou) << " | "
+       << p(r.excluding_measured.iou_occupied) << " | " << p(r.excluding_measured.precision_free)
+       << " |\n";
+  }
+  return md.str();
+}
+
+}  // namespace foresight
