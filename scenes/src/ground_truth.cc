@@ -198,4 +198,21 @@ GroundTruth computeGroundTruth(const Scene& scene, const GroundTruthConfig& conf
   return gt;
 }
 
+bool GroundTruth::clearOfOccupied(const Vec3d& p, double r) const {
+  const double v = occupancy.voxel_size_m;
+  const Vec3i lo = voxelIndexOf(p - Vec3d::Constant(r), v);
+  const Vec3i hi = voxelIndexOf(p + Vec3d::Constant(r), v);
+  for (int z = lo.z(); z <= hi.z(); ++z) {
+    for (int y = lo.y(); y <= hi.y(); ++y) {
+      for (int x = lo.x(); x <= hi.x(); ++x) {
+        const Vec3i i(x, y, z);
+        const Vec3d c0 = i.cast<double>() * v, c1 = c0 + Vec3d::Constant(v);
+        if ((c0 - p).cwiseMax(p - c1).cwiseMax(Vec3d::Zero()).norm() > r) continue;
+        if (!occupancy.box.contains(i) || occupancy.isOccupied(i)) return false;
+      }
+    }
+  }
+  return true;
+}
+
 }  // namespace foresight

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "analytic_scenes.h"
 #include "foresight/common/random.h"
 #include "foresight/scenes/ground_truth.h"
 #include "foresight/scenes/primitives.h"
@@ -206,6 +207,30 @@ TEST(FloodFill, DiagonalGapDoesNotConnectAndFillStaysInBox) {
   EXPECT_EQ(free, 28) << "voxels strictly below the anti-diagonal";
   EXPECT_THROW(floodFillExplorable(occ, voxelCenter(Vec3i(3, 4, 0), kV)), std::invalid_argument);
   EXPECT_THROW(floodFillExplorable(occ, Vec3d(5, 5, 5)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace foresight
+
+namespace foresight {
+namespace {
+
+TEST(GroundTruth, ClearanceIsTheDistanceToTheNearestOccupiedCube) {
+  // One grid-aligned box [0.8, 1.6]^3 in a 4 m cube of free space.
+  const Scene scene = test::sceneOf(
+      "box", {test::boxObject("b", SemanticClass::kFurniture, {0.8, 0.8, 0.8}, {1.6, 1.6, 1.6})},
+      {0, 0, 0}, {4, 4, 4});
+  Scene s = scene;
+  s.T_W_start.translation() = Vec3d(3, 3, 3);
+  const GroundTruth gt = computeGroundTruth(s, GroundTruthConfig{});
+  // 0.3 m from the box face along x.
+  EXPECT_TRUE(gt.clearOfOccupied({1.9, 1.2, 1.2}, 0.29));
+  EXPECT_FALSE(gt.clearOfOccupied({1.9, 1.2, 1.2}, 0.31));
+  // Diagonal from the corner (1.6, 1.6, 1.6): distance sqrt(3) * 0.2 = 0.346.
+  EXPECT_TRUE(gt.clearOfOccupied({1.8, 1.8, 1.8}, 0.34));
+  EXPECT_FALSE(gt.clearOfOccupied({1.8, 1.8, 1.8}, 0.35));
+  // Near the edge of the scene box: outside counts as occupied.
+  EXPECT_FALSE(gt.clearOfOccupied({3.9, 2.0, 2.0}, 0.2));
 }
 
 }  // namespace

@@ -34,27 +34,6 @@ void ViewpointSamplerConfig::validate(const std::string& prefix) const {
   requireInRange(prefix + ".tilt_sigma_deg", tilt_sigma_deg, 0.0, 30.0);
 }
 
-namespace {
-
-bool clearOfObstacles(const GroundTruth& gt, const Vec3d& p, double r) {
-  const double v = gt.occupancy.voxel_size_m;
-  const Vec3i lo = voxelIndexOf(p - Vec3d::Constant(r), v), hi = voxelIndexOf(p + Vec3d::Constant(r), v);
-  for (int x = lo.x(); x <= hi.x(); ++x) {
-    for (int y = lo.y(); y <= hi.y(); ++y) {
-      for (int z = lo.z(); z <= hi.z(); ++z) {
-        const Vec3i i(x, y, z);
-        // Distance from p to the voxel's cube.
-        const Vec3d c0 = i.cast<double>() * v, c1 = c0 + Vec3d::Constant(v);
-        const Vec3d d = (c0 - p).cwiseMax(p - c1).cwiseMax(Vec3d::Zero());
-        if (d.norm() > r) continue;
-        if (!gt.occupancy.box.contains(i) || gt.occupancy.isOccupied(i)) return false;
-      }
-    }
-  }
-  return true;
-}
-
-}  // namespace
 
 std::vector<Transform> sampleViewpoints(const Scene& scene, const GroundTruth& gt,
                                         const Transform& T_B_C, int count, uint64_t seed,
@@ -90,7 +69,7 @@ std::vector<Transform> sampleViewpoints(const Scene& scene, const GroundTruth& g
                     rng.uniform(config.min_height_m, config.max_height_m));
       const double yaw = rng.uniform(-M_PI, M_PI), roll = tilt(), pitch = tilt();
       if (gt.explorableAt(voxelIndexOf(p, gt.occupancy.voxel_size_m)) != Explorable::kFree) continue;
-      if (!clearOfObstacles(gt, p, config.clearance_m)) continue;
+      if (!gt.clearOfOccupied(p, config.clearance_m)) continue;
       Transform T_W_B = Transform::Identity();
       T_W_B.translation() = p;
       T_W_B.linear() = (Eigen::AngleAxisd(yaw, Vec3d::UnitZ()) *

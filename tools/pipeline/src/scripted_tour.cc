@@ -32,23 +32,10 @@ Profile minimumJerk(double tau, double T) {
 constexpr double kPeakRatio = 1.875;
 
 bool segmentClear(const GroundTruth& gt, const Vec3d& a, const Vec3d& b, double r) {
-  const double v = gt.occupancy.voxel_size_m;
   const double len = (b - a).norm();
-  const int steps = std::max(1, int(std::ceil(len / (0.5 * v))));
-  const int reach = int(std::ceil(r / v)) + 1;
+  const int steps = std::max(1, int(std::ceil(len / (0.5 * gt.occupancy.voxel_size_m))));
   for (int s = 0; s <= steps; ++s) {
-    const Vec3d p = a + (b - a) * (double(s) / steps);
-    const Vec3i c = voxelIndexOf(p, v);
-    for (int x = -reach; x <= reach; ++x) {
-      for (int y = -reach; y <= reach; ++y) {
-        for (int z = -reach; z <= reach; ++z) {
-          const Vec3i i = c + Vec3i(x, y, z);
-          const Vec3d lo = i.cast<double>() * v, hi = lo + Vec3d::Constant(v);
-          const double d = (lo - p).cwiseMax(p - hi).cwiseMax(Vec3d::Zero()).norm();
-          if (d <= r && (!gt.occupancy.box.contains(i) || gt.occupancy.isOccupied(i))) return false;
-        }
-      }
-    }
+    if (!gt.clearOfOccupied(a + (b - a) * (double(s) / steps), r)) return false;
   }
   return true;
 }

@@ -56,6 +56,9 @@ struct GroundTruth {
   Explorable explorableAt(const Vec3i& i) const {
     return occupancy.box.contains(i) ? explorable[occupancy.box.linear(i)] : Explorable::kNo;
   }
+  /// True if no occupied voxel (and no voxel outside the box) comes within `radius_m` of `p_W`
+  /// (distance from the point to the voxel's cube).
+  bool clearOfOccupied(const Vec3d& p_W, double radius_m) const;
   double voxelVolumeM3() const {
     return occupancy.voxel_size_m * occupancy.voxel_size_m * occupancy.voxel_size_m;
   }
