@@ -46,3 +46,4 @@ add_dependencies(test_palnet foresight)
 foresight_configure_target(test_palnet)
 gtest_discover_tests(test_palnet PROPERTIES LABELS torch DISCOVERY_TIMEOUT 60
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+foresight_test(test_planning SOURCES planning/test_planner.cc DEPS foresight::planning)

@@ -38,6 +38,9 @@ class MapView : public VoxelStateQuery {
   double confidence(const Vec3i& voxel) const;
   uint8_t label(const Vec3i& voxel) const override;
   bool hasLabels() const override { return predicted_ != nullptr; }
+  double voxelSizeM() const { return measured_->config().voxel_size_m; }
+  const TsdfMap& measured() const { return *measured_; }
+  const PredictedMap* predicted() const { return predicted_; }
 
  private:
   MapViewKind kind_;

@@ -1,0 +1,85 @@
+#pragma once
+/// The RRT*-inspired informative planner (Schmid et al. 2020; DESIGN.md §8, thesis §3.5): a tree
+/// of rest-to-rest trajectory segments rooted at the vehicle, grown by a fixed number of
+/// expansions per decision, valued by gain per time along each branch; the root's child on the
+/// best branch is executed, the rest of its subtree kept and re-checked at the next decision.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "foresight/common/random.h"
+#include "foresight/planning/gain.h"
+#include "foresight/planning/trajectory_segment.h"
+
+namespace foresight {
+
+struct PlannerConfig {
+  int expansions_per_decision = 30;
+  double max_extension_m = 5.0;   ///< longest segment; also the half-size of the sampling box
+  double min_extension_m = 0.4;   ///< shorter (after cropping) segments are dropped
+  double density_radius_m = 0.5;  ///< no two viewpoints closer than this
+  double near_radius_m = 2.0;     ///< best-parent and rewiring neighbourhood
+  double crop_margin_m = 0.2;     ///< a cropped segment ends this far before the blocked point
+  int yaw_samples = 16;           ///< candidate yaws per viewpoint
+  double min_height_m = 0.5;
+  double max_height_m = 2.0;
+  /// Below this value (gain per second) the best branch is not worth flying: turn, then
+  /// backtrack.
+  double min_value = 1.0;
+  int max_tree_nodes = 400;
+  VehicleLimits limits;
+  TraversabilityConfig traversability;
+  GainConfig gain;
+
+  void validate(const std::string& prefix) const;
+};
+
+/// What one decision chose and why.
+struct PlannerDecision {
+  enum class Kind { kExplore, kRotate, kBacktrack, kDone } kind = Kind::kDone;
+  TrajectorySegment segment;
+  double value = 0;  ///< gain per second of the chosen branch
+  GainTerms gain;    ///< of the executed segment's viewpoint
+  int tree_nodes = 0;
+  int expansions_added = 0;
+};
+std::string decisionKindName(PlannerDecision::Kind k);
+
+class InformativePlanner {
+ public:
+  InformativePlanner(const PlannerConfig& config, const CameraIntrinsics& intrinsics,
+                     uint64_t seed);
+
+  /// Plans from the vehicle at rest at (position, yaw) on the current maps.
+  PlannerDecision plan(const Vec3d& position, double yaw, const PlanningMaps& maps);
+
+  const PlannerConfig& config() const { return config_; }
+
+ private:
+  struct Node {
+    Vec3d position;
+    double yaw = 0;
+    int parent = -1;
+    TrajectorySegment segment;  ///< from the parent
+    GainTerms gain;
+    double gain_total = 0;
+    double branch_gain = 0, branch_time = 0;  ///< sums from the root
+    bool alive = true;
+  };
+
+  void evaluate(Node* node, const PlanningMaps& maps) const;
+  void updateBranch(int index);
+  bool connect(int parent, const Vec3d& p, double yaw, const PlanningMaps& maps,
+               const Vec3d& current, TrajectorySegment* out) const;
+  bool expand(const PlanningMaps& maps, const Vec3d& current);
+  void keepSubtree(int child, const Vec3d& position, double yaw, const PlanningMaps& maps);
+
+  PlannerConfig config_;
+  CameraIntrinsics intrinsics_;
+  Rng rng_;
+  std::vector<Node> nodes_;  ///< nodes_[0] is the root
+  std::vector<Vec3d> history_;  ///< executed viewpoints, for backtracking
+  int rotations_without_gain_ = 0;
+};
+
+}  // namespace foresight

@@ -1,0 +1,48 @@
+#pragma once
+/// A planner segment as the controller flies it: a rest-to-rest straight move with a yaw turn,
+/// both on minimum-jerk profiles, timed so that speed, acceleration and yaw rate stay within the
+/// vehicle limits. The planner's time cost of a segment is exactly its duration.
+#include <string>
+
+#include "foresight/common/types.h"
+#include "foresight/sim/se3_controller.h"
+
+namespace foresight {
+
+struct VehicleLimits {
+  double max_speed_m_s = 3.0;
+  double max_acceleration_m_s2 = 3.0;
+  double max_yaw_rate_rad_s = 2.6;
+  /// Shortest segment duration (a turn of a few degrees still takes this long).
+  double min_duration_s = 0.5;
+
+  void validate(const std::string& prefix) const;
+};
+
+class TrajectorySegment {
+ public:
+  TrajectorySegment() = default;
+  /// From (p0, yaw0) at rest to (p1, yaw1) at rest, turning the short way round.
+  TrajectorySegment(const Vec3d& p0, double yaw0, const Vec3d& p1, double yaw1,
+                    const VehicleLimits& limits);
+
+  double duration() const { return duration_; }
+  /// The reference at time t ∈ [0, duration] from the segment's start (clamped outside).
+  TrajectoryPoint at(double t) const;
+  const Vec3d& start() const { return p0_; }
+  const Vec3d& end() const { return p1_; }
+  double startYaw() const { return yaw0_; }
+  /// End yaw, wrapped to (−π, π].
+  double endYaw() const;
+  double length() const { return (p1_ - p0_).norm(); }
+
+  /// Peak values of the profile (minimum jerk: v = 1.875 d/T, a = 5.7735 d/T²).
+  static constexpr double kPeakVelocity = 1.875;
+  static constexpr double kPeakAcceleration = 5.773502691896258;
+
+ private:
+  Vec3d p0_ = Vec3d::Zero(), p1_ = Vec3d::Zero();
+  double yaw0_ = 0, dyaw_ = 0, duration_ = 0;
+};
+
+}  // namespace foresight

@@ -1,0 +1,250 @@
+#include "foresight/planning/informative_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include "foresight/common/check.h"
+
+namespace foresight {
+
+void PlannerConfig::validate(const std::string& prefix) const {
+  requireInRange(prefix + ".expansions_per_decision", expansions_per_decision, 1, 100000);
+  requireInRange(prefix + ".max_extension_m", max_extension_m, 0.2, 50.0);
+  requireInRange(prefix + ".min_extension_m", min_extension_m, 0.0, max_extension_m);
+  requireInRange(prefix + ".density_radius_m", density_radius_m, 0.0, 10.0);
+  requireInRange(prefix + ".near_radius_m", near_radius_m, 0.0, 50.0);
+  requireInRange(prefix + ".crop_margin_m", crop_margin_m, 0.0, 5.0);
+  requireInRange(prefix + ".yaw_samples", yaw_samples, 1, 360);
+  requireInRange(prefix + ".min_height_m", min_height_m, 0.0, 20.0);
+  requireAbove(prefix + ".max_height_m", max_height_m, min_height_m);
+  requireInRange(prefix + ".min_value", min_value, 0.0, 1e9);
+  requireInRange(prefix + ".max_tree_nodes", max_tree_nodes, 2, 1000000);
+  limits.validate(prefix + ".limits");
+  traversability.validate(prefix + ".traversability");
+  gain.validate(prefix + ".gain");
+}
+
+std::string decisionKindName(PlannerDecision::Kind k) {
+  switch (k) {
+    case PlannerDecision::Kind::kExplore: return "explore";
+    case PlannerDecision::Kind::kRotate: return "rotate";
+    case PlannerDecision::Kind::kBacktrack: return "backtrack";
+    case PlannerDecision::Kind::kDone: return "done";
+  }
+  return "?";
+}
+
+InformativePlanner::InformativePlanner(const PlannerConfig& config,
+                                       const CameraIntrinsics& intrinsics, uint64_t seed)
+    : config_(config), intrinsics_(intrinsics), rng_(hash64(seed, 0x706c616eu)) {
+  config.validate("planner");
+}
+
+void InformativePlanner::evaluate(Node* n, const PlanningMaps& maps) const {
+  const ViewpointGain g(maps, n->position, intrinsics_, config_.gain);
+  // The viewpoint's yaw is the best of the sampled directions.
+  n->yaw = g.bestYaw(config_.yaw_samples, &n->gain);
+  n->gain_total = n->gain.total(config_.gain);
+}
+
+void InformativePlanner::updateBranch(int i) {
+  Node& n = nodes_[size_t(i)];
+  if (n.parent < 0) {
+    n.branch_gain = n.branch_time = 0;
+    return;
+  }
+  const Node& p = nodes_[size_t(n.parent)];
+  n.branch_gain = p.branch_gain + n.gain_total;
+  n.branch_time = p.branch_time + n.segment.duration();
+}
+
+bool InformativePlanner::connect(int parent, const Vec3d& p, double yaw, const PlanningMaps& maps,
+                                 const Vec3d& current, TrajectorySegment* out) const {
+  const Node& from = nodes_[size_t(parent)];
+  if (traversableFraction(*maps.traversability, from.position, p, current,
+                          config_.traversability) < 1.0) {
+    return false;
+  }
+  *out = TrajectorySegment(from.position, from.yaw, p, yaw, config_.limits);
+  return true;
+}
+
+bool InformativePlanner::expand(const PlanningMaps& maps, const Vec3d& current) {
+  const Node& root = nodes_.front();
+  const double r = config_.max_extension_m;
+  Vec3d target(root.position.x() + rng_.uniform(-r, r), root.position.y() + rng_.uniform(-r, r),
+               rng_.uniform(config_.min_height_m, config_.max_height_m));
+  // Nearest node, then steer: at most max_extension, cropped before the first blocked point.
+  int nearest = -1;
+  double best = 1e300;
+  for (size_t i = 0; i < nodes_.size(); ++i) {
+    if (!nodes_[i].alive) continue;
+    const double d = (nodes_[i].position - target).squaredNorm();
+    if (d < best) best = d, nearest = int(i);
+  }
+  const Vec3d from = nodes_[size_t(nearest)].position;
+  Vec3d dir = target - from;
+  double len = dir.norm();
+  if (len < 1e-6) return false;
+  dir /= len;
+  len = std::min(len, config_.max_extension_m);
+  const double f = traversableFraction(*maps.traversability, from, from + dir * len, current,
+                                       config_.traversability);
+  if (f < 1.0) len = f * len - config_.crop_margin_m;
+  if (len < config_.min_extension_m) return false;
+  const Vec3d p = from + dir * len;
+  for (const Node& n : nodes_) {
+    if (n.alive && (n.position - p).norm() < config_.density_radius_m) return false;
+  }
+  Node node;
+  node.position = p;
+  evaluate(&node, maps);
+  // Best parent: the near node (the nearest among them at least) giving the best branch value.
+  int parent = -1;
+  double best_value = -1;
+  TrajectorySegment best_segment;
+  for (size_t i = 0; i < nodes_.size(); ++i) {
+    const Node& c = nodes_[i];
+    if (!c.alive) continue;
+    if (int(i) != nearest && (c.position - p).norm() > config_.near_radius_m) continue;
+    TrajectorySegment seg;
+    if (!connect(int(i), p, node.yaw, maps, current, &seg)) continue;
+    const double value = (c.branch_gain + node.gain_total) / (c.branch_time + seg.duration());
+    if (value > best_value) best_value = value, parent = int(i), best_segment = seg;
+  }
+  if (parent < 0) return false;
+  node.parent = parent;
+  node.segment = best_segment;
+  nodes_.push_back(node);
+  const int added = int(nodes_.size()) - 1;
+  updateBranch(added);
+  // Rewire near nodes through the new one when that raises their branch value.
+  for (size_t i = 1; i + 1 < nodes_.size(); ++i) {
+    Node& c = nodes_[i];
+    if (!c.alive || (c.position - p).norm() > config_.near_radius_m) continue;
+    // Never rewire an ancestor of the new node (no cycles).
+    bool ancestor = false;
+    for (int a = added; a >= 0; a = nodes_[size_t(a)].parent) ancestor |= a == int(i);
+    if (ancestor) continue;
+    TrajectorySegment seg;
+    if (!connect(added, c.position, c.yaw, maps, current, &seg)) continue;
+    const double old_value = c.branch_gain / c.branch_time;
+    const Node& nn = nodes_[size_t(added)];
+    const double new_value = (nn.branch_gain + c.gain_total) / (nn.branch_time + seg.duration());
+    if (new_value > old_value) {
+      c.parent = added;
+      c.segment = seg;
+      // Update the subtree's sums (children follow their parents in index order only
+      // partially, so walk until nothing changes).
+      std::function<void(int)> refresh = [&](int k) {
+        updateBranch(k);
+        for (size_t j = 1; j < nodes_.size(); ++j) {
+          if (nodes_[j].alive && nodes_[j].parent == k) refresh(int(j));
+        }
+      };
+      refresh(int(i));
+    }
+  }
+  return true;
+}
+
+void InformativePlanner::keepSubtree(int child, const Vec3d& position, double yaw,
+                                     const PlanningMaps& maps) {
+  std::vector<Node> old = std::move(nodes_);
+  nodes_.clear();
+  Node root;
+  root.position = position;
+  root.yaw = yaw;
+  nodes_.push_back(root);
+  if (child < 0) return;
+  // Re-add the executed child's descendants (breadth first), re-checked against the new maps;
+  // a branch that is no longer traversable is dropped with everything below it.
+  std::vector<std::vector<int>> children(old.size());
+  for (size_t j = 0; j < old.size(); ++j) {
+    if (old[j].alive && old[j].parent >= 0) children[size_t(old[j].parent)].push_back(int(j));
+  }
+  std::vector<std::pair<int, int>> queue;  // (old index, new parent index)
+  for (int c : children[size_t(child)]) queue.emplace_back(c, 0);
+  for (size_t q = 0; q < queue.size() && int(nodes_.size()) < config_.max_tree_nodes; ++q) {
+    const auto [j, parent] = queue[q];
+    Node n;
+    n.position = old[size_t(j)].position;
+    evaluate(&n, maps);
+    TrajectorySegment seg;
+    if (!connect(parent, n.position, n.yaw, maps, position, &seg)) continue;
+    n.parent = parent;
+    n.segment = seg;
+    nodes_.push_back(n);
+    const int index = int(nodes_.size()) - 1;
+    updateBranch(index);
+    for (int c : children[size_t(j)]) queue.emplace_back(c, index);
+  }
+}
+
+PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
+                                         const PlanningMaps& maps) {
+  FORESIGHT_CHECK(maps.measured && maps.traversability && maps.information,
+                  "planning needs the measured map and both views");
+  if (nodes_.empty() || (nodes_.front().position - position).norm() > 1e-3) {
+    keepSubtree(-1, position, yaw, maps);
+  }
+  nodes_.front().yaw = yaw;
+  PlannerDecision d;
+  for (int e = 0; e < config_.expansions_per_decision &&
+                  int(nodes_.size()) < config_.max_tree_nodes;
+       ++e) {
+    d.expansions_added += expand(maps, position);
+  }
+  d.tree_nodes = int(nodes_.size());
+  // The best branch by value; its first segment is executed.
+  int best = -1;
+  double best_value = -1;
+  for (size_t i = 1; i < nodes_.size(); ++i) {
+    const Node& n = nodes_[i];
+    if (!n.alive || n.branch_time <= 0) continue;
+    const double value = n.branch_gain / n.branch_time;
+    if (value > best_value) best_value = value, best = int(i);
+  }
+  if (best >= 0 && best_value >= config_.min_value) {
+    int child = best;
+    while (nodes_[size_t(child)].parent != 0) child = nodes_[size_t(child)].parent;
+    const Node c = nodes_[size_t(child)];
+    d.kind = PlannerDecision::Kind::kExplore;
+    d.segment = c.segment;
+    d.value = best_value;
+    d.gain = c.gain;
+    history_.push_back(position);
+    rotations_without_gain_ = 0;
+    keepSubtree(child, c.position, c.segment.endYaw(), maps);
+    return d;
+  }
+  // Nothing worth flying: turn in place a quarter, four times, then go back one viewpoint.
+  if (rotations_without_gain_ < 4) {
+    ++rotations_without_gain_;
+    d.kind = PlannerDecision::Kind::kRotate;
+    d.segment = TrajectorySegment(position, yaw, position, yaw + M_PI / 2, config_.limits);
+    keepSubtree(-1, position, d.segment.endYaw(), maps);
+    return d;
+  }
+  while (!history_.empty()) {
+    const Vec3d back = history_.back();
+    history_.pop_back();
+    if (traversableFraction(*maps.traversability, position, back, position,
+                            config_.traversability) < 1.0) {
+      continue;
+    }
+    d.kind = PlannerDecision::Kind::kBacktrack;
+    const Vec3d delta = back - position;
+    const double heading = delta.head<2>().norm() > 1e-3 ? std::atan2(delta.y(), delta.x()) : yaw;
+    d.segment = TrajectorySegment(position, yaw, back, heading, config_.limits);
+    rotations_without_gain_ = 0;
+    keepSubtree(-1, back, d.segment.endYaw(), maps);
+    return d;
+  }
+  d.kind = PlannerDecision::Kind::kDone;
+  d.segment = TrajectorySegment(position, yaw, position, yaw, config_.limits);
+  return d;
+}
+
+}  // namespace foresight

@@ -1,0 +1,232 @@
+// Planner: trajectory limits, gain terms against their equations, traversability, and the
+// decisions on analytic maps.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <unordered_set>
+
+#include "foresight/common/random.h"
+#include "foresight/mapping/tsdf_integrator.h"
+#include "foresight/planning/informative_planner.h"
+
+namespace foresight {
+namespace {
+
+constexpr double kV = 0.08;
+
+void setMeasured(TsdfMap* m, const Vec3i& lo, const Vec3i& hi, VoxelState s) {
+  for (int z = lo.z(); z <= hi.z(); ++z) {
+    for (int y = lo.y(); y <= hi.y(); ++y) {
+      for (int x = lo.x(); x <= hi.x(); ++x) {
+        TsdfVoxel& v = m->layer().allocateVoxel(Vec3i(x, y, z));
+        v.weight = 1.0f;
+        v.distance = s == VoxelState::kFree ? 0.3f : 0.0f;
+      }
+    }
+  }
+}
+
+Vec3i vox(double x, double y, double z) { return voxelIndexOf(Vec3d(x, y, z), kV); }
+
+TEST(TrajectorySegment, StaysWithinTheVehicleLimits) {
+  Rng rng(4);
+  VehicleLimits lim;
+  for (int k = 0; k < 200; ++k) {
+    const Vec3d a(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(0.5, 2));
+    const Vec3d b = a + Vec3d(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-1, 1)) *
+                            (k % 3 == 0 ? 0.05 : 1.0);
+    const TrajectorySegment s(a, rng.uniform(-M_PI, M_PI), b, rng.uniform(-M_PI, M_PI), lim);
+    double vmax = 0, amax = 0, wmax = 0;
+    for (int i = 0; i <= 400; ++i) {
+      const TrajectoryPoint p = s.at(s.duration() * i / 400.0);
+      vmax = std::max(vmax, p.velocity_W.norm());
+      amax = std::max(amax, p.acceleration_W.norm());
+      wmax = std::max(wmax, std::abs(p.yaw_rate_rad_s));
+    }
+    EXPECT_LE(vmax, lim.max_speed_m_s * (1 + 1e-6));
+    EXPECT_LE(amax, lim.max_acceleration_m_s2 * (1 + 1e-6));
+    EXPECT_LE(wmax, lim.max_yaw_rate_rad_s * (1 + 1e-6));
+    EXPECT_TRUE(s.at(0).position_W.isApprox(a));
+    EXPECT_TRUE(s.at(s.duration()).position_W.isApprox(b));
+    EXPECT_LT(s.at(s.duration()).velocity_W.norm(), 1e-12) << "rest to rest";
+    // The planner's time cost is the flown duration: at least the limit-bound minimum.
+    EXPECT_GE(s.duration(), (b - a).norm() / lim.max_speed_m_s);
+  }
+}
+
+TEST(Gain, EveryTermEqualsItsEquation) {
+  TsdfMap measured{TsdfMapConfig{}};
+  FusionConfig fc;
+  PredictedMap predicted(kV, fc);
+  // Voxel A: measured free. B: unmeasured, predicted free (L = logit 0.45). C: unmeasured,
+  // predicted occupied twice (L = 2 logit 0.675 > 0.8). D: nothing at all.
+  const Vec3i A(0, 0, 0), B(1, 0, 0), C(2, 0, 0), D(3, 0, 0);
+  setMeasured(&measured, A, A, VoxelState::kFree);
+  predicted.fuse({{B, 0.2f, 3, 1.0f}, {C, 0.9f, 3, 1.0f}, {C, 0.9f, 3, 1.0f}, {A, 0.9f, 3, 1.0f}});
+  const MapView info(MapViewKind::kHierarchical, &measured, &predicted);
+  const PlanningMaps maps{&measured, &predicted, &info, &info};
+  GainConfig g;
+  g.set = GainSet::kSsc;
+  const GainTerms a = voxelGain(maps, A, g), b = voxelGain(maps, B, g), c = voxelGain(maps, C, g),
+                  d = voxelGain(maps, D, g);
+  EXPECT_EQ(a.unknown, 0);
+  EXPECT_EQ(a.unmeasured, 0) << "measured voxels give no prediction gain";
+  EXPECT_EQ(a.confidence, 0);
+  EXPECT_EQ(b.unknown, 0) << "hierarchical view: predicted free is known";
+  EXPECT_EQ(b.unmeasured, 1);
+  EXPECT_NEAR(b.confidence, 0.8 - std::abs(logit(0.45)), 1e-6);
+  EXPECT_EQ(c.unmeasured, 0);
+  EXPECT_NEAR(c.confidence, std::max(0.0, 0.8 - 2 * logit(0.675)), 1e-6);
+  EXPECT_EQ(d.unknown, 1);
+  EXPECT_EQ(d.confidence, 0);
+  // G_total (eq. 3.14) and the conventional set.
+  EXPECT_NEAR(b.total(g), 0.225 * 1 + 0.2 * (0.8 - std::abs(logit(0.45))), 1e-6);
+  g.set = GainSet::kConventional;
+  EXPECT_EQ(b.total(g), 0.0);
+  EXPECT_EQ(d.total(g), 1.0);
+}
+
+TEST(Gain, VisibleVoxelsAreCountedOnce) {
+  // All unknown, no obstacles: every voxel the rays reach is unknown; the gain over all yaws
+  // (bins) must equal the number of distinct voxels the same rays cross.
+  TsdfMap measured{TsdfMapConfig{}};
+  const MapView view(MapViewKind::kMeasured, &measured, nullptr);
+  const PlanningMaps maps{&measured, nullptr, &view, &view};
+  GainConfig g;
+  const CameraIntrinsics K = CameraIntrinsics::fromHorizontalFov(640, 480, M_PI / 2);
+  const Vec3d c(0.33, 0.17, 1.21);
+  const ViewpointGain vg(maps, c, K, g);
+  std::unordered_set<Vec3i, BlockIndexHash> distinct;
+  const double half_vfov = std::atan(240.0 / K.fy);
+  const int bins = 36;
+  for (int b = 0; b < bins; ++b) {
+    for (int e = 0; e < g.elevation_rays; ++e) {
+      const double az = (b + 0.5) * 2 * M_PI / bins;
+      const double el = -half_vfov + (e + 0.5) * (2 * half_vfov / g.elevation_rays);
+      const Vec3d dir(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+      traverseCells(c, c + dir * g.max_range_m, kV, [&](const Vec3i& v) {
+        distinct.insert(v);
+        return true;
+      });
+    }
+  }
+  double total = 0;
+  for (int q = 0; q < 4; ++q) total += vg.at(M_PI / 4 + q * M_PI / 2).unknown;  // 4 × 90° = all
+  EXPECT_EQ(total, double(distinct.size()));
+  EXPECT_EQ(vg.voxelsSeen(), int(distinct.size()));
+}
+
+TEST(Traversability, FullSphereWithClearingRadius) {
+  TsdfMap measured{TsdfMapConfig{}};
+  setMeasured(&measured, vox(-2, -2, 0), vox(2, 2, 2), VoxelState::kFree);
+  setMeasured(&measured, vox(1.0, 0, 1.0), vox(1.0, 0, 1.0), VoxelState::kOccupied);
+  const MapView view(MapViewKind::kMeasured, &measured, nullptr);
+  TraversabilityConfig t;  // 0.25 m
+  const Vec3d far(-1.5, -1.5, 1.0);
+  // The occupied voxel's cube is [0.96, 1.04) x [0, 0.08) x [0.96, 1.04).
+  EXPECT_FALSE(pointTraversable(view, Vec3d(1.0, 0.04, 1.0), far, t));
+  EXPECT_FALSE(pointTraversable(view, Vec3d(0.72, 0.04, 1.0), far, t)) << "0.24 m from the face";
+  EXPECT_TRUE(pointTraversable(view, Vec3d(0.70, 0.04, 1.0), far, t)) << "0.26 m away";
+  // Diagonal from the cube's corner (0.96, 0, 0.96): 0.2 m along x and z is 0.283 m away.
+  EXPECT_TRUE(pointTraversable(view, Vec3d(0.76, 0.04, 0.76), far, t));
+  EXPECT_FALSE(pointTraversable(view, Vec3d(0.80, 0.04, 0.80), far, t)) << "0.226 m away";
+  // Unknown space: blocked, unless within the clearing radius of the vehicle.
+  const Vec3d outside(2.3, 2.3, 1.0);
+  EXPECT_FALSE(pointTraversable(view, outside, far, t));
+  TsdfMap empty{TsdfMapConfig{}};
+  const MapView blank(MapViewKind::kMeasured, &empty, nullptr);
+  t.clearing_radius_m = 0.5;
+  EXPECT_TRUE(pointTraversable(blank, Vec3d(0, 0, 1), Vec3d(0, 0, 1), t));
+  t.clearing_radius_m = 0.2;
+  EXPECT_FALSE(pointTraversable(blank, Vec3d(0, 0, 1), Vec3d(0, 0, 1), t));
+}
+
+// A known free hall 10 x 10 x 2.4 m with walls; one side beyond the hall is unknown.
+struct Hall {
+  TsdfMap measured{TsdfMapConfig{}};
+  explicit Hall(const Vec3d& unknown_dir) {
+    setMeasured(&measured, vox(-5, -5, -0.1), vox(5, 5, 2.5), VoxelState::kFree);
+    setMeasured(&measured, vox(-5, -5, -0.2), vox(5, 5, -0.1), VoxelState::kOccupied);
+    // Remove knowledge from a slab in the unknown direction (2.5 .. 5 m away).
+    for (double s = 2.5; s <= 5.0; s += kV) {
+      for (double l = -5; l <= 5; l += kV) {
+        for (double z = 0; z <= 2.5; z += kV) {
+          const Vec3d lateral(-unknown_dir.y(), unknown_dir.x(), 0);
+          const Vec3i v = voxelIndexOf(unknown_dir * s + lateral * l + Vec3d(0, 0, z), kV);
+          if (TsdfVoxel* t = const_cast<TsdfVoxel*>(measured.layer().voxel(v))) t->weight = 0;
+        }
+      }
+    }
+  }
+};
+
+TEST(InformativePlanner, HeadsForTheLargerGainPerTime) {
+  for (const Vec3d& dir : {Vec3d(1, 0, 0), Vec3d(0, -1, 0), Vec3d(-1, 0, 0)}) {
+    Hall hall(dir);
+    const MapView view(MapViewKind::kMeasured, &hall.measured, nullptr);
+    const PlanningMaps maps{&hall.measured, nullptr, &view, &view};
+    PlannerConfig cfg;
+    InformativePlanner planner(cfg, CameraIntrinsics::fromHorizontalFov(640, 480, M_PI / 2), 1);
+    const PlannerDecision d = planner.plan(Vec3d(0, 0, 1.2), M_PI / 2 + 0.3, maps);
+    ASSERT_EQ(d.kind, PlannerDecision::Kind::kExplore);
+    const double yaw_err = std::remainder(d.segment.endYaw() - std::atan2(dir.y(), dir.x()), 2 * M_PI);
+    EXPECT_LT(std::abs(yaw_err), M_PI / 4) << dir.transpose();
+    EXPECT_GT(d.gain.unknown, 0);
+  }
+}
+
+TEST(InformativePlanner, ExecutedSegmentsKeepTheVehicleRadiusFromObstacles) {
+  // The hall with random pillars, everything known: plan 15 decisions, flying each segment.
+  Hall hall(Vec3d(1, 0, 0));
+  Rng rng(9);
+  std::vector<Vec3i> occupied;
+  for (int k = 0; k < 25; ++k) {
+    const Vec3d c(rng.uniform(-4, 4), rng.uniform(-4, 4), 0);
+    if (c.norm() < 0.8) continue;
+    setMeasured(&hall.measured, vox(c.x(), c.y(), 0), vox(c.x() + 0.3, c.y() + 0.3, 2.4),
+                VoxelState::kOccupied);
+    for (int z = vox(0, 0, 0).z(); z <= vox(0, 0, 2.4).z(); ++z) {
+      for (int y = vox(0, c.y(), 0).y(); y <= vox(0, c.y() + 0.3, 0).y(); ++y) {
+        for (int x = vox(c.x(), 0, 0).x(); x <= vox(c.x() + 0.3, 0, 0).x(); ++x) {
+          occupied.emplace_back(x, y, z);
+        }
+      }
+    }
+  }
+  const MapView view(MapViewKind::kMeasured, &hall.measured, nullptr);
+  const PlanningMaps maps{&hall.measured, nullptr, &view, &view};
+  PlannerConfig cfg;
+  InformativePlanner planner(cfg, CameraIntrinsics::fromHorizontalFov(640, 480, M_PI / 2), 3);
+  Vec3d p(0, 0, 1.2);
+  double yaw = 0;
+  int flown = 0;
+  for (int k = 0; k < 15; ++k) {
+    const PlannerDecision d = planner.plan(p, yaw, maps);
+    for (int i = 0; i <= 200; ++i) {
+      const Vec3d q = d.segment.at(d.segment.duration() * i / 200.0).position_W;
+      for (const Vec3i& o : occupied) {
+        const Vec3d lo = o.cast<double>() * kV, hi = lo + Vec3d::Constant(kV);
+        const double dist = (lo - q).cwiseMax(q - hi).cwiseMax(Vec3d::Zero()).norm();
+        ASSERT_GE(dist, cfg.traversability.vehicle_radius_m) << "decision " << k;
+      }
+    }
+    flown += d.kind == PlannerDecision::Kind::kExplore;
+    p = d.segment.end();
+    yaw = d.segment.endYaw();
+  }
+  EXPECT_GT(flown, 3);
+}
+
+TEST(InformativePlanner, SameSeedSameDecisions) {
+  Hall hall(Vec3d(0, 1, 0));
+  const MapView view(MapViewKind::kMeasured, &hall.measured, nullptr);
+  const PlanningMaps maps{&hall.measured, nullptr, &view, &view};
+  const CameraIntrinsics K = CameraIntrinsics::fromHorizontalFov(640, 480, M_PI / 2);
+  InformativePlanner a(PlannerConfig{}, K, 5), b(PlannerConfig{}, K, 5);
+  const PlannerDecision da = a.plan(Vec3d(0, 0, 1.2), 0, maps), db = b.plan(Vec3d(0, 0, 1.2), 0, maps);
+  EXPECT_EQ(da.segment.end(), db.segment.end());
+  EXPECT_EQ(da.value, db.value);
+}
+
+}  // namespace
+}  // namespace foresight
