@@ -114,5 +114,43 @@ fusion:                            # the predicted map (DESIGN.md §5, thesis eq
   decay_distance_m: 0              # > 0: updates scaled by exp(-d / decay), d from the camera
   confidence_threshold: 0.95       # hierarchical2 trusts sigma(|L|) >= this
 
+# Planning approach (thesis Table 3.1): conventional | conservative | conservative_plus |
+# cautiously_optimistic | optimistic | over_optimistic. All but conventional need ssc.model.
+approach: conventional
+
+planner:                           # RRT*-inspired informative planner (DESIGN.md §8)
+  expansions_per_decision: 30      # fixed per decision: results never depend on CPU speed
+  max_extension_m: 5.0             # longest segment, half-size of the sampling box
+  min_extension_m: 0.4
+  density_radius_m: 0.5            # no two viewpoints closer
+  near_radius_m: 2.0               # best parent and rewiring neighbourhood
+  crop_margin_m: 0.2               # cropped segments end this far before an obstacle
+  yaw_samples: 16                  # candidate yaws per viewpoint
+  min_height_m: 0.5
+  max_height_m: 2.0
+  min_value: 1.0                   # gain per second below which the vehicle turns / backtracks
+  max_tree_nodes: 400
+  safety_margin_m: 0.15            # checked radius = simulator.vehicle.collision_radius_m + this
+  clearing_radius_m: 1.0           # unknown counts as free this close to the vehicle; with the
+                                   #   camera 0.3 m ahead of the body, 0.2 m never lets it start
+  limits:                          # thesis Table 4.3
+    max_speed_m_s: 3.0
+    max_acceleration_m_s2: 3.0
+    max_yaw_rate_rad_s: 2.6
+    min_duration_s: 0.5
+  gain:                            # eqs. 3.11-3.14
+    set: conventional              # conventional (alpha only) | ssc (all three terms)
+    alpha: 1.0
+    beta: 0.225
+    gamma: 0.2
+    logit_max: 0.8
+    max_range_m: 5.0
+    azimuth_step_deg: 10           # ray grid of the gain (each voxel counted once)
+    elevation_rays: 12
+
+episode:
+  duration_s: 900                  # simulated (the thesis's 15 minutes)
+  eval_period_s: 30                # metrics against ground truth every this often
+
 snapshot:
   top_down_width_px: 1200

@@ -14,5 +14,7 @@ void registerBenchCommands(CLI::App& app, Action* run);
 void registerMapCommands(CLI::App& app, Action* run);
 /// eval-ssc, and `bench ssc` (after registerBenchCommands).
 void registerSscCommands(CLI::App& app, Action* run);
+/// explore, and `bench episode` (after registerBenchCommands).
+void registerExploreCommands(CLI::App& app, Action* run);
 
 }  // namespace foresight::cli

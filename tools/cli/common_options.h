@@ -4,7 +4,11 @@
 #include <optional>
 #include <string>
 
+#include <CLI/CLI.hpp>
+#include <vector>
+
 #include "foresight/pipeline/config.h"
+#include "foresight/pipeline/ssc_eval.h"
 
 namespace foresight::cli {
 
@@ -15,6 +19,17 @@ struct ConfigOptions {
   std::optional<double> size_scale;
   std::optional<std::string> scene_file;
 };
+
+/// --model (repeatable), --weights (one per model), --threads.
+struct ModelOptions {
+  std::vector<std::string> models;
+  std::vector<std::string> weights;
+  std::optional<int> threads;
+};
+void addModelOptions(CLI::App* cmd, ModelOptions* o);
+/// The models named on the command line (labels made unique), or the config's ssc model.
+/// Throws std::invalid_argument naming the option when none is given or counts differ.
+std::vector<SscEvalModel> resolveModels(const ModelOptions& o, const ForesightConfig& c);
 
 /// Adds --config, --preset, --scene-seed, --size-scale and --scene to `cmd`.
 void addConfigOptions(CLI::App* cmd, ConfigOptions* o);

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   foresight::cli::registerBenchCommands(app, &run);
   foresight::cli::registerMapCommands(app, &run);
   foresight::cli::registerSscCommands(app, &run);
+  foresight::cli::registerExploreCommands(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -17,54 +17,6 @@
 namespace foresight::cli {
 namespace {
 
-struct ModelOptions {
-  std::vector<std::string> models;
-  std::vector<std::string> weights;
-  std::optional<int> threads;
-};
-
-void addModelOptions(CLI::App* cmd, ModelOptions* o) {
-  cmd->add_option("--model", o->models,
-                  "network to run (repeat for several; default: the config's ssc.model): " +
-                      sceneCompletionModelNames());
-  cmd->add_option("--weights", o->weights, "weight file of each --model, in the same order");
-  cmd->add_option("--threads", o->threads, "libtorch threads (default: ssc.num_threads)")
-      ->check(CLI::Range(1, 256));
-}
-
-std::vector<SscEvalModel> resolveModels(const ModelOptions& o, const ForesightConfig& c) {
-  std::vector<SscEvalModel> out;
-  if (o.models.empty()) {
-    if (!c.ssc.network.enabled()) {
-      throw std::invalid_argument(
-          "no scene-completion model: pass --model palnet --weights FILE, or set ssc.model in "
-          "the config");
-    }
-    out.push_back({c.ssc.network.model, c.ssc.network});
-  } else {
-    if (o.weights.size() != o.models.size()) {
-      throw std::invalid_argument("--weights: give one weight file per --model (" +
-                                  std::to_string(o.models.size()) + " models, " +
-                                  std::to_string(o.weights.size()) + " weight files)");
-    }
-    for (size_t i = 0; i < o.models.size(); ++i) {
-      SceneCompletionModelConfig m = c.ssc.network;
-      m.model = o.models[i];
-      m.weights = o.weights[i];
-      std::string label = o.models[i];
-      for (const auto& prev : out) {
-        if (prev.label == label) label += "#" + std::to_string(i + 1);
-      }
-      out.push_back({label, m});
-    }
-  }
-  for (auto& m : out) {
-    if (o.threads) m.config.num_threads = *o.threads;
-    m.config.validate("--model " + m.label);
-  }
-  return out;
-}
-
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];

@@ -13,7 +13,17 @@ foresight_library(pipeline
           src/scene_report.cc src/map_io.cc
           src/camera_paths.cc src/ssc_eval.cc src/ssc_setup.cc src/plot.cc
           src/map_snapshot.cc src/scripted_tour.cc src/fusion_study.cc
+          src/episode.cc
   PUBLIC_DEPS foresight::common foresight::scenes foresight::sim foresight::render foresight::mapping
-              foresight::inference
+              foresight::inference foresight::planning
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json assimp::assimp ${FORESIGHT_OPENCV_LIBRARIES})
 target_include_directories(foresight_pipeline SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR})
+# The revision a record names (configure time; "unknown" outside a git checkout).
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE FORESIGHT_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET RESULT_VARIABLE git_result)
+if(NOT git_result EQUAL 0 OR FORESIGHT_GIT_REVISION STREQUAL "")
+  set(FORESIGHT_GIT_REVISION "unknown")
+endif()
+set_source_files_properties(src/episode.cc PROPERTIES
+  COMPILE_DEFINITIONS FORESIGHT_GIT_REVISION="${FORESIGHT_GIT_REVISION}")

@@ -23,6 +23,11 @@ void SscConfig::validate(const std::string& prefix) const {
   predictor.validate(prefix);
 }
 
+void EpisodeConfig::validate(const std::string& prefix) const {
+  requireInRange(prefix + ".duration_s", duration_s, 0.1, 1e6);
+  requireInRange(prefix + ".eval_period_s", eval_period_s, 0.1, 1e6);
+}
+
 void ForesightConfig::validate() const {
   scene.generator.validate("scene");
   ground_truth.validate("ground_truth");
@@ -32,6 +37,15 @@ void ForesightConfig::validate() const {
   mapping.integrator.validate("mapping.integrator");
   ssc.validate("ssc");
   fusion.validate("fusion");
+  const Approach& a = approachByName(approach, "approach");
+  effectivePlanner().validate("planner");
+  episode.validate("episode");
+  if ((a.usesPrediction() || planner.gain.set == GainSet::kSsc) && !ssc.network.enabled()) {
+    throwInvalid("ssc.model", "approach '" + approach + "' with gain set '" +
+                                  gainSetName(planner.gain.set) +
+                                  "' needs a scene-completion model; allowed: " +
+                                  sceneCompletionModelNames());
+  }
   snapshot.validate("snapshot");
 }
 
@@ -258,6 +272,74 @@ void emitFusion(YAML::Emitter& out, const FusionConfig& f) {
   out << YAML::EndMap;
 }
 
+void readPlanner(YamlReader r, PlannerConfig* p) {
+  r.read("expansions_per_decision", &p->expansions_per_decision);
+  r.read("max_extension_m", &p->max_extension_m);
+  r.read("min_extension_m", &p->min_extension_m);
+  r.read("density_radius_m", &p->density_radius_m);
+  r.read("near_radius_m", &p->near_radius_m);
+  r.read("crop_margin_m", &p->crop_margin_m);
+  r.read("yaw_samples", &p->yaw_samples);
+  r.read("min_height_m", &p->min_height_m);
+  r.read("max_height_m", &p->max_height_m);
+  r.read("min_value", &p->min_value);
+  r.read("max_tree_nodes", &p->max_tree_nodes);
+  r.read("safety_margin_m", &p->traversability.safety_margin_m);
+  r.read("clearing_radius_m", &p->traversability.clearing_radius_m);
+  YamlReader l = r.child("limits");
+  l.read("max_speed_m_s", &p->limits.max_speed_m_s);
+  l.read("max_acceleration_m_s2", &p->limits.max_acceleration_m_s2);
+  l.read("max_yaw_rate_rad_s", &p->limits.max_yaw_rate_rad_s);
+  l.read("min_duration_s", &p->limits.min_duration_s);
+  l.finish();
+  YamlReader g = r.child("gain");
+  std::string set = gainSetName(p->gain.set);
+  g.read("set", &set);
+  p->gain.set = parseGainSet(set, g.file() + ": " + g.field("set"));
+  g.read("alpha", &p->gain.alpha);
+  g.read("beta", &p->gain.beta);
+  g.read("gamma", &p->gain.gamma);
+  g.read("logit_max", &p->gain.logit_max);
+  g.read("max_range_m", &p->gain.max_range_m);
+  g.read("azimuth_step_deg", &p->gain.azimuth_step_deg);
+  g.read("elevation_rays", &p->gain.elevation_rays);
+  g.finish();
+  r.finish();
+}
+
+void emitPlanner(YAML::Emitter& out, const PlannerConfig& p) {
+  out << YAML::Key << "planner" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "expansions_per_decision" << YAML::Value << p.expansions_per_decision;
+  out << YAML::Key << "max_extension_m" << YAML::Value << p.max_extension_m;
+  out << YAML::Key << "min_extension_m" << YAML::Value << p.min_extension_m;
+  out << YAML::Key << "density_radius_m" << YAML::Value << p.density_radius_m;
+  out << YAML::Key << "near_radius_m" << YAML::Value << p.near_radius_m;
+  out << YAML::Key << "crop_margin_m" << YAML::Value << p.crop_margin_m;
+  out << YAML::Key << "yaw_samples" << YAML::Value << p.yaw_samples;
+  out << YAML::Key << "min_height_m" << YAML::Value << p.min_height_m;
+  out << YAML::Key << "max_height_m" << YAML::Value << p.max_height_m;
+  out << YAML::Key << "min_value" << YAML::Value << p.min_value;
+  out << YAML::Key << "max_tree_nodes" << YAML::Value << p.max_tree_nodes;
+  out << YAML::Key << "safety_margin_m" << YAML::Value << p.traversability.safety_margin_m;
+  out << YAML::Key << "clearing_radius_m" << YAML::Value << p.traversability.clearing_radius_m;
+  out << YAML::Key << "limits" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "max_speed_m_s" << YAML::Value << p.limits.max_speed_m_s;
+  out << YAML::Key << "max_acceleration_m_s2" << YAML::Value << p.limits.max_acceleration_m_s2;
+  out << YAML::Key << "max_yaw_rate_rad_s" << YAML::Value << p.limits.max_yaw_rate_rad_s;
+  out << YAML::Key << "min_duration_s" << YAML::Value << p.limits.min_duration_s;
+  out << YAML::EndMap;
+  out << YAML::Key << "gain" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "set" << YAML::Value << gainSetName(p.gain.set);
+  out << YAML::Key << "alpha" << YAML::Value << p.gain.alpha;
+  out << YAML::Key << "beta" << YAML::Value << p.gain.beta;
+  out << YAML::Key << "gamma" << YAML::Value << p.gain.gamma;
+  out << YAML::Key << "logit_max" << YAML::Value << p.gain.logit_max;
+  out << YAML::Key << "max_range_m" << YAML::Value << p.gain.max_range_m;
+  out << YAML::Key << "azimuth_step_deg" << YAML::Value << p.gain.azimuth_step_deg;
+  out << YAML::Key << "elevation_rays" << YAML::Value << p.gain.elevation_rays;
+  out << YAML::EndMap << YAML::EndMap;
+}
+
 void emitSsc(YAML::Emitter& out, const SscConfig& s) {
   const SscPredictorConfig& p = s.predictor;
   out << YAML::Key << "ssc" << YAML::Value << YAML::BeginMap;
@@ -340,6 +422,12 @@ ForesightConfig parseConfig(const std::string& yaml_text, const std::string& sou
   readMapping(r.child("mapping"), &c.mapping);
   readSsc(r.child("ssc"), &c.ssc);
   readFusion(r.child("fusion"), &c.fusion);
+  r.read("approach", &c.approach);
+  readPlanner(r.child("planner"), &c.planner);
+  YamlReader ep = r.child("episode");
+  ep.read("duration_s", &c.episode.duration_s);
+  ep.read("eval_period_s", &c.episode.eval_period_s);
+  ep.finish();
   YamlReader snap = r.child("snapshot");
   snap.read("top_down_width_px", &c.snapshot.top_down_width_px);
   snap.finish();
@@ -419,6 +507,12 @@ std::string configToYaml(const ForesightConfig& c) {
   emitMapping(out, c.mapping);
   emitSsc(out, c.ssc);
   emitFusion(out, c.fusion);
+  out << YAML::Key << "approach" << YAML::Value << c.approach;
+  emitPlanner(out, c.planner);
+  out << YAML::Key << "episode" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "duration_s" << YAML::Value << c.episode.duration_s;
+  out << YAML::Key << "eval_period_s" << YAML::Value << c.episode.eval_period_s;
+  out << YAML::EndMap;
   out << YAML::Key << "snapshot" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "top_down_width_px" << YAML::Value << c.snapshot.top_down_width_px;
   out << YAML::EndMap << YAML::EndMap;

@@ -17,7 +17,7 @@ struct TraversabilityConfig {
   double safety_margin_m = 0.15;  ///< added to the radius: 0.25 m checked by default
   /// Within this distance of the current position UNKNOWN counts as FREE, so the vehicle can
   /// start and turn in place before it has seen its surroundings.
-  double clearing_radius_m = 0.2;
+  double clearing_radius_m = 1.0;
 
   double checkRadiusM() const { return vehicle_radius_m + safety_margin_m; }
   void validate(const std::string& prefix) const;

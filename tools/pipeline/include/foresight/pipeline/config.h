@@ -6,7 +6,9 @@
 #include <string>
 
 #include "foresight/inference/ssc_predictor.h"
+#include "foresight/mapping/map_views.h"
 #include "foresight/mapping/predicted_map.h"
+#include "foresight/planning/informative_planner.h"
 #include "foresight/mapping/tsdf_integrator.h"
 #include "foresight/scenes/ground_truth.h"
 #include "foresight/scenes/house_generator.h"
@@ -51,6 +53,13 @@ struct SscConfig {
   void validate(const std::string& prefix) const;
 };
 
+/// One exploration episode (DESIGN.md §1, §11).
+struct EpisodeConfig {
+  double duration_s = 900.0;     ///< simulated; the thesis's 15 minutes
+  double eval_period_s = 30.0;   ///< simulated time between metric samples
+  void validate(const std::string& prefix) const;
+};
+
 struct SnapshotConfig {
   int top_down_width_px = 1200;
   void validate(const std::string& prefix) const;
@@ -67,7 +76,20 @@ struct ForesightConfig {
   SscConfig ssc;
   /// The predicted map's fusion (DESIGN.md §5).
   FusionConfig fusion;
+  /// Planning approach (thesis Table 3.1): which map view each planning stage uses.
+  std::string approach = "conventional";
+  /// The planner; its traversability radius is the vehicle's collision radius
+  /// (simulator.vehicle.collision_radius_m) for every approach.
+  PlannerConfig planner;
+  EpisodeConfig episode;
   SnapshotConfig snapshot;
+
+  /// The planner config with the vehicle radius filled in from the simulator.
+  PlannerConfig effectivePlanner() const {
+    PlannerConfig p = planner;
+    p.traversability.vehicle_radius_m = simulator.vehicle.collision_radius_m;
+    return p;
+  }
 
   /// Throws std::invalid_argument naming the field.
   void validate() const;

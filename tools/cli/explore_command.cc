@@ -1,0 +1,108 @@
+// foresight explore: one closed-loop exploration episode and its record; and
+// foresight bench episode: its real-time factor with a per-component breakdown.
+#include <cstdio>
+
+#include "commands.h"
+#include "common_options.h"
+#include "foresight/pipeline/episode.h"
+
+namespace foresight::cli {
+namespace {
+
+struct ExploreOptions {
+  ConfigOptions config;
+  ModelOptions models;
+  std::optional<std::string> approach, gain;
+  std::optional<uint64_t> seed;
+  std::optional<double> duration;
+};
+
+void addExploreOptions(CLI::App* cmd, ExploreOptions* o) {
+  addConfigOptions(cmd, &o->config);
+  addModelOptions(cmd, &o->models);
+  std::string names;
+  for (const Approach& a : allApproaches()) names += (names.empty() ? "" : ", ") + a.name;
+  cmd->add_option("--approach", o->approach, "planning approach: " + names);
+  cmd->add_option("--gain", o->gain, "gain set: conventional, ssc");
+  cmd->add_option("--seed", o->seed, "episode seed (noise, planner sampling)");
+  cmd->add_option("--duration", o->duration, "simulated seconds")->check(CLI::Range(0.1, 1e6));
+}
+
+ForesightConfig resolveExplore(const ExploreOptions& o) {
+  ForesightConfig c = resolveConfig(o.config);
+  if (o.approach) c.approach = *o.approach;
+  if (o.gain) c.planner.gain.set = parseGainSet(*o.gain, "--gain");
+  if (o.seed) c.seed = *o.seed;
+  if (o.duration) c.episode.duration_s = *o.duration;
+  if (!o.models.models.empty() || o.models.threads) {
+    const std::vector<SscEvalModel> m = resolveModels(o.models, c);
+    if (m.size() != 1) throw std::invalid_argument("--model: an episode runs one model");
+    c.ssc.network = m.front().config;
+  }
+  approachByName(c.approach, "--approach");
+  c.validate();
+  return c;
+}
+
+void printLine(const std::string& line) {
+  std::printf("%s\n", line.c_str());
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+void registerExploreCommands(CLI::App& app, Action* run) {
+  {
+    auto* cmd = app.add_subcommand("explore", "run one exploration episode and write its record");
+    auto o = std::make_shared<ExploreOptions>();
+    auto out = std::make_shared<std::string>();
+    addExploreOptions(cmd, o.get());
+    cmd->add_option("--out", *out, "record folder")->required();
+    cmd->callback([=] {
+      *run = [=] {
+        const ForesightConfig c = resolveExplore(*o);
+        Episode episode(c);
+        const EpisodeResult r = episode.run(printLine);
+        episode.writeRecord(*out, r);
+        std::printf("%s after %.1f s simulated (%.1f s wall, %.1fx real time): coverage %.3f, "
+                    "%zu collisions, path %.1f m, %d decisions; record in %s\n",
+                    r.outcome.c_str(), r.sim_time_s, r.timing.total,
+                    r.sim_time_s / std::max(1e-9, r.timing.total), r.coverage.back().second,
+                    r.collisions.size(), r.path_length_m, r.decisions, out->c_str());
+      };
+    });
+  }
+  CLI::App* bench = app.get_subcommand("bench");
+  auto* cmd = bench->add_subcommand("episode", "real-time factor of an episode, per component");
+  auto o = std::make_shared<ExploreOptions>();
+  addExploreOptions(cmd, o.get());
+  cmd->callback([=] {
+    *run = [=] {
+      const ForesightConfig c = resolveExplore(*o);
+      Episode episode(c);
+      const EpisodeResult r = episode.run();
+      const EpisodeTiming& t = r.timing;
+      std::printf("approach %s, gain %s, model %s: %.1f s simulated in %.1f s wall = %.1fx real "
+                  "time\n\n| component | wall s | share | ms per simulated s |\n|---|---|---|---|\n",
+                  c.approach.c_str(), gainSetName(c.planner.gain.set).c_str(),
+                  c.ssc.network.model.c_str(), r.sim_time_s, t.total,
+                  r.sim_time_s / std::max(1e-9, t.total));
+      const std::pair<const char*, double> rows[] = {
+          {"render", t.render},     {"tsdf", t.tsdf},         {"ssc", t.ssc},
+          {"fusion", t.fusion},     {"planning", t.planning}, {"evaluation", t.evaluation},
+          {"physics", t.physics}};
+      double accounted = 0;
+      for (const auto& [name, v] : rows) {
+        accounted += v;
+        std::printf("| %s | %.2f | %.1f %% | %.1f |\n", name, v, 100 * v / t.total,
+                    1000 * v / r.sim_time_s);
+      }
+      std::printf("| other | %.2f | %.1f %% | |\n", t.total - accounted,
+                  100 * (t.total - accounted) / t.total);
+      std::printf("\n%d decisions, %d scene completions, %zu collisions, coverage %.3f\n",
+                  r.decisions, r.ssc_runs, r.collisions.size(), r.coverage.back().second);
+    };
+  });
+}
+
+}  // namespace foresight::cli

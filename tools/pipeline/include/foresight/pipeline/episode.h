@@ -1,0 +1,77 @@
+#pragma once
+/// One closed-loop exploration episode (DESIGN.md §1, §11): physics, camera, measured map,
+/// scene completion and fusion, planner decisions and evaluation, all on the simulated clock.
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "foresight/mapping/map_metrics.h"
+#include "foresight/pipeline/config.h"
+#include "foresight/sim/simulator.h"
+
+namespace foresight {
+
+/// Metrics of one map or view at one evaluation time.
+struct EpisodeSample {
+  double time_s = 0;
+  std::string map;  ///< measured | predicted | traversability | information
+  MapMetrics metrics;
+};
+
+struct TrajectorySample {
+  double time_s = 0;
+  Vec3d position_W = Vec3d::Zero(), velocity_W = Vec3d::Zero();
+  double yaw_rad = 0;
+};
+
+/// Wall-clock seconds per component (not part of the deterministic record).
+struct EpisodeTiming {
+  double render = 0, tsdf = 0, ssc = 0, fusion = 0, planning = 0, evaluation = 0, physics = 0,
+         total = 0;
+};
+
+struct EpisodeResult {
+  std::string outcome;  ///< completed | collision
+  double sim_time_s = 0, path_length_m = 0;
+  int decisions = 0, explore_decisions = 0, rotations = 0, backtracks = 0, ssc_runs = 0;
+  std::vector<EpisodeSample> samples;
+  std::vector<TrajectorySample> trajectory;
+  std::vector<CollisionEvent> collisions;
+  EpisodeTiming timing;
+  /// The measured coverage at each evaluation time.
+  std::vector<std::pair<double, double>> coverage;
+};
+
+class Episode {
+ public:
+  /// Builds the scene, ground truth, simulator, camera, maps, predictor (only if the approach or
+  /// gain set needs one) and planner. Throws std::invalid_argument for bad input.
+  explicit Episode(const ForesightConfig& config);
+  ~Episode();
+
+  /// Runs to the configured duration or the first collision (policy stop). `progress` gets a
+  /// line at every evaluation.
+  EpisodeResult run(const std::function<void(const std::string&)>& progress = {});
+
+  /// Writes the record of DESIGN.md §11 into `dir`: config.yaml, summary.json, metrics.csv,
+  /// trajectory.csv, collisions.csv, timing.json, the final maps and the snapshots.
+  void writeRecord(const std::filesystem::path& dir, const EpisodeResult& result) const;
+
+  const ForesightConfig& config() const { return config_; }
+
+ private:
+  struct State;
+  ForesightConfig config_;
+  std::unique_ptr<State> s_;
+};
+
+/// summary.json's content (deterministic: no wall-clock figures).
+std::string episodeSummaryJson(const ForesightConfig& config, const EpisodeResult& r,
+                               const std::string& scene_name);
+
+/// The build's git revision (or "unknown").
+std::string gitRevision();
+
+}  // namespace foresight

@@ -1,0 +1,304 @@
+#include "foresight/pipeline/episode.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "foresight/mapping/map_views.h"
+#include "foresight/mapping/mesh_extraction.h"
+#include "foresight/mapping/tsdf_integrator.h"
+#include "foresight/pipeline/atomic_file.h"
+#include "foresight/pipeline/image_io.h"
+#include "foresight/pipeline/map_io.h"
+#include "foresight/pipeline/map_snapshot.h"
+#include "foresight/pipeline/scene_io.h"
+#include "foresight/pipeline/ssc_setup.h"
+#include "foresight/render/scene_snapshot.h"
+#include "foresight/sim/rgbd_camera.h"
+
+#ifndef FORESIGHT_GIT_REVISION
+#define FORESIGHT_GIT_REVISION "unknown"
+#endif
+
+namespace foresight {
+
+std::string gitRevision() { return FORESIGHT_GIT_REVISION; }
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+nlohmann::ordered_json num(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
+
+std::string fmt(double v, int digits = 6) {
+  if (std::isnan(v)) return "nan";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+double yawOf(const Transform& T_W_B) {
+  const Vec3d x = T_W_B.linear().col(0);
+  return std::atan2(x.y(), x.x());
+}
+
+}  // namespace
+
+struct Episode::State {
+  Scene scene;
+  GroundTruth gt;
+  std::unique_ptr<RgbdCamera> camera;
+  std::unique_ptr<TsdfMap> measured;
+  std::unique_ptr<ProjectiveTsdfIntegrator> integrator;
+  std::unique_ptr<SscPredictor> predictor;
+  std::unique_ptr<PredictedMap> predicted;
+  std::unique_ptr<MapView> traversability, information;
+  std::unique_ptr<InformativePlanner> planner;
+  std::unique_ptr<Simulator> sim;
+  Approach approach;
+};
+
+Episode::Episode(const ForesightConfig& config) : config_(config), s_(std::make_unique<State>()) {
+  config_.validate();
+  State& s = *s_;
+  s.approach = approachByName(config_.approach, "approach");
+  s.scene = resolveScene(config_.scene);
+  s.gt = computeGroundTruth(s.scene, config_.ground_truth);
+  const double v = config_.ground_truth.voxel_size_m;
+  s.camera = std::make_unique<RgbdCamera>(s.scene, config_.camera);
+  s.measured = std::make_unique<TsdfMap>(config_.mapping.mapConfig(v));
+  s.integrator = std::make_unique<ProjectiveTsdfIntegrator>(config_.mapping.integrator,
+                                                            config_.camera.intrinsics);
+  const bool needs_ssc = s.approach.usesPrediction() || config_.planner.gain.set == GainSet::kSsc;
+  if (needs_ssc) {
+    s.predictor = makeSscPredictor(config_);
+    s.predicted = std::make_unique<PredictedMap>(v, config_.fusion);
+  }
+  s.traversability = std::make_unique<MapView>(s.approach.traversability, s.measured.get(),
+                                               s.predicted.get(), config_.fusion.confidence_threshold);
+  s.information = std::make_unique<MapView>(s.approach.information, s.measured.get(),
+                                            s.predicted.get(), config_.fusion.confidence_threshold);
+  s.planner = std::make_unique<InformativePlanner>(config_.effectivePlanner(),
+                                                   config_.camera.intrinsics, config_.seed);
+  s.sim = std::make_unique<Simulator>(s.scene, config_.simulator, s.scene.T_W_start);
+}
+
+Episode::~Episode() = default;
+
+EpisodeResult Episode::run(const std::function<void(const std::string&)>& progress) {
+  State& s = *s_;
+  EpisodeResult r;
+  const auto wall0 = Clock::now();
+  const double duration = config_.episode.duration_s;
+  const double camera_dt = 1.0 / config_.camera.rate_hz;
+  const double ssc_dt = 1.0 / config_.ssc.rate_hz;
+  const double eval_dt = config_.episode.eval_period_s;
+  const PlanningMaps maps{s.measured.get(), s.predicted.get(), s.traversability.get(),
+                          s.information.get()};
+
+  // The segment being flown, as a reference in episode time.
+  TrajectorySegment segment;
+  double segment_t0 = 0.0;
+  bool have_segment = false;
+  Vec3d plan_position = s.scene.T_W_start.translation();
+  double plan_yaw = yawOf(s.scene.T_W_start);
+  s.sim->setReference([&](double t) {
+    if (!have_segment) {
+      TrajectoryPoint p;
+      p.position_W = plan_position;
+      p.yaw_rad = plan_yaw;
+      return p;
+    }
+    return segment.at(t - segment_t0);
+  });
+  double next_ssc = 0.0, next_eval = 0.0;
+  RgbdFrame frame;
+  auto evaluate = [&](double t) {
+    const auto t0 = Clock::now();
+    auto add = [&](const std::string& name, const VoxelStateQuery& q) {
+      r.samples.push_back({t, name, computeMapMetrics(q, s.gt)});
+    };
+    add("measured", *s.measured);
+    r.coverage.emplace_back(t, r.samples.back().metrics.coverage);
+    if (s.predicted) {
+      add("predicted", *s.predicted);
+      add("traversability", *s.traversability);
+      add("information", *s.information);
+    }
+    r.timing.evaluation += since(t0);
+    if (progress) {
+      std::ostringstream line;
+      const double wall = since(wall0);
+      line << "t " << fmt(t, 0) << "/" << fmt(duration, 0) << " s  coverage "
+           << fmt(r.coverage.back().second, 3) << "  collisions " << s.sim->collisions().size()
+           << "  real-time factor " << fmt(wall > 0 ? t / wall : 0.0, 1) << "x";
+      progress(line.str());
+    }
+  };
+
+  for (int64_t k = 0;; ++k) {
+    const double t = k * camera_dt;
+    if (t > duration + 1e-9) break;
+    auto t0 = Clock::now();
+    s.sim->advanceTo(t);
+    r.timing.physics += since(t0);
+    if (s.sim->stopped()) break;
+    const Transform T_W_B = s.sim->T_W_B();
+    const VehicleState vs = s.sim->state();
+    if (!r.trajectory.empty()) r.path_length_m += (vs.position_W - r.trajectory.back().position_W).norm();
+    r.trajectory.push_back({t, vs.position_W, vs.velocity_W, yawOf(T_W_B)});
+    // Sense and map.
+    t0 = Clock::now();
+    s.camera->renderInto(T_W_B * config_.camera.T_B_C, config_.seed, uint64_t(k), &frame);
+    frame.time_s = t;
+    r.timing.render += since(t0);
+    t0 = Clock::now();
+    s.integrator->integrate(frame, s.measured.get());
+    r.timing.tsdf += since(t0);
+    if (s.predictor && t + 1e-9 >= next_ssc) {
+      t0 = Clock::now();
+      const SscPrediction p = s.predictor->predict(frame);
+      r.timing.ssc += since(t0);
+      t0 = Clock::now();
+      s.predicted->fuse(fusionInputs(p, frame.T_W_C.translation()));
+      r.timing.fusion += since(t0);
+      ++r.ssc_runs;
+      next_ssc += ssc_dt;
+    }
+    if (t + 1e-9 >= next_eval) {
+      evaluate(t);
+      next_eval += eval_dt;
+    }
+    // Decide when the current segment has been flown.
+    if (!have_segment || t + 1e-9 >= segment_t0 + segment.duration()) {
+      if (have_segment) {
+        plan_position = segment.end();
+        plan_yaw = segment.endYaw();
+      }
+      t0 = Clock::now();
+      const PlannerDecision d = s.planner->plan(plan_position, plan_yaw, maps);
+      r.timing.planning += since(t0);
+      ++r.decisions;
+      r.explore_decisions += d.kind == PlannerDecision::Kind::kExplore;
+      r.rotations += d.kind == PlannerDecision::Kind::kRotate;
+      r.backtracks += d.kind == PlannerDecision::Kind::kBacktrack;
+      segment = d.segment;
+      segment_t0 = t;
+      have_segment = true;
+    }
+  }
+  r.sim_time_s = s.sim->time();
+  r.collisions = s.sim->collisions();
+  r.outcome = s.sim->stopped() ? "collision" : "completed";
+  if (r.samples.empty() || r.samples.back().time_s < r.sim_time_s - 1e-9) evaluate(r.sim_time_s);
+  r.timing.total = since(wall0);
+  return r;
+}
+
+std::string episodeSummaryJson(const ForesightConfig& c, const EpisodeResult& r,
+                               const std::string& scene_name) {
+  nlohmann::ordered_json j;
+  j["approach"] = c.approach;
+  j["gain_set"] = gainSetName(c.planner.gain.set);
+  j["ssc_model"] = c.ssc.network.model;
+  j["seed"] = c.seed;
+  j["scene"] = scene_name;
+  j["outcome"] = r.outcome;
+  j["sim_time_s"] = r.sim_time_s;
+  j["path_length_m"] = r.path_length_m;
+  j["collisions"] = r.collisions.size();
+  j["decisions"] = {{"total", r.decisions}, {"explore", r.explore_decisions},
+                    {"rotate", r.rotations}, {"backtrack", r.backtracks}};
+  j["ssc_runs"] = r.ssc_runs;
+  nlohmann::ordered_json cov = nlohmann::ordered_json::array();
+  for (const auto& [t, v] : r.coverage) cov.push_back({{"time_s", t}, {"coverage", num(v)}});
+  j["coverage_over_time"] = cov;
+  for (const EpisodeSample& s : r.samples) {
+    if (s.time_s != r.samples.back().time_s) continue;
+    j["final"][s.map] = {{"coverage", num(s.metrics.coverage)},
+                         {"precision_free", num(s.metrics.precision_free)},
+                         {"recall_occupied", num(s.metrics.recall_occupied)},
+                         {"iou_occupied", num(s.metrics.iou_occupied)},
+                         {"miou", num(s.metrics.miou)}};
+  }
+  j["git_revision"] = gitRevision();
+  return j.dump(2) + "\n";
+}
+
+void Episode::writeRecord(const std::filesystem::path& dir, const EpisodeResult& r) const {
+  const State& s = *s_;
+  ensureDirectory(dir);
+  writeFileAtomic(dir / "config.yaml", configToYaml(config_));
+  writeFileAtomic(dir / "summary.json", episodeSummaryJson(config_, r, s.scene.name));
+  std::ostringstream m;
+  m << "time_s,map,coverage,precision_free,recall_occupied,recall_occupied_all,iou_occupied,"
+       "miou,observed_fraction,tp_free,fp_free,tp_occupied,fp_occupied,unknown,explorable\n";
+  for (const EpisodeSample& e : r.samples) {
+    const MapMetrics& x = e.metrics;
+    m << fmt(e.time_s, 3) << ',' << e.map << ',' << fmt(x.coverage) << ',' << fmt(x.precision_free)
+      << ',' << fmt(x.recall_occupied) << ',' << fmt(x.recall_occupied_all) << ','
+      << fmt(x.iou_occupied) << ',' << fmt(x.miou) << ',' << fmt(x.observed_fraction) << ','
+      << x.tp_free << ',' << x.fp_free << ',' << x.tp_occupied << ',' << x.fp_occupied << ','
+      << x.unknown << ',' << x.explorable << '\n';
+  }
+  writeFileAtomic(dir / "metrics.csv", m.str());
+  std::ostringstream tr;
+  tr << "time_s,x_m,y_m,z_m,yaw_rad,vx_m_s,vy_m_s,vz_m_s\n";
+  for (const TrajectorySample& p : r.trajectory) {
+    tr << fmt(p.time_s, 3) << ',' << fmt(p.position_W.x()) << ',' << fmt(p.position_W.y()) << ','
+       << fmt(p.position_W.z()) << ',' << fmt(p.yaw_rad) << ',' << fmt(p.velocity_W.x()) << ','
+       << fmt(p.velocity_W.y()) << ',' << fmt(p.velocity_W.z()) << '\n';
+  }
+  writeFileAtomic(dir / "trajectory.csv", tr.str());
+  std::ostringstream co;
+  co << "time_s,x_m,y_m,z_m,speed_m_s,object_id,class\n";
+  for (const CollisionEvent& e : r.collisions) {
+    co << fmt(e.time_s, 3) << ',' << fmt(e.position_W.x()) << ',' << fmt(e.position_W.y()) << ','
+       << fmt(e.position_W.z()) << ',' << fmt(e.speed_mps) << ',' << e.object_id << ','
+       << semanticClassName(e.semantic_class) << '\n';
+  }
+  writeFileAtomic(dir / "collisions.csv", co.str());
+  nlohmann::ordered_json t = {{"wall_time_s", r.timing.total},
+                              {"real_time_factor", r.sim_time_s / std::max(1e-9, r.timing.total)},
+                              {"render_s", r.timing.render},
+                              {"tsdf_s", r.timing.tsdf},
+                              {"ssc_s", r.timing.ssc},
+                              {"fusion_s", r.timing.fusion},
+                              {"planning_s", r.timing.planning},
+                              {"evaluation_s", r.timing.evaluation},
+                              {"physics_s", r.timing.physics}};
+  writeFileAtomic(dir / "timing.json", t.dump(2) + "\n");
+  writeTsdfMapFile(dir / "measured_map.fsmap", *s.measured);
+  writeColoredMeshPly(dir / "measured_surface.ply", extractSurfaceMesh(*s.measured));
+  // Snapshots with the flown path.
+  OffscreenRenderer renderer;
+  const int width = config_.snapshot.top_down_width_px;
+  const RenderView view = RenderView::topDown(s.scene.bounds, width);
+  std::vector<Vec3d> path;
+  for (const TrajectorySample& p : r.trajectory) path.push_back(p.position_W);
+  auto save = [&](const std::string& name, RenderedImage img) {
+    drawPathTopDown(view, path, {20, 20, 20}, &img.color);
+    writePng(dir / name, img.color);
+  };
+  const double cut = 2.2;
+  save("snapshot_scene.png", renderSceneTopDown(renderer, s.scene, width));
+  save("snapshot_measured.png",
+       renderVoxelMapTopDown(renderer, *s.measured, s.gt.occupancy.box,
+                             config_.ground_truth.voxel_size_m, s.scene.bounds, width, cut,
+                             VoxelColoring::kHeight));
+  if (s.predicted) {
+    save("snapshot_predicted.png",
+         renderVoxelMapTopDown(renderer, *s.predicted, s.gt.occupancy.box,
+                               config_.ground_truth.voxel_size_m, s.scene.bounds, width, cut,
+                               VoxelColoring::kClass));
+  }
+}
+
+}  // namespace foresight
