@@ -47,3 +47,11 @@ foresight_configure_target(test_palnet)
 gtest_discover_tests(test_palnet PROPERTIES LABELS torch DISCOVERY_TIMEOUT 60
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 foresight_test(test_planning SOURCES planning/test_planner.cc DEPS foresight::planning)
+# Closed-loop regression episodes: a minute of simulated flight each, labelled `episode`.
+add_executable(test_episodes episode/test_episodes.cc)
+target_link_libraries(test_episodes PRIVATE foresight::pipeline GTest::gtest)
+target_include_directories(test_episodes PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_episodes PRIVATE FORESIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+foresight_configure_target(test_episodes)
+gtest_discover_tests(test_episodes PROPERTIES LABELS episode DISCOVERY_TIMEOUT 60
+                     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -1,0 +1,67 @@
+// Regression episodes (ctest label `episode`): short closed-loop runs on a small generated house
+// that must stay collision-free, reach a coverage floor and reproduce their summary exactly.
+#include <gtest/gtest.h>
+#include <malloc.h>
+
+#include "foresight/pipeline/episode.h"
+#include "test_paths.h"
+
+namespace foresight {
+namespace {
+
+ForesightConfig regressionConfig(const std::string& approach) {
+  ForesightConfig c;
+  c.scene.generator.preset = HousePreset::kApartment;
+  c.scene.seed = 1;
+  c.seed = 1;
+  c.approach = approach;
+  c.episode.duration_s = 60.0;
+  c.episode.eval_period_s = 30.0;
+  if (approach != "conventional") {
+    c.ssc.network.model = "palnet";
+    c.ssc.network.weights = (test::sharedDir() / "models" / "palnet_nyu.pt").string();
+  }
+  return c;
+}
+
+// Coverage floors: measured at 60 s on this scene (conventional 0.878, conservative 0.88, see
+// the issue notes) minus a margin for legitimate changes of the planner.
+void checkEpisode(const std::string& approach, double coverage_floor) {
+  const ForesightConfig c = regressionConfig(approach);
+  Episode first(c);
+  const EpisodeResult a = first.run();
+  EXPECT_EQ(a.outcome, "completed");
+  EXPECT_TRUE(a.collisions.empty()) << a.collisions.size() << " collisions";
+  ASSERT_FALSE(a.coverage.empty());
+  EXPECT_GE(a.coverage.back().second, coverage_floor);
+  EXPECT_GT(a.path_length_m, 5.0);
+  Episode second(c);
+  const EpisodeResult b = second.run();
+  EXPECT_EQ(episodeSummaryJson(c, a, "s"), episodeSummaryJson(c, b, "s"))
+      << "same config and seed must give the same summary";
+  // The record: every file of DESIGN.md §11.
+  test::TempDir dir;
+  first.writeRecord(dir.path(), a);
+  for (const char* f : {"config.yaml", "summary.json", "metrics.csv", "trajectory.csv",
+                        "collisions.csv", "timing.json", "measured_map.fsmap",
+                        "measured_surface.ply", "snapshot_scene.png", "snapshot_measured.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / f)) << f;
+  }
+}
+
+TEST(RegressionEpisode, Conventional) { checkEpisode("conventional", 0.75); }
+
+TEST(RegressionEpisode, Conservative) {
+  FORESIGHT_REQUIRE_SHARED_DIR();
+  checkEpisode("conservative", 0.75);
+}
+
+}  // namespace
+}  // namespace foresight
+
+int main(int argc, char** argv) {
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
