@@ -121,6 +121,24 @@ TEST(Config, WithoutAModelNoNetworkIsEverLoaded) {
   EXPECT_NE(e.find("/nonexistent/weights.pt: cannot open the weight file"), std::string::npos) << e;
 }
 
+TEST(Config, EveryApproachPresetLoadsWithItsApproachAndGainSet) {
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(test::sourceDir() / "config/approaches")) {
+    const ForesightConfig c = loadConfig(e.path());
+    const std::string stem = e.path().stem().string();
+    const bool ssc_gain = stem.size() > 9 && stem.substr(stem.size() - 9) == "_ssc_gain";
+    EXPECT_EQ(c.approach, ssc_gain ? stem.substr(0, stem.size() - 9) : stem) << stem;
+    EXPECT_EQ(c.planner.gain.set, ssc_gain ? GainSet::kSsc : GainSet::kConventional) << stem;
+    ++files;
+  }
+  EXPECT_EQ(files, 12) << "six approaches, with and without the SSC gain";
+  EXPECT_NE(errorOf("approach: conservative\n").find("ssc.model: approach 'conservative'"),
+            std::string::npos)
+      << errorOf("approach: conservative\n");
+  EXPECT_NE(errorOf("approach: reckless\n").find("approach: got 'reckless', allowed: conventional"),
+            std::string::npos);
+}
+
 TEST(Config, MissingFileIsAnError) {
   try {
     loadConfig("/nonexistent/foresight.yaml");

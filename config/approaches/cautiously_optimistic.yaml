@@ -1,0 +1,9 @@
+# Approach 'cautiously_optimistic' (thesis Table 3.1) with the conventional gain set; every other key as config/default.yaml.
+# Needs the thesis PALNet weights next to the clone (../shared/models, BSD-3, ETHZ ASL).
+approach: cautiously_optimistic
+planner:
+  gain:
+    set: conventional
+ssc:
+  model: palnet
+  weights: ../../../shared/models/palnet_nyu.pt
