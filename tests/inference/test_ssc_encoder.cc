@@ -259,6 +259,24 @@ TEST(SscEncoder, BoxOnTheFloorIsOccludedBehindItsFaceAndTheFloorIsInTheLowestSli
   EXPECT_GT(floor_hits, 10000);
 }
 
+TEST(SscEncoder, EncodingDoesNotDependOnTheThreadCount) {
+  // The fusion consumes the encoder's output through a single-threaded loop, so a thread-count
+  // independent encoding makes the fused map independent of it too (the network's own thread
+  // count is part of the config and the record).
+  WallFrame w;
+  for (int v = 100; v < 300; ++v) {
+    for (int u = 200; u < 400; ++u) w.depth.at(u, v) = 1.5f + 0.001f * float(u + v);
+  }
+  SscEncoderConfig one, three;
+  one.num_threads = 1;
+  three.num_threads = 3;
+  const SscInput a = encodeSscFrame(w.depth, w.K, w.T, w.volume, one);
+  const SscInput b = encodeSscFrame(w.depth, w.K, w.T, w.volume, three);
+  EXPECT_EQ(a.tsdf, b.tsdf);
+  EXPECT_EQ(a.position, b.position);
+  EXPECT_EQ(a.surface_voxels, b.surface_voxels);
+}
+
 TEST(SscEncoder, CoarseMasksFollowTheReferenceRule) {
   std::vector<float> tsdf(size_t(kSscFineCount), kSscUnseen);
   auto set = [&](int a, int b, int c, float f) {
