@@ -47,6 +47,10 @@ void checkEpisode(const std::string& approach, double coverage_floor) {
                         "measured_surface.ply", "snapshot_scene.png", "snapshot_measured.png"}) {
     EXPECT_TRUE(std::filesystem::exists(dir.path() / f)) << f;
   }
+  if (approach != "conventional") {
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / "predicted_map.ply"));
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / "snapshot_predicted.png"));
+  }
 }
 
 TEST(RegressionEpisode, Conventional) { checkEpisode("conventional", 0.75); }

@@ -50,8 +50,8 @@ TEST(ScriptedTour, VisitsEveryRoomWithinTheLimitsAndClearOfObstacles) {
     // Continuous: segment ends meet the next segment's start.
     const auto& segs = tour.segments();
     for (size_t k = 1; k < segs.size(); ++k) {
-      EXPECT_LT((segs[k].from - segs[k - 1].to).norm(), 1e-9);
-      EXPECT_NEAR(segs[k].t0, segs[k - 1].t0 + segs[k - 1].duration, 1e-9);
+      EXPECT_LT((segs[k].motion.start() - segs[k - 1].motion.end()).norm(), 1e-9);
+      EXPECT_NEAR(segs[k].t0, segs[k - 1].t0 + segs[k - 1].motion.duration(), 1e-9);
     }
   }
 }

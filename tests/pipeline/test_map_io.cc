@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 
 #include "foresight/mapping/map_serialization.h"
@@ -87,6 +88,37 @@ TEST(MapIo, CliBuildsMapsAndRejectsCorruptFiles) {
   out.clear();
   EXPECT_EQ(runCli("map info " + map.string(), &out), 2);
   EXPECT_NE(out.find(map.string()), std::string::npos) << out;
+}
+
+}  // namespace
+}  // namespace foresight
+
+namespace foresight {
+namespace {
+
+TEST(PredictedMapPly, HoldsEveryObservedVoxelWithItsClassAndLogOdds) {
+  PredictedMap map(0.08, FusionConfig{});
+  map.fuse({{Vec3i(1, 2, 3), 0.9f, uint8_t(SemanticClass::kBed), 1.0f},
+            {Vec3i(-4, 0, 7), 0.2f, uint8_t(SemanticClass::kBed), 1.0f}});
+  test::TempDir dir;
+  writePredictedMapPly(dir.path() / "p.ply", map);
+  const std::string data = readFile(dir.path() / "p.ply");
+  const size_t end = data.find("end_header\n");
+  ASSERT_NE(end, std::string::npos);
+  EXPECT_NE(data.find("element vertex 2\n"), std::string::npos);
+  const size_t record = 3 * 4 + 3 + 4 + 1;
+  ASSERT_EQ(data.size(), end + 11 + 2 * record);
+  // Block order sorts by (z, y, x) of the block: (-4,0,7) is in block (-1,0,0), (1,2,3) in (0,0,0).
+  for (int k = 0; k < 2; ++k) {
+    const char* r = data.data() + end + 11 + k * record;
+    float xyz[3], lo;
+    std::memcpy(xyz, r, 12);
+    std::memcpy(&lo, r + 15, 4);
+    const uint8_t label = uint8_t(r[19]);
+    const Vec3i v = voxelIndexOf(Vec3d(xyz[0], xyz[1], xyz[2]), 0.08);
+    EXPECT_EQ(lo, map.logOdds(v));
+    EXPECT_EQ(label, map.label(v));
+  }
 }
 
 }  // namespace

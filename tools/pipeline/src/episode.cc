@@ -277,6 +277,7 @@ void Episode::writeRecord(const std::filesystem::path& dir, const EpisodeResult&
   writeFileAtomic(dir / "timing.json", t.dump(2) + "\n");
   writeTsdfMapFile(dir / "measured_map.fsmap", *s.measured);
   writeColoredMeshPly(dir / "measured_surface.ply", extractSurfaceMesh(*s.measured));
+  if (s.predicted) writePredictedMapPly(dir / "predicted_map.ply", *s.predicted);
   // Snapshots with the flown path.
   OffscreenRenderer renderer;
   const int width = config_.snapshot.top_down_width_px;

@@ -47,4 +47,35 @@ void writeColoredMeshPly(const std::filesystem::path& path, const ColoredTriangl
   writeFileAtomic(path, out);
 }
 
+void writePredictedMapPly(const std::filesystem::path& path, const PredictedMap& map) {
+  std::string body;
+  size_t n = 0;
+  const double v = map.voxelSizeM();
+  for (const Vec3i& b : map.layer().sortedBlockIndices()) {
+    const auto* block = map.layer().block(b);
+    for (int l = 0; l < kVoxelsPerBlock; ++l) {
+      if (!block->voxels[size_t(l)].observed) continue;
+      const Vec3i i = voxelOfLocal(b, l);
+      const Vec3f c = voxelCenter(i, v).cast<float>();
+      const uint8_t label = map.label(i);
+      const Rgb color = semanticClassColor(SemanticClass(label));
+      const float lo = block->voxels[size_t(l)].log_odds;
+      body.append(reinterpret_cast<const char*>(c.data()), 3 * sizeof(float));
+      body.push_back(char(color.r));
+      body.push_back(char(color.g));
+      body.push_back(char(color.b));
+      body.append(reinterpret_cast<const char*>(&lo), sizeof(float));
+      body.push_back(char(label));
+      ++n;
+    }
+  }
+  const std::string header =
+      "ply\nformat binary_little_endian 1.0\ncomment Foresight predicted map (observed voxels)\n"
+      "element vertex " + std::to_string(n) +
+      "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\n"
+      "property uchar green\nproperty uchar blue\nproperty float log_odds\nproperty uchar label\n"
+      "end_header\n";
+  writeFileAtomic(path, header + body);
+}
+
 }  // namespace foresight

@@ -11,25 +11,13 @@ namespace foresight {
 void ScriptedTourConfig::validate(const std::string& prefix) const {
   requireInRange(prefix + ".height_m", height_m, 0.3, 5.0);
   requireInRange(prefix + ".speed_m_s", speed_m_s, 0.05, 5.0);
+  requireInRange(prefix + ".acceleration_m_s2", acceleration_m_s2, 0.05, 20.0);
   requireInRange(prefix + ".yaw_rate_rad_s", yaw_rate_rad_s, 0.05, 5.0);
   requireInRange(prefix + ".door_approach_m", door_approach_m, 0.1, 3.0);
   requireInRange(prefix + ".clearance_m", clearance_m, 0.0, 1.0);
 }
 
 namespace {
-
-// Minimum-jerk rest-to-rest profile s(τ) on [0, 1] and its derivatives per unit time T.
-struct Profile {
-  double s, ds, dds, ddds;
-};
-Profile minimumJerk(double tau, double T) {
-  tau = std::clamp(tau, 0.0, 1.0);
-  const double t2 = tau * tau, t3 = t2 * tau;
-  return {10 * t3 - 15 * t3 * tau + 6 * t3 * t2, (30 * t2 - 60 * t3 + 30 * t2 * t2) / T,
-          (60 * tau - 180 * t2 + 120 * t3) / (T * T), (60 - 360 * tau + 360 * t2) / (T * T * T)};
-}
-// Peak speed of the profile is 1.875 d / T.
-constexpr double kPeakRatio = 1.875;
 
 bool segmentClear(const GroundTruth& gt, const Vec3d& a, const Vec3d& b, double r) {
   const double len = (b - a).norm();
@@ -52,22 +40,26 @@ int roomOf(const Scene& scene, const Vec3d& p) {
 
 }  // namespace
 
+void ScriptedTour::push(const Vec3d& to, double yaw_to) {
+  VehicleLimits limits;
+  limits.max_speed_m_s = config_.speed_m_s;
+  limits.max_acceleration_m_s2 = config_.acceleration_m_s2;
+  limits.max_yaw_rate_rad_s = config_.yaw_rate_rad_s;
+  segments_.push_back({duration(), TrajectorySegment(position_, yaw_, to, yaw_to, limits)});
+  position_ = to;
+  yaw_ = yaw_to;
+}
+
 void ScriptedTour::turnTo(double yaw) {
-  // Shortest way round.
-  double d = std::remainder(yaw - yaw_, 2 * M_PI);
-  if (std::abs(d) < 1e-6) return;
-  const double T = std::max(0.5, kPeakRatio * std::abs(d) / config_.yaw_rate_rad_s);
-  segments_.push_back({duration(), T, position_, position_, yaw_, yaw_ + d});
-  yaw_ += d;
+  if (std::abs(std::remainder(yaw - yaw_, 2 * M_PI)) < 1e-6) return;
+  push(position_, yaw);
 }
 
 void ScriptedTour::moveTo(const Vec3d& p) {
   const Vec3d d = p - position_;
   if (d.norm() < 1e-6) return;
   if (Vec2d(d.x(), d.y()).norm() > 1e-3) turnTo(std::atan2(d.y(), d.x()));
-  const double T = std::max(0.5, kPeakRatio * d.norm() / config_.speed_m_s);
-  segments_.push_back({duration(), T, position_, p, yaw_, yaw_});
-  position_ = p;
+  push(p, yaw_);
 }
 
 ScriptedTour::ScriptedTour(const Scene& scene, const GroundTruth& gt,
@@ -110,11 +102,7 @@ ScriptedTour::ScriptedTour(const Scene& scene, const GroundTruth& gt,
       moveTo(centre);
       visited_.push_back(scene.rooms[size_t(r)].name);
       // A full turn, in four quarter turns so every heading is seen.
-      for (int q = 0; q < 4; ++q) {
-        const double T = kPeakRatio * (M_PI / 2) / config.yaw_rate_rad_s;
-        segments_.push_back({duration(), T, position_, position_, yaw_, yaw_ + M_PI / 2});
-        yaw_ += M_PI / 2;
-      }
+      for (int q = 0; q < 4; ++q) push(position_, yaw_ + M_PI / 2);
     } else {
       skipped_.push_back(scene.rooms[size_t(r)].name + " (centre not reachable)");
     }
@@ -140,8 +128,8 @@ ScriptedTour::ScriptedTour(const Scene& scene, const GroundTruth& gt,
 }
 
 TrajectoryPoint ScriptedTour::at(double t) const {
-  TrajectoryPoint p;
   if (segments_.empty()) {
+    TrajectoryPoint p;
     p.position_W = position_;
     p.yaw_rad = yaw_;
     return p;
@@ -149,24 +137,12 @@ TrajectoryPoint ScriptedTour::at(double t) const {
   auto it = std::upper_bound(segments_.begin(), segments_.end(), t,
                              [](double v, const TourSegment& s) { return v < s.t0; });
   const TourSegment& s = it == segments_.begin() ? segments_.front() : *(it - 1);
-  const Profile m = minimumJerk((t - s.t0) / s.duration, s.duration);
-  const Vec3d d = s.to - s.from;
-  p.position_W = s.from + d * m.s;
-  p.velocity_W = d * m.ds;
-  p.acceleration_W = d * m.dds;
-  p.jerk_W = d * m.ddds;
-  p.yaw_rad = s.yaw_from + (s.yaw_to - s.yaw_from) * m.s;
-  p.yaw_rate_rad_s = (s.yaw_to - s.yaw_from) * m.ds;
-  if (t >= s.t0 + s.duration) {
-    p.velocity_W = p.acceleration_W = p.jerk_W = Vec3d::Zero();
-    p.yaw_rate_rad_s = 0;
-  }
-  return p;
+  return s.motion.at(t - s.t0);
 }
 
 double ScriptedTour::pathLengthM() const {
   double l = 0;
-  for (const TourSegment& s : segments_) l += (s.to - s.from).norm();
+  for (const TourSegment& s : segments_) l += s.motion.length();
   return l;
 }
 

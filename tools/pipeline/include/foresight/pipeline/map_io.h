@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "foresight/mapping/mesh_extraction.h"
+#include "foresight/mapping/predicted_map.h"
 #include "foresight/mapping/tsdf_map.h"
 
 namespace foresight {
@@ -15,5 +16,10 @@ TsdfMap readTsdfMapFile(const std::filesystem::path& path);
 
 /// Binary little-endian PLY with per-vertex colours.
 void writeColoredMeshPly(const std::filesystem::path& path, const ColoredTriangleMesh& mesh);
+
+/// The predicted map's observed voxels as a binary little-endian PLY point cloud: voxel centre,
+/// class colour, and the properties `log_odds` (float) and `label` (uchar, SemanticClass;
+/// 0 for free voxels), in block order.
+void writePredictedMapPly(const std::filesystem::path& path, const PredictedMap& map);
 
 }  // namespace foresight

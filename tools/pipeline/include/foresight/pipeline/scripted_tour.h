@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "foresight/planning/trajectory_segment.h"
 #include "foresight/scenes/ground_truth.h"
 #include "foresight/scenes/scene.h"
 #include "foresight/sim/se3_controller.h"
@@ -14,6 +15,7 @@ namespace foresight {
 struct ScriptedTourConfig {
   double height_m = 1.3;
   double speed_m_s = 0.8;          ///< peak speed of a move
+  double acceleration_m_s2 = 3.0;  ///< peak acceleration of a move
   double yaw_rate_rad_s = 0.8;     ///< peak yaw rate of a turn
   double door_approach_m = 0.6;    ///< waypoints this far either side of a door's centre
   /// Every straight move keeps at least this distance from occupied ground-truth voxels; rooms
@@ -23,11 +25,10 @@ struct ScriptedTourConfig {
   void validate(const std::string& prefix) const;
 };
 
-/// One primitive: a straight move at fixed yaw, or a turn in place.
+/// One primitive, starting at `t0`: a straight move at fixed yaw, or a turn in place.
 struct TourSegment {
-  double t0 = 0, duration = 0;
-  Vec3d from = Vec3d::Zero(), to = Vec3d::Zero();
-  double yaw_from = 0, yaw_to = 0;  ///< unwrapped; turns may exceed π (the room spin is 2π)
+  double t0 = 0;
+  TrajectorySegment motion;
 };
 
 class ScriptedTour {
@@ -36,7 +37,9 @@ class ScriptedTour {
   /// unvisited neighbour through its door and back.
   ScriptedTour(const Scene& scene, const GroundTruth& gt, const ScriptedTourConfig& config);
 
-  double duration() const { return segments_.empty() ? 0.0 : segments_.back().t0 + segments_.back().duration; }
+  double duration() const {
+    return segments_.empty() ? 0.0 : segments_.back().t0 + segments_.back().motion.duration();
+  }
   /// The reference at `t` (held at the last point after the end).
   TrajectoryPoint at(double t) const;
   const std::vector<TourSegment>& segments() const { return segments_; }
@@ -47,6 +50,7 @@ class ScriptedTour {
  private:
   void moveTo(const Vec3d& p);
   void turnTo(double yaw);
+  void push(const Vec3d& to, double yaw_to);
 
   ScriptedTourConfig config_;
   std::vector<TourSegment> segments_;
