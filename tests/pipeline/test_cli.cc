@@ -100,6 +100,41 @@ TEST(Cli, EvalSscNeedsAModelAndReadableWeights) {
   EXPECT_FALSE(std::filesystem::exists(out)) << "nothing is written before the inputs are valid";
 }
 
+TEST(Cli, ExploreRejectsBadApproachesAndMissingModelsBeforeWriting) {
+  test::TempDir tmp;
+  const auto out = tmp.path() / "ep";
+  auto r = run("explore --approach reckless --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("approach: got 'reckless', allowed: conventional, conservative"),
+            std::string::npos)
+      << r.output;
+  r = run("explore --approach conservative --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("ssc.model: approach 'conservative' with gain set 'conventional' needs "
+                          "a scene-completion model"),
+            std::string::npos)
+      << r.output;
+  r = run("explore --gain curious --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--gain: got 'curious', allowed: conventional, ssc"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(Cli, ExploreWritesTheRecord) {
+  test::TempDir tmp;
+  const auto out = tmp.path() / "ep";
+  const auto r = run("explore --preset apartment --duration 3 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("real-time factor"), std::string::npos) << "a progress line";
+  for (const char* f : {"config.yaml", "summary.json", "metrics.csv", "trajectory.csv",
+                        "collisions.csv", "timing.json", "measured_map.fsmap",
+                        "measured_surface.ply", "snapshot_scene.png", "snapshot_measured.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  }
+  EXPECT_NE(readFile(out / "summary.json").find("\"outcome\": \"completed\""), std::string::npos);
+}
+
 TEST(Cli, RenderWritesFrameAndSnapshots) {
   test::TempDir tmp;
   const auto r = run("render --config " + (test::sourceDir() / "config/default.yaml").string() +
