@@ -32,10 +32,10 @@ foresight_test(test_mapping SOURCES mapping/test_tsdf.cc mapping/test_map_metric
 foresight_test(test_inference SOURCES inference/test_ssc_encoder.cc inference/test_ssc_evaluation.cc
                DEPS foresight::inference foresight::sim)
 # PALNet against the reference outputs: seconds per forward pass, so labelled `torch` (Release
-# only) instead of `unit`; its own main() sets the allocator up as the CLI does.
+# only) instead of `unit`; allocator_main.cc sets the allocator up as the CLI does.
 find_package(Torch REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-add_executable(test_palnet inference/test_palnet.cc)
+add_executable(test_palnet inference/test_palnet.cc allocator_main.cc)
 target_link_libraries(test_palnet PRIVATE foresight::inference foresight::pipeline
                       ${TORCH_LIBRARIES} GTest::gtest nlohmann_json::nlohmann_json)
 target_include_directories(test_palnet PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
@@ -48,7 +48,7 @@ gtest_discover_tests(test_palnet PROPERTIES LABELS torch DISCOVERY_TIMEOUT 60
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 foresight_test(test_planning SOURCES planning/test_planner.cc DEPS foresight::planning)
 # Closed-loop regression episodes: a minute of simulated flight each, labelled `episode`.
-add_executable(test_episodes episode/test_episodes.cc)
+add_executable(test_episodes episode/test_episodes.cc allocator_main.cc)
 target_link_libraries(test_episodes PRIVATE foresight::pipeline GTest::gtest)
 target_include_directories(test_episodes PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_episodes PRIVATE FORESIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,7 +1,6 @@
 // Regression episodes (ctest label `episode`): short closed-loop runs on a small generated house
 // that must stay collision-free, reach a coverage floor and reproduce their summary exactly.
 #include <gtest/gtest.h>
-#include <malloc.h>
 
 #include "foresight/pipeline/episode.h"
 #include "test_paths.h"
@@ -62,10 +61,3 @@ TEST(RegressionEpisode, Conservative) {
 
 }  // namespace
 }  // namespace foresight
-
-int main(int argc, char** argv) {
-  mallopt(M_MMAP_MAX, 0);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
-  ::testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}

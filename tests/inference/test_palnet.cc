@@ -1,7 +1,6 @@
 // PALNet in libtorch against the reference outputs in shared/models (golden vectors and one real
 // NYU frame), and the weight loader's errors. Needs ../shared; skips without it (CI fails).
 #include <gtest/gtest.h>
-#include <malloc.h>
 
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -311,11 +310,3 @@ TEST(FusionStudyCommand, AShortTourIsReproducibleAndWritesEveryOutput) {
 
 }  // namespace
 }  // namespace foresight
-
-int main(int argc, char** argv) {
-  // PLATFORM.md pitfall 1: keep libtorch's large buffers out of mmap.
-  mallopt(M_MMAP_MAX, 0);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
-  ::testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}
