@@ -34,7 +34,7 @@ SscInput encodeSscFrame(const DepthImage& depth, const CameraIntrinsics& K,
   const Vec3d t = T_W_C.translation();
   const int W = depth.width, H = depth.height;
 
-  SscInput in{volume, W, H, {}, {}, {}, 0, 0};
+  SscInput in{volume, W, H, {}, {}, {}, 0};
   in.depth.resize(size_t(W) * size_t(H));
   in.position.assign(size_t(W) * size_t(H), 0);
   std::vector<uint8_t> surface(size_t(kSscFineCount), 0);
@@ -66,10 +66,11 @@ SscInput encodeSscFrame(const DepthImage& depth, const CameraIntrinsics& K,
     }
   });
   for (const auto& h : hits) {
-    in.projected_pixels += int64_t(h.size());
-    for (int64_t i : h) surface[size_t(i)] = 1;
+    for (int64_t i : h) {
+      in.surface_voxels += surface[size_t(i)] == 0;
+      surface[size_t(i)] = 1;
+    }
   }
-  in.surface_voxels = std::count(surface.begin(), surface.end(), uint8_t(1));
 
   // 2. Distance to the nearest surface voxel, truncated at the margin.
   const int region = int(std::lround(config.margin_m / volume.fineVoxelM()));

@@ -33,19 +33,6 @@ void softmaxOverClasses(std::vector<float>& logits, int num_classes) {
   }
 }
 
-uint8_t SscPrediction::argmaxClass(int64_t coarse) const {
-  int best = 0;
-  float best_p = probability(0, coarse);
-  for (int c = 1; c < kNumSemanticClasses; ++c) {
-    const float p = probability(c, coarse);
-    if (p > best_p) {
-      best = c;
-      best_p = p;
-    }
-  }
-  return uint8_t(best);
-}
-
 std::vector<VoxelPrediction> fusionInputs(const SscPrediction& prediction, const Vec3d& camera_W) {
   std::vector<VoxelPrediction> out;
   for (int64_t l = 0; l < kSscCoarseCount; ++l) {

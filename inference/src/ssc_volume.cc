@@ -1,7 +1,6 @@
 #include "foresight/inference/ssc_volume.h"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 #include "foresight/common/check.h"
@@ -62,17 +61,6 @@ Vec3i SscVolume::mapVoxelOf(const Vec3i& coarse) const {
     m[w] = int(sign_[size_t(n)] > 0 ? o + coarse[n] : o - coarse[n] - 1);
   }
   return m;
-}
-
-std::string SscVolume::describe() const {
-  static const char* kAxis = "xyz";
-  std::ostringstream s;
-  s << "origin (" << origin_W_.x() << ", " << origin_W_.y() << ", " << origin_W_.z() << ")";
-  for (int n = 0; n < 3; ++n) {
-    s << ' ' << "abc"[n] << '=' << (sign_[size_t(n)] > 0 ? '+' : '-')
-      << kAxis[world_axis_[size_t(n)]];
-  }
-  return s.str();
 }
 
 void SscPlacementConfig::validate(const std::string& prefix) const {

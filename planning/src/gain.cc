@@ -27,15 +27,25 @@ void GainConfig::validate(const std::string& prefix) const {
   requireInRange(prefix + ".elevation_rays", elevation_rays, 1, 200);
 }
 
-GainTerms voxelGain(const PlanningMaps& maps, const Vec3i& voxel, const GainConfig& config) {
+namespace {
+
+// The terms of a voxel whose information-view state the caller already has.
+GainTerms voxelGainGiven(const PlanningMaps& maps, const Vec3i& voxel, VoxelState info,
+                         const GainConfig& config) {
   GainTerms g;
-  if (maps.information->state(voxel) == VoxelState::kUnknown) g.unknown = 1;
+  if (info == VoxelState::kUnknown) g.unknown = 1;
   if (maps.predicted && maps.measured->state(voxel) == VoxelState::kUnknown &&
       maps.predicted->observed(voxel)) {
     if (maps.predicted->state(voxel) == VoxelState::kFree) g.unmeasured = 1;
     g.confidence = std::max(0.0, config.logit_max - std::abs(double(maps.predicted->logOdds(voxel))));
   }
   return g;
+}
+
+}  // namespace
+
+GainTerms voxelGain(const PlanningMaps& maps, const Vec3i& voxel, const GainConfig& config) {
+  return voxelGainGiven(maps, voxel, maps.information->state(voxel), config);
 }
 
 ViewpointGain::ViewpointGain(const PlanningMaps& maps, const Vec3d& camera_W,
@@ -56,15 +66,15 @@ ViewpointGain::ViewpointGain(const PlanningMaps& maps, const Vec3d& camera_W,
       const Vec3d dir(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
       GainTerms& bin = bins_[size_t(b)];
       traverseCells(camera_W, camera_W + dir * config.max_range_m, v, [&](const Vec3i& c) {
-        const bool first = seen.insert(c).second;
-        if (first) {
-          const GainTerms g = voxelGain(maps, c, config);
+        const VoxelState info = maps.information->state(c);
+        if (seen.insert(c).second) {
+          const GainTerms g = voxelGainGiven(maps, c, info, config);
           bin.unknown += g.unknown;
           bin.unmeasured += g.unmeasured;
           bin.confidence += g.confidence;
           ++voxels_;
         }
-        return maps.information->state(c) != VoxelState::kOccupied;  // rays stop at OCCUPIED
+        return info != VoxelState::kOccupied;  // rays stop at OCCUPIED
       });
     }
   }

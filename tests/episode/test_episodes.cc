@@ -23,7 +23,7 @@ ForesightConfig regressionConfig(const std::string& approach) {
   return c;
 }
 
-// Coverage floors: measured at 60 s on this scene (conventional 0.878, conservative 0.88, see
+// Coverage floors: measured at 60 s on this scene (conventional 0.878, conservative 0.863, see
 // the issue notes) minus a margin for legitimate changes of the planner.
 void checkEpisode(const std::string& approach, double coverage_floor) {
   const ForesightConfig c = regressionConfig(approach);

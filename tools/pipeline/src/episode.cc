@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -17,6 +18,7 @@
 #include "foresight/pipeline/ssc_setup.h"
 #include "foresight/render/scene_snapshot.h"
 #include "foresight/sim/rgbd_camera.h"
+#include "record_text.h"
 
 #ifndef FORESIGHT_GIT_REVISION
 #define FORESIGHT_GIT_REVISION "unknown"
@@ -28,6 +30,7 @@ std::string gitRevision() { return FORESIGHT_GIT_REVISION; }
 
 namespace {
 
+using internal::fixed;
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -35,13 +38,6 @@ double since(Clock::time_point t0) {
 
 nlohmann::ordered_json num(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
-}
-
-std::string fmt(double v, int digits = 6) {
-  if (std::isnan(v)) return "nan";
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
 }
 
 double yawOf(const Transform& T_W_B) {
@@ -122,23 +118,28 @@ EpisodeResult Episode::run(const std::function<void(const std::string&)>& progre
   RgbdFrame frame;
   auto evaluate = [&](double t) {
     const auto t0 = Clock::now();
-    auto add = [&](const std::string& name, const VoxelStateQuery& q) {
-      r.samples.push_back({t, name, computeMapMetrics(q, s.gt)});
+    // Each distinct map view is scored once; the approach's views reuse the scores of the
+    // measured or predicted map when they are one of those.
+    std::map<MapViewKind, MapMetrics> scored;
+    auto add = [&](const std::string& name, MapViewKind kind, const VoxelStateQuery& q) {
+      auto it = scored.find(kind);
+      if (it == scored.end()) it = scored.emplace(kind, computeMapMetrics(q, s.gt)).first;
+      r.samples.push_back({t, name, it->second});
     };
-    add("measured", *s.measured);
+    add("measured", MapViewKind::kMeasured, *s.measured);
     r.coverage.emplace_back(t, r.samples.back().metrics.coverage);
     if (s.predicted) {
-      add("predicted", *s.predicted);
-      add("traversability", *s.traversability);
-      add("information", *s.information);
+      add("predicted", MapViewKind::kPredicted, *s.predicted);
+      add("traversability", s.approach.traversability, *s.traversability);
+      add("information", s.approach.information, *s.information);
     }
     r.timing.evaluation += since(t0);
     if (progress) {
       std::ostringstream line;
       const double wall = since(wall0);
-      line << "t " << fmt(t, 0) << "/" << fmt(duration, 0) << " s  coverage "
-           << fmt(r.coverage.back().second, 3) << "  collisions " << s.sim->collisions().size()
-           << "  real-time factor " << fmt(wall > 0 ? t / wall : 0.0, 1) << "x";
+      line << "t " << fixed(t, 0) << "/" << fixed(duration, 0) << " s  coverage "
+           << fixed(r.coverage.back().second, 3) << "  collisions " << s.sim->collisions().size()
+           << "  real-time factor " << fixed(wall > 0 ? t / wall : 0.0, 1) << "x";
       progress(line.str());
     }
   };
@@ -238,30 +239,24 @@ void Episode::writeRecord(const std::filesystem::path& dir, const EpisodeResult&
   writeFileAtomic(dir / "config.yaml", configToYaml(config_));
   writeFileAtomic(dir / "summary.json", episodeSummaryJson(config_, r, s.scene.name));
   std::ostringstream m;
-  m << "time_s,map,coverage,precision_free,recall_occupied,recall_occupied_all,iou_occupied,"
-       "miou,observed_fraction,tp_free,fp_free,tp_occupied,fp_occupied,unknown,explorable\n";
+  m << "time_s,map," << internal::metricsCsvColumns() << '\n';
   for (const EpisodeSample& e : r.samples) {
-    const MapMetrics& x = e.metrics;
-    m << fmt(e.time_s, 3) << ',' << e.map << ',' << fmt(x.coverage) << ',' << fmt(x.precision_free)
-      << ',' << fmt(x.recall_occupied) << ',' << fmt(x.recall_occupied_all) << ','
-      << fmt(x.iou_occupied) << ',' << fmt(x.miou) << ',' << fmt(x.observed_fraction) << ','
-      << x.tp_free << ',' << x.fp_free << ',' << x.tp_occupied << ',' << x.fp_occupied << ','
-      << x.unknown << ',' << x.explorable << '\n';
+    m << fixed(e.time_s, 3) << ',' << e.map << ',' << internal::metricsCsvFields(e.metrics) << '\n';
   }
   writeFileAtomic(dir / "metrics.csv", m.str());
   std::ostringstream tr;
   tr << "time_s,x_m,y_m,z_m,yaw_rad,vx_m_s,vy_m_s,vz_m_s\n";
   for (const TrajectorySample& p : r.trajectory) {
-    tr << fmt(p.time_s, 3) << ',' << fmt(p.position_W.x()) << ',' << fmt(p.position_W.y()) << ','
-       << fmt(p.position_W.z()) << ',' << fmt(p.yaw_rad) << ',' << fmt(p.velocity_W.x()) << ','
-       << fmt(p.velocity_W.y()) << ',' << fmt(p.velocity_W.z()) << '\n';
+    tr << fixed(p.time_s, 3) << ',' << fixed(p.position_W.x()) << ',' << fixed(p.position_W.y()) << ','
+       << fixed(p.position_W.z()) << ',' << fixed(p.yaw_rad) << ',' << fixed(p.velocity_W.x()) << ','
+       << fixed(p.velocity_W.y()) << ',' << fixed(p.velocity_W.z()) << '\n';
   }
   writeFileAtomic(dir / "trajectory.csv", tr.str());
   std::ostringstream co;
   co << "time_s,x_m,y_m,z_m,speed_m_s,object_id,class\n";
   for (const CollisionEvent& e : r.collisions) {
-    co << fmt(e.time_s, 3) << ',' << fmt(e.position_W.x()) << ',' << fmt(e.position_W.y()) << ','
-       << fmt(e.position_W.z()) << ',' << fmt(e.speed_mps) << ',' << e.object_id << ','
+    co << fixed(e.time_s, 3) << ',' << fixed(e.position_W.x()) << ',' << fixed(e.position_W.y()) << ','
+       << fixed(e.position_W.z()) << ',' << fixed(e.speed_mps) << ',' << e.object_id << ','
        << semanticClassName(e.semantic_class) << '\n';
   }
   writeFileAtomic(dir / "collisions.csv", co.str());

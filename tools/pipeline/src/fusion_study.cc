@@ -13,6 +13,7 @@
 #include "foresight/pipeline/plot.h"
 #include "foresight/pipeline/scene_io.h"
 #include "foresight/pipeline/ssc_setup.h"
+#include "record_text.h"
 #include "foresight/render/scene_snapshot.h"
 #include "foresight/sim/rgbd_camera.h"
 #include "foresight/sim/simulator.h"
@@ -20,24 +21,17 @@
 namespace foresight {
 namespace {
 
-std::string num(double v, int digits = 4) {
-  if (std::isnan(v)) return "nan";
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
-}
+using internal::fixed;
+using internal::metricsCsvColumns;
+using internal::metricsCsvFields;
 
 const std::vector<MapViewKind> kPredictedViews = {MapViewKind::kPredicted, MapViewKind::kHierarchical,
                                                   MapViewKind::kHierarchical2};
 
 void metricsCsvRow(std::ostringstream& f, const FusionStudyRow& r, const char* subset,
                    const MapMetrics& m) {
-  f << num(r.time_s, 2) << ',' << r.strategy << ',' << r.view << ',' << subset << ','
-    << num(m.coverage, 6) << ',' << num(m.precision_free, 6) << ',' << num(m.recall_occupied, 6)
-    << ',' << num(m.recall_occupied_all, 6) << ',' << num(m.iou_occupied, 6) << ','
-    << num(m.miou, 6) << ',' << num(m.observed_fraction, 6) << ',' << m.tp_free << ','
-    << m.fp_free << ',' << m.tp_occupied << ',' << m.fp_occupied << ',' << m.unknown << ','
-    << m.explorable << '\n';
+  f << fixed(r.time_s, 2) << ',' << r.strategy << ',' << r.view << ',' << subset << ','
+    << metricsCsvFields(m) << '\n';
 }
 
 }  // namespace
@@ -86,7 +80,7 @@ FusionStudySummary runFusionStudy(const FusionStudySpec& spec, const std::filesy
     FusionStudyRow m{t, "-", "measured", computeMapMetrics(measured, gt), {}};
     m.excluding_measured = computeMapMetrics(measured, gt, excluded);
     std::ostringstream line;
-    line << "t " << num(t, 0) << " s: measured coverage " << num(m.all.coverage, 3);
+    line << "t " << fixed(t, 0) << " s: measured coverage " << fixed(m.all.coverage, 3);
     s.rows.push_back(m);
     for (size_t k = 0; k < predicted.size(); ++k) {
       for (MapViewKind v : kPredictedViews) {
@@ -94,7 +88,7 @@ FusionStudySummary runFusionStudy(const FusionStudySpec& spec, const std::filesy
         FusionStudyRow r{t, fusionStrategyName(spec.strategies[k]), mapViewName(v),
                          computeMapMetrics(view, gt), {}};
         r.excluding_measured = computeMapMetrics(view, gt, excluded);
-        if (v == MapViewKind::kPredicted) line << ", " << r.strategy << " IoU " << num(r.all.iou_occupied, 3);
+        if (v == MapViewKind::kPredicted) line << ", " << r.strategy << " IoU " << fixed(r.all.iou_occupied, 3);
         s.rows.push_back(std::move(r));
       }
     }
@@ -130,9 +124,7 @@ FusionStudySummary runFusionStudy(const FusionStudySpec& spec, const std::filesy
   ensureDirectory(out);
   writeFileAtomic(out / "config.yaml", configToYaml(cfg));
   std::ostringstream csv;
-  csv << "time_s,strategy,view,subset,coverage,precision_free,recall_occupied,"
-         "recall_occupied_all,iou_occupied,miou,observed_fraction,tp_free,fp_free,tp_occupied,"
-         "fp_occupied,unknown,explorable\n";
+  csv << "time_s,strategy,view,subset," << metricsCsvColumns() << '\n';
   for (const FusionStudyRow& r : s.rows) {
     metricsCsvRow(csv, r, "all", r.all);
     metricsCsvRow(csv, r, "excluding_measured", r.excluding_measured);
@@ -141,7 +133,7 @@ FusionStudySummary runFusionStudy(const FusionStudySpec& spec, const std::filesy
   s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   std::ostringstream md;
   md << "# Fusion study: scene '" << scene.name << "'\n\n"
-     << "Tour " << num(s.duration_s, 1) << " s simulated, " << num(s.path_length_m, 1) << " m, "
+     << "Tour " << fixed(s.duration_s, 1) << " s simulated, " << fixed(s.path_length_m, 1) << " m, "
      << s.frames << " frames, " << s.ssc_runs << " scene completions (" << predictor->model().name()
      << "), " << s.collisions << " collisions; rooms visited " << s.visited_rooms.size()
      << ", skipped " << s.skipped_rooms.size() << ".\n\n"
@@ -199,13 +191,13 @@ std::string formatFusionStudyTable(const FusionStudySummary& s) {
   if (s.rows.empty()) return "";
   const double t_end = s.rows.back().time_s;
   std::ostringstream md;
-  md << "At t = " << num(t_end, 0) << " s (percent; nan = undefined):\n\n"
+  md << "At t = " << fixed(t_end, 0) << " s (percent; nan = undefined):\n\n"
      << "| strategy | view | coverage | precision free | recall occupied | IoU occupied | mIoU | "
         "IoU excl. measured | precision free excl. measured |\n"
      << "|---|---|---|---|---|---|---|---|---|\n";
   for (const FusionStudyRow& r : s.rows) {
     if (r.time_s != t_end) continue;
-    auto p = [](double v) { return std::isnan(v) ? std::string("nan") : num(100 * v, 1); };
+    auto p = [](double v) { return std::isnan(v) ? std::string("nan") : fixed(100 * v, 1); };
     md << "| " << r.strategy << " | " << r.view << " | " << p(r.all.coverage) << " | "
        << p(r.all.precision_free) << " | " << p(r.all.recall_occupied) << " | "
        << p(r.all.iou_occupied) << " | " << p(r.all.miou) << " | "

@@ -77,7 +77,13 @@ void writePlotPng(const std::filesystem::path& png, const std::vector<PlotPanel>
       ("foresight_plot_" + std::to_string(getpid()) + ".gp");
   writeFileAtomic(script, s.str());
   const std::string log = script.string() + ".log";
-  const std::string cmd = "gnuplot " + script.string() + " > " + log + " 2>&1";
+  auto shellQuoted = [](const std::string& x) {
+    std::string q = "'";
+    for (char c : x) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+  };
+  const std::string cmd =
+      "gnuplot " + shellQuoted(script.string()) + " > " + shellQuoted(log) + " 2>&1";
   const int rc = std::system(cmd.c_str());
   std::string err;
   {

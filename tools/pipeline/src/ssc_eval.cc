@@ -12,9 +12,12 @@
 #include "foresight/pipeline/scene_io.h"
 #include "foresight/scenes/house_generator.h"
 #include "foresight/sim/rgbd_camera.h"
+#include "record_text.h"
 
 namespace foresight {
 namespace {
+
+using internal::fixed;
 
 double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -31,13 +34,6 @@ std::vector<uint8_t> argmaxClasses(const std::vector<float>& logits) {
     out[i] = uint8_t(best);
   }
   return out;
-}
-
-std::string num(double v, int digits = 4) {
-  if (std::isnan(v)) return "nan";
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
 }
 
 }  // namespace
@@ -98,9 +94,9 @@ SscEvalResult runSscEvaluation(const SscEvalSpec& spec, const std::vector<SscEva
           std::ostringstream line;
           line << "frame " << frame_counter << "/" << total_frames << " (house " << scene_seed
                << ", view " << f << ") " << r.model << " offset " << offset << " m: SC IoU "
-               << num(100 * r.scores.sc_iou, 1) << ", mIoU " << num(100 * r.scores.miou, 1)
-               << " on " << r.confusion.evaluated << " voxels, encode " << num(encode_ms, 0)
-               << " ms, forward " << num(forward_ms, 0) << " ms";
+               << fixed(100 * r.scores.sc_iou, 1) << ", mIoU " << fixed(100 * r.scores.miou, 1)
+               << " on " << r.confusion.evaluated << " voxels, encode " << fixed(encode_ms, 0)
+               << " ms, forward " << fixed(forward_ms, 0) << " ms";
           if (progress) progress(line.str());
           result.frames.push_back(std::move(r));
         }
@@ -140,10 +136,10 @@ void writeSscEvalCsv(const std::filesystem::path& dir, const SscEvalResult& resu
        "miou,classes_present,encode_ms,forward_ms\n";
   for (const SscFrameResult& r : result.frames) {
     f << r.model << ',' << r.forward_offset_m << ',' << r.scene_seed << ',' << r.frame << ','
-      << r.confusion.evaluated << ',' << num(r.scores.sc_precision, 6) << ','
-      << num(r.scores.sc_recall, 6) << ',' << num(r.scores.sc_iou, 6) << ','
-      << num(r.scores.miou, 6) << ',' << r.scores.classes_present << ',' << num(r.encode_ms, 2)
-      << ',' << num(r.forward_ms, 2) << '\n';
+      << r.confusion.evaluated << ',' << fixed(r.scores.sc_precision, 6) << ','
+      << fixed(r.scores.sc_recall, 6) << ',' << fixed(r.scores.sc_iou, 6) << ','
+      << fixed(r.scores.miou, 6) << ',' << r.scores.classes_present << ',' << fixed(r.encode_ms, 2)
+      << ',' << fixed(r.forward_ms, 2) << '\n';
   }
   writeFileAtomic(dir / "frames.csv", f.str());
   std::ostringstream s;
@@ -155,11 +151,11 @@ void writeSscEvalCsv(const std::filesystem::path& dir, const SscEvalResult& resu
   s << '\n';
   for (const SscEvalTotal& t : result.totals) {
     s << t.model << ',' << t.forward_offset_m << ',' << t.frames << ',' << t.confusion.evaluated
-      << ',' << num(t.scores.sc_precision, 6) << ',' << num(t.scores.sc_recall, 6) << ','
-      << num(t.scores.sc_iou, 6) << ',' << num(t.scores.miou, 6) << ','
-      << num(t.mean_frame_sc_iou, 6) << ',' << num(t.mean_frame_miou, 6) << ','
-      << num(t.mean_encode_ms, 2) << ',' << num(t.mean_forward_ms, 2);
-    for (double v : t.scores.class_iou) s << ',' << num(v, 6);
+      << ',' << fixed(t.scores.sc_precision, 6) << ',' << fixed(t.scores.sc_recall, 6) << ','
+      << fixed(t.scores.sc_iou, 6) << ',' << fixed(t.scores.miou, 6) << ','
+      << fixed(t.mean_frame_sc_iou, 6) << ',' << fixed(t.mean_frame_miou, 6) << ','
+      << fixed(t.mean_encode_ms, 2) << ',' << fixed(t.mean_forward_ms, 2);
+    for (double v : t.scores.class_iou) s << ',' << fixed(v, 6);
     s << '\n';
   }
   writeFileAtomic(dir / "summary.csv", s.str());
@@ -171,11 +167,11 @@ std::string formatSscEvalTable(const SscEvalResult& result) {
        "IoU | frame-mean mIoU | encode ms | forward ms |\n";
   s << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const SscEvalTotal& t : result.totals) {
-    s << "| " << t.model << " | " << num(t.forward_offset_m, 2) << " | " << t.frames << " | "
-      << num(100 * t.scores.sc_precision, 1) << " | " << num(100 * t.scores.sc_recall, 1)
-      << " | " << num(100 * t.scores.sc_iou, 1) << " | " << num(100 * t.scores.miou, 1) << " | "
-      << num(100 * t.mean_frame_sc_iou, 1) << " | " << num(100 * t.mean_frame_miou, 1) << " | "
-      << num(t.mean_encode_ms, 0) << " | " << num(t.mean_forward_ms, 0) << " |\n";
+    s << "| " << t.model << " | " << fixed(t.forward_offset_m, 2) << " | " << t.frames << " | "
+      << fixed(100 * t.scores.sc_precision, 1) << " | " << fixed(100 * t.scores.sc_recall, 1)
+      << " | " << fixed(100 * t.scores.sc_iou, 1) << " | " << fixed(100 * t.scores.miou, 1) << " | "
+      << fixed(100 * t.mean_frame_sc_iou, 1) << " | " << fixed(100 * t.mean_frame_miou, 1) << " | "
+      << fixed(t.mean_encode_ms, 0) << " | " << fixed(t.mean_forward_ms, 0) << " |\n";
   }
   s << "\nPer-class IoU (%, summed over frames; nan = class absent):\n\n| model | offset m |";
   for (int c = 1; c < kNumSemanticClasses; ++c) s << ' ' << semanticClassName(SemanticClass(c)) << " |";
@@ -183,8 +179,8 @@ std::string formatSscEvalTable(const SscEvalResult& result) {
   for (int c = 1; c < kNumSemanticClasses; ++c) s << "---|";
   s << '\n';
   for (const SscEvalTotal& t : result.totals) {
-    s << "| " << t.model << " | " << num(t.forward_offset_m, 2) << " |";
-    for (int c = 1; c < kNumSemanticClasses; ++c) s << ' ' << num(100 * t.scores.class_iou[size_t(c)], 1) << " |";
+    s << "| " << t.model << " | " << fixed(t.forward_offset_m, 2) << " |";
+    for (int c = 1; c < kNumSemanticClasses; ++c) s << ' ' << fixed(100 * t.scores.class_iou[size_t(c)], 1) << " |";
     s << '\n';
   }
   return s.str();

@@ -44,7 +44,6 @@ struct SscInput {
   /// pixels share voxel 0 in the max-pooling).
   std::vector<int64_t> position;
   int64_t surface_voxels = 0;
-  int64_t projected_pixels = 0;  ///< pixels whose point lies inside the volume
 };
 
 /// Encodes a depth frame seen from `T_W_C` (optical camera to world) into `volume`:

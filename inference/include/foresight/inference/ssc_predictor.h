@@ -31,8 +31,6 @@ struct SscPrediction {
   }
   /// p_occ = 1 − p(empty).
   float occupancyProbability(int64_t coarse) const { return 1.0f - probability(0, coarse); }
-  /// The most probable class (lowest index on ties).
-  uint8_t argmaxClass(int64_t coarse) const;
   /// The global map voxel of coarse voxel `coarse`.
   Vec3i mapVoxel(int64_t coarse) const {
     return volume.mapVoxelOf(SscVolume::coarseFromIndex(coarse));

@@ -95,9 +95,6 @@ class SscVolume {
     return Vec3i(int(ij / kSscCoarseDims[1]), int(ij % kSscCoarseDims[1]), k);
   }
 
-  /// E.g. "origin (1.2, -0.4, -0.08) a=+x b=+z c=-y".
-  std::string describe() const;
-
  private:
   Vec3d origin_W_;
   std::array<int, 3> world_axis_;

@@ -105,8 +105,6 @@ class PredictedMap : public VoxelStateQuery {
   /// Accumulated log-odds (0 where never fused).
   float logOdds(const Vec3i& voxel) const;
   bool observed(const Vec3i& voxel) const;
-  /// p(v) = σ(L).
-  double occupancyProbability(const Vec3i& voxel) const { return sigmoid(logOdds(voxel)); }
   size_t observedVoxelCount() const;
 
  private:

@@ -31,7 +31,6 @@ class TrajectorySegment {
   TrajectoryPoint at(double t) const;
   const Vec3d& start() const { return p0_; }
   const Vec3d& end() const { return p1_; }
-  double startYaw() const { return yaw0_; }
   /// End yaw, wrapped to (−π, π].
   double endYaw() const;
   double length() const { return (p1_ - p0_).norm(); }
