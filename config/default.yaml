@@ -103,6 +103,11 @@ ssc:                               # scene completion (DESIGN.md §9)
     max_depth_m: 8.0
     sample_offset: 0.5             # sign test at the voxel centre (0: corner, as the reference)
     num_threads: 2
+  grid_encoder:                    # UNet2d's input on the 60 x 36 x 60 grid (ssc_grid_encoder.h)
+    truncation_m: 0.4              # signed distance to the measured depth, clipped at +-this
+    min_depth_m: 0.1               # valid depth range
+    max_depth_m: 8.0
+    num_threads: 2
 
 fusion:                            # the predicted map (DESIGN.md §5, thesis eqs. 3.6-3.10)
   strategy: weighted               # log_odds | naive | scfusion | weighted | counting

@@ -10,7 +10,7 @@ packages=(
   libembree-dev libtbb-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   libosmesa6-dev
-  libtorch-dev libopenblas0-openmp
+  libtorch-dev libopenblas0-openmp zlib1g-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libfmt-dev libspdlog-dev
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -30,12 +30,13 @@ foresight_test(test_mapping SOURCES mapping/test_tsdf.cc mapping/test_map_metric
                mapping/test_predicted_map.cc
                DEPS foresight::mapping foresight::sim)
 foresight_test(test_inference SOURCES inference/test_ssc_encoder.cc inference/test_ssc_evaluation.cc
+               inference/test_ssc_dataset.cc
                DEPS foresight::inference foresight::sim)
 # PALNet against the reference outputs: seconds per forward pass, so labelled `torch` (Release
 # only) instead of `unit`; allocator_main.cc sets the allocator up as the CLI does.
 find_package(Torch REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-add_executable(test_palnet inference/test_palnet.cc allocator_main.cc)
+add_executable(test_palnet inference/test_palnet.cc inference/test_unet2d.cc allocator_main.cc)
 target_link_libraries(test_palnet PRIVATE foresight::inference foresight::pipeline
                       ${TORCH_LIBRARIES} GTest::gtest nlohmann_json::nlohmann_json)
 target_include_directories(test_palnet PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}

@@ -1,9 +1,11 @@
 # Approach 'cautiously_optimistic' (thesis Table 3.1) with the conventional gain set; every other key as config/default.yaml.
-# Needs the thesis PALNet weights next to the clone (../shared/models, BSD-3, ETHZ ASL).
+# Scene completion by the shipped UNet2d (models/unet2d.pt, see models/README.md); for the thesis
+# PALNet set model: palnet and weights: its file (../shared/models/palnet_nyu.pt next to a clone).
 approach: cautiously_optimistic
 planner:
   gain:
     set: conventional
 ssc:
-  model: palnet
-  weights: ../../../shared/models/palnet_nyu.pt
+  model: unet2d
+  weights: ../../models/unet2d.pt
+  num_threads: 1                   # UNet2d is faster on one libtorch thread here (models/README.md)

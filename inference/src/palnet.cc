@@ -1,6 +1,6 @@
-// The only translation unit of Foresight's libraries that includes libtorch (PLATFORM.md
-// pitfall 4): PALNet's modules, its weight loader, the SceneCompletionModel that wraps it and
-// the model factory.
+// One of the three translation units of Foresight's libraries that include libtorch (PLATFORM.md
+// pitfall 4; the others are unet2d.cc and ssc_training.cc): PALNet's modules, its weight loader
+// and the SceneCompletionModel that wraps it.
 #include <algorithm>
 #include <fstream>
 #include <iterator>
@@ -11,6 +11,7 @@
 #include "foresight/common/check.h"
 #include "foresight/common/semantic_class.h"
 #include "foresight/inference/scene_completion_model.h"
+#include "model_factories.h"
 #include "palnet_module.h"
 
 namespace foresight {
@@ -178,6 +179,7 @@ class PalnetModel final : public SceneCompletionModel {
     net_->eval();
   }
   std::string name() const override { return "palnet"; }
+  SscInputKind inputKind() const override { return SscInputKind::kFineTsdf; }
 
   std::vector<float> predictLogits(const SscInput& in) override {
     FORESIGHT_CHECK(int64_t(in.tsdf.size()) == kSscFineCount, "TSDF volume has the wrong size");
@@ -206,11 +208,11 @@ class PalnetModel final : public SceneCompletionModel {
 
 }  // namespace
 
-std::unique_ptr<SceneCompletionModel> loadSceneCompletionModel(
-    const SceneCompletionModelConfig& config) {
-  config.validate("ssc");
-  FORESIGHT_CHECK(config.enabled(), "no scene-completion model is configured");
+namespace internal {
+
+std::unique_ptr<SceneCompletionModel> makePalnetModel(const SceneCompletionModelConfig& config) {
   return std::make_unique<PalnetModel>(config.weights, config.num_threads);
 }
 
+}  // namespace internal
 }  // namespace foresight

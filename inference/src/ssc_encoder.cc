@@ -34,7 +34,7 @@ SscInput encodeSscFrame(const DepthImage& depth, const CameraIntrinsics& K,
   const Vec3d t = T_W_C.translation();
   const int W = depth.width, H = depth.height;
 
-  SscInput in{volume, W, H, {}, {}, {}, 0};
+  SscInput in{volume, W, H, {}, {}, {}, 0, {}};
   in.depth.resize(size_t(W) * size_t(H));
   in.position.assign(size_t(W) * size_t(H), 0);
   std::vector<uint8_t> surface(size_t(kSscFineCount), 0);

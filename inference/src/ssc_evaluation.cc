@@ -81,4 +81,30 @@ SscScores scoreSsc(const SscConfusion& c) {
   return s;
 }
 
+std::vector<uint8_t> argmaxClasses(const std::vector<float>& logits) {
+  FORESIGHT_CHECK(int64_t(logits.size()) == kNumSemanticClasses * kSscCoarseCount,
+                  "logits have the wrong size");
+  std::vector<uint8_t> out(static_cast<size_t>(kSscCoarseCount));
+  const size_t n = out.size();
+  for (size_t i = 0; i < n; ++i) {
+    int best = 0;
+    for (int c = 1; c < kNumSemanticClasses; ++c) {
+      if (logits[size_t(c) * n + i] > logits[size_t(best) * n + i]) best = c;
+    }
+    out[i] = uint8_t(best);
+  }
+  return out;
+}
+
+SscConfusion evaluateOnSamples(SceneCompletionModel& model, const std::vector<SscSample>& samples) {
+  FORESIGHT_CHECK(model.inputKind() == SscInputKind::kCoarseGrid,
+                  "dataset samples hold the grid encoding only");
+  SscConfusion total;
+  for (const SscSample& s : samples) {
+    const SscInput in{s.volume, 0, 0, {}, {}, {}, 0, s.grid};
+    total.add(argmaxClasses(model.predictLogits(in)), s.labels, s.eval_mask);
+  }
+  return total;
+}
+
 }  // namespace foresight

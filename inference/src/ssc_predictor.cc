@@ -11,6 +11,7 @@ namespace foresight {
 void SscPredictorConfig::validate(const std::string& prefix) const {
   placement.validate(prefix + ".placement");
   encoder.validate(prefix + ".encoder");
+  grid_encoder.validate(prefix + ".grid_encoder");
   requireInRange(prefix + ".view_min_range_m", view_min_range_m, 0.0, 100.0);
   requireAbove(prefix + ".view_max_range_m", view_max_range_m, view_min_range_m);
 }
@@ -66,6 +67,11 @@ SscVolume SscPredictor::place(const Transform& T_W_C) const {
 }
 
 SscInput SscPredictor::encode(const RgbdFrame& frame, const SscVolume& volume) const {
+  if (model_->inputKind() == SscInputKind::kCoarseGrid) {
+    return SscInput{volume, frame.depth.width, frame.depth.height, {}, {}, {}, 0,
+                    encodeSscGrid(frame.depth, intrinsics_, frame.T_W_C, volume,
+                                  config_.grid_encoder)};
+  }
   return encodeSscFrame(frame.depth, intrinsics_, frame.T_W_C, volume, config_.encoder);
 }
 

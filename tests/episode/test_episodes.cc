@@ -8,7 +8,7 @@
 namespace foresight {
 namespace {
 
-ForesightConfig regressionConfig(const std::string& approach) {
+ForesightConfig regressionConfig(const std::string& approach, GainSet gain = GainSet::kConventional) {
   ForesightConfig c;
   c.scene.generator.preset = HousePreset::kApartment;
   c.scene.seed = 1;
@@ -16,17 +16,21 @@ ForesightConfig regressionConfig(const std::string& approach) {
   c.approach = approach;
   c.episode.duration_s = 60.0;
   c.episode.eval_period_s = 30.0;
-  if (approach != "conventional") {
-    c.ssc.network.model = "palnet";
-    c.ssc.network.weights = (test::sharedDir() / "models" / "palnet_nyu.pt").string();
+  c.planner.gain.set = gain;
+  if (approach != "conventional" || gain == GainSet::kSsc) {
+    // The shipped network: the repository alone suffices.
+    c.ssc.network.model = "unet2d";
+    c.ssc.network.weights = (test::sourceDir() / "models" / "unet2d.pt").string();
+    c.ssc.network.num_threads = 1;
   }
   return c;
 }
 
 // Coverage floors: measured at 60 s on this scene (conventional 0.878, conservative 0.863, see
 // the issue notes) minus a margin for legitimate changes of the planner.
-void checkEpisode(const std::string& approach, double coverage_floor) {
-  const ForesightConfig c = regressionConfig(approach);
+void checkEpisode(const std::string& approach, double coverage_floor,
+                  GainSet gain = GainSet::kConventional) {
+  const ForesightConfig c = regressionConfig(approach, gain);
   Episode first(c);
   const EpisodeResult a = first.run();
   EXPECT_EQ(a.outcome, "completed");
@@ -46,7 +50,7 @@ void checkEpisode(const std::string& approach, double coverage_floor) {
                         "measured_surface.ply", "snapshot_scene.png", "snapshot_measured.png"}) {
     EXPECT_TRUE(std::filesystem::exists(dir.path() / f)) << f;
   }
-  if (approach != "conventional") {
+  if (c.ssc.network.enabled()) {
     EXPECT_TRUE(std::filesystem::exists(dir.path() / "predicted_map.ply"));
     EXPECT_TRUE(std::filesystem::exists(dir.path() / "snapshot_predicted.png"));
   }
@@ -54,9 +58,10 @@ void checkEpisode(const std::string& approach, double coverage_floor) {
 
 TEST(RegressionEpisode, Conventional) { checkEpisode("conventional", 0.75); }
 
-TEST(RegressionEpisode, Conservative) {
-  FORESIGHT_REQUIRE_SHARED_DIR();
-  checkEpisode("conservative", 0.75);
+TEST(RegressionEpisode, Conservative) { checkEpisode("conservative", 0.75); }
+
+TEST(RegressionEpisode, ConservativeWithTheSscGain) {
+  checkEpisode("conservative", 0.75, GainSet::kSsc);
 }
 
 }  // namespace

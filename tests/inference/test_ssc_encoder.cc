@@ -6,6 +6,7 @@
 #include <random>
 
 #include "analytic_scenes.h"
+#include "inference/ssc_test_frames.h"
 #include "foresight/common/random.h"
 #include "foresight/common/voxel_grid.h"
 #include "foresight/inference/distance_transform.h"
@@ -16,21 +17,9 @@
 namespace foresight {
 namespace {
 
-constexpr double kV = 0.08;
-
-// Optical camera frame looking along world `heading` (radians) with pitch `pitch` (down > 0).
-Transform cameraPose(const Vec3d& p, double heading, double pitch = 0.0, double roll = 0.0) {
-  // Body: x forward, y left, z up; optical: z forward, x right, y down.
-  Mat3d R_W_B = (Eigen::AngleAxisd(heading, Vec3d::UnitZ()) *
-                 Eigen::AngleAxisd(pitch, Vec3d::UnitY()) * Eigen::AngleAxisd(roll, Vec3d::UnitX()))
-                    .toRotationMatrix();
-  Mat3d R_B_C;
-  R_B_C << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-  Transform T = Transform::Identity();
-  T.linear() = R_W_B * R_B_C;
-  T.translation() = p;
-  return T;
-}
+using test::cameraPose;
+using test::kV;
+using test::WallFrame;
 
 TEST(SscVolume, PlacementTurnsToTheNearestRightAngleAndSitsOnTheFloor) {
   SscPlacementConfig cfg;
@@ -132,13 +121,6 @@ TEST(DistanceTransform, MatchesBruteForceWithTruncation) {
 }
 
 // A camera 1.2 m up looking along +x at a wall 3 m ahead: constant planar depth 3 m.
-struct WallFrame {
-  CameraIntrinsics K = CameraIntrinsics::fromHorizontalFov(640, 480, M_PI / 2);
-  Transform T = cameraPose(Vec3d(0.01, 0.0, 1.2), 0.0);
-  DepthImage depth{640, 480, 3.0f};
-  SscVolume volume = placeSscVolume(T, SscPlacementConfig{}, kV);
-};
-
 TEST(SscEncoder, WallGivesSurfaceSignsAndDistances) {
   WallFrame w;
   SscEncoderConfig cfg;

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <fstream>
 
-#include "foresight/pipeline/atomic_file.h"
+#include "foresight/common/atomic_file.h"
 #include "test_paths.h"
 
 namespace foresight {

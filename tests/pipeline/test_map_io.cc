@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "foresight/mapping/map_serialization.h"
-#include "foresight/pipeline/atomic_file.h"
+#include "foresight/common/atomic_file.h"
 #include "foresight/pipeline/map_io.h"
 #include "foresight/pipeline/scene_io.h"
 #include "test_paths.h"

@@ -3,7 +3,7 @@
 #include <cstring>
 #include <fstream>
 
-#include "foresight/pipeline/atomic_file.h"
+#include "foresight/common/atomic_file.h"
 #include "foresight/pipeline/scene_io.h"
 #include "foresight/scenes/house_generator.h"
 #include "test_paths.h"

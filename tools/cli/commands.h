@@ -16,5 +16,7 @@ void registerMapCommands(CLI::App& app, Action* run);
 void registerSscCommands(CLI::App& app, Action* run);
 /// explore, and `bench episode` (after registerBenchCommands).
 void registerExploreCommands(CLI::App& app, Action* run);
+/// dataset and train.
+void registerLearnCommands(CLI::App& app, Action* run);
 
 }  // namespace foresight::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   foresight::cli::registerMapCommands(app, &run);
   foresight::cli::registerSscCommands(app, &run);
   foresight::cli::registerExploreCommands(app, &run);
+  foresight::cli::registerLearnCommands(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -8,7 +8,7 @@
 #include "foresight/mapping/map_metrics.h"
 #include "foresight/mapping/map_serialization.h"
 #include "foresight/mapping/mesh_extraction.h"
-#include "foresight/pipeline/atomic_file.h"
+#include "foresight/common/atomic_file.h"
 #include "foresight/pipeline/camera_paths.h"
 #include "foresight/pipeline/map_io.h"
 #include "foresight/pipeline/scene_io.h"

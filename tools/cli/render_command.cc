@@ -3,7 +3,7 @@
 
 #include "commands.h"
 #include "common_options.h"
-#include "foresight/pipeline/atomic_file.h"
+#include "foresight/common/atomic_file.h"
 #include "foresight/pipeline/image_io.h"
 #include "foresight/pipeline/scene_io.h"
 #include "foresight/pipeline/scene_report.h"

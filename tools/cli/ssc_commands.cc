@@ -7,8 +7,9 @@
 
 #include "commands.h"
 #include "foresight/inference/distance_transform.h"
+#include "foresight/inference/ssc_grid_encoder.h"
 #include "common_options.h"
-#include "foresight/pipeline/atomic_file.h"
+#include "foresight/common/atomic_file.h"
 #include "foresight/pipeline/fusion_study.h"
 #include "foresight/pipeline/scene_io.h"
 #include "foresight/pipeline/ssc_eval.h"
@@ -164,6 +165,16 @@ void registerSscCommands(CLI::App& app, Action* run) {
           dt_ms.push_back(msSince(t0));
         }
         std::printf("| of which: distance transform | %d | %.1f |\n", threads, median(dt_ms));
+        SscGridEncoderConfig g = c.ssc.predictor.grid_encoder;
+        g.num_threads = threads;
+        std::vector<double> grid_ms;
+        for (SscInput& in : inputs) {
+          const auto t0 = std::chrono::steady_clock::now();
+          in.grid = encodeSscGrid(shots[size_t(&in - inputs.data())].depth, c.camera.intrinsics,
+                                  shots[size_t(&in - inputs.data())].T_W_C, in.volume, g);
+          grid_ms.push_back(msSince(t0));
+        }
+        std::printf("| encode grid (UNet2d input) | %d | %.1f |\n", threads, median(grid_ms));
       }
       std::vector<SscEvalModel> m;
       if (!models->models.empty() || c.ssc.network.enabled()) m = resolveModels(*models, c);
@@ -182,7 +193,9 @@ void registerSscCommands(CLI::App& app, Action* run) {
           std::printf("| forward %s | %d | %.1f |\n", model.label.c_str(), threads, median(ms));
         }
       }
-      if (m.empty()) std::printf("\n(no network timed: pass --model palnet --weights FILE)\n");
+      if (m.empty()) {
+        std::printf("\n(no network timed: pass --model unet2d|palnet --weights FILE)\n");
+      }
     };
   });
 }

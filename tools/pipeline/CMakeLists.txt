@@ -9,11 +9,11 @@ foreach(component core imgproc imgcodecs)
   list(APPEND FORESIGHT_OPENCV_LIBRARIES ${OPENCV_${component}_LIBRARY})
 endforeach()
 foresight_library(pipeline
-  SOURCES src/config.cc src/yaml_reader.cc src/atomic_file.cc src/scene_io.cc src/image_io.cc
+  SOURCES src/config.cc src/yaml_reader.cc src/scene_io.cc src/image_io.cc
           src/scene_report.cc src/map_io.cc
           src/camera_paths.cc src/ssc_eval.cc src/ssc_setup.cc src/plot.cc
           src/map_snapshot.cc src/scripted_tour.cc src/fusion_study.cc
-          src/episode.cc
+          src/episode.cc src/ssc_dataset_gen.cc src/train_config.cc
   PUBLIC_DEPS foresight::common foresight::scenes foresight::sim foresight::render foresight::mapping
               foresight::inference foresight::planning
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json assimp::assimp ${FORESIGHT_OPENCV_LIBRARIES})

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "foresight/common/check.h"
-#include "foresight/pipeline/atomic_file.h"
+#include "foresight/common/atomic_file.h"
 #include "yaml_reader.h"
 
 namespace foresight {
@@ -242,6 +242,12 @@ void readSsc(YamlReader r, SscConfig* s) {
   e.read("sample_offset", &p.encoder.sample_offset);
   e.read("num_threads", &p.encoder.num_threads);
   e.finish();
+  YamlReader g = r.child("grid_encoder");
+  g.read("truncation_m", &p.grid_encoder.truncation_m);
+  g.read("min_depth_m", &p.grid_encoder.min_depth_m);
+  g.read("max_depth_m", &p.grid_encoder.max_depth_m);
+  g.read("num_threads", &p.grid_encoder.num_threads);
+  g.finish();
   r.finish();
 }
 
@@ -360,6 +366,12 @@ void emitSsc(YAML::Emitter& out, const SscConfig& s) {
   out << YAML::Key << "max_depth_m" << YAML::Value << p.encoder.max_depth_m;
   out << YAML::Key << "sample_offset" << YAML::Value << p.encoder.sample_offset;
   out << YAML::Key << "num_threads" << YAML::Value << p.encoder.num_threads;
+  out << YAML::EndMap;
+  out << YAML::Key << "grid_encoder" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "truncation_m" << YAML::Value << p.grid_encoder.truncation_m;
+  out << YAML::Key << "min_depth_m" << YAML::Value << p.grid_encoder.min_depth_m;
+  out << YAML::Key << "max_depth_m" << YAML::Value << p.grid_encoder.max_depth_m;
+  out << YAML::Key << "num_threads" << YAML::Value << p.grid_encoder.num_threads;
   out << YAML::EndMap << YAML::EndMap;
 }
 

@@ -10,7 +10,7 @@
 #include "foresight/mapping/map_views.h"
 #include "foresight/mapping/mesh_extraction.h"
 #include "foresight/mapping/tsdf_integrator.h"
-#include "foresight/pipeline/atomic_file.h"
+#include "foresight/common/atomic_file.h"
 #include "foresight/pipeline/image_io.h"
 #include "foresight/pipeline/map_io.h"
 #include "foresight/pipeline/map_snapshot.h"

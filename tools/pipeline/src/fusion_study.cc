@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "foresight/mapping/tsdf_integrator.h"
-#include "foresight/pipeline/atomic_file.h"
+#include "foresight/common/atomic_file.h"
 #include "foresight/pipeline/image_io.h"
 #include "foresight/pipeline/map_snapshot.h"
 #include "foresight/pipeline/plot.h"

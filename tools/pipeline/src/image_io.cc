@@ -4,7 +4,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-#include "foresight/pipeline/atomic_file.h"
+#include "foresight/common/atomic_file.h"
 
 namespace foresight {
 namespace {

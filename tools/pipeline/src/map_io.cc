@@ -3,7 +3,7 @@
 #include <stdexcept>
 
 #include "foresight/mapping/map_serialization.h"
-#include "foresight/pipeline/atomic_file.h"
+#include "foresight/common/atomic_file.h"
 
 namespace foresight {
 

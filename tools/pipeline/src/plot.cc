@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <unistd.h>
 
-#include "foresight/pipeline/atomic_file.h"
+#include "foresight/common/atomic_file.h"
 
 namespace foresight {
 namespace {

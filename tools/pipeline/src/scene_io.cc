@@ -12,7 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "foresight/pipeline/atomic_file.h"
+#include "foresight/common/atomic_file.h"
 #include "yaml_reader.h"
 
 namespace foresight {

@@ -8,7 +8,8 @@
 
 #include "foresight/common/random.h"
 #include "foresight/common/semantic_class.h"
-#include "foresight/pipeline/atomic_file.h"
+#include "foresight/common/atomic_file.h"
+#include "foresight/inference/ssc_grid_encoder.h"
 #include "foresight/pipeline/scene_io.h"
 #include "foresight/scenes/house_generator.h"
 #include "foresight/sim/rgbd_camera.h"
@@ -21,19 +22,6 @@ using internal::fixed;
 
 double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-std::vector<uint8_t> argmaxClasses(const std::vector<float>& logits) {
-  std::vector<uint8_t> out(static_cast<size_t>(kSscCoarseCount));
-  const size_t n = out.size();
-  for (size_t i = 0; i < n; ++i) {
-    int best = 0;
-    for (int c = 1; c < kNumSemanticClasses; ++c) {
-      if (logits[size_t(c) * n + i] > logits[size_t(best) * n + i]) best = c;
-    }
-    out[i] = uint8_t(best);
-  }
-  return out;
 }
 
 }  // namespace
@@ -50,6 +38,8 @@ SscEvalResult runSscEvaluation(const SscEvalSpec& spec, const std::vector<SscEva
 
   std::vector<std::unique_ptr<SceneCompletionModel>> nets;
   for (const SscEvalModel& m : models) nets.push_back(loadSceneCompletionModel(m.config));
+  bool needs_grid = false;
+  for (const auto& n : nets) needs_grid |= n->inputKind() == SscInputKind::kCoarseGrid;
 
   const ForesightConfig& cfg = spec.config;
   const double voxel = cfg.ground_truth.voxel_size_m;
@@ -72,13 +62,23 @@ SscEvalResult runSscEvaluation(const SscEvalSpec& spec, const std::vector<SscEva
         SscPlacementConfig placement = cfg.ssc.predictor.placement;
         placement.forward_offset_m = offset;
         const SscVolume volume = placeSscVolume(frame.T_W_C, placement, voxel);
+        // The fine TSDF always: the evaluated voxels are defined on it (the thesis's mask).
         const auto t0 = std::chrono::steady_clock::now();
-        const SscInput input = encodeSscFrame(frame.depth, cfg.camera.intrinsics, frame.T_W_C,
-                                              volume, cfg.ssc.predictor.encoder);
-        const double encode_ms = msSince(t0);
+        SscInput input = encodeSscFrame(frame.depth, cfg.camera.intrinsics, frame.T_W_C, volume,
+                                        cfg.ssc.predictor.encoder);
+        const double fine_ms = msSince(t0);
+        double grid_ms = 0.0;
+        if (needs_grid) {
+          const auto tg = std::chrono::steady_clock::now();
+          input.grid = encodeSscGrid(frame.depth, cfg.camera.intrinsics, frame.T_W_C, volume,
+                                     cfg.ssc.predictor.grid_encoder);
+          grid_ms = msSince(tg);
+        }
         const std::vector<uint8_t> labels = coarseLabelsFromGroundTruth(volume, gt);
         const SscCoarseMasks masks = coarseEvaluationMasks(input.tsdf);
         for (size_t m = 0; m < nets.size(); ++m) {
+          const double encode_ms =
+              nets[m]->inputKind() == SscInputKind::kCoarseGrid ? grid_ms : fine_ms;
           const auto t1 = std::chrono::steady_clock::now();
           const std::vector<float> logits = nets[m]->predictLogits(input);
           const double forward_ms = msSince(t1);

@@ -44,6 +44,8 @@ struct SscInput {
   /// pixels share voxel 0 in the max-pooling).
   std::vector<int64_t> position;
   int64_t surface_voxels = 0;
+  /// encodeSscGrid's code on the coarse grid (ssc_grid_encoder.h); empty for PALNet's input.
+  std::vector<uint8_t> grid;
 };
 
 /// Encodes a depth frame seen from `T_W_C` (optical camera to world) into `volume`:

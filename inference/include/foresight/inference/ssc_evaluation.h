@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "foresight/common/semantic_class.h"
+#include "foresight/inference/scene_completion_model.h"
+#include "foresight/inference/ssc_dataset.h"
 #include "foresight/inference/ssc_volume.h"
 #include "foresight/scenes/ground_truth.h"
 
@@ -39,5 +41,11 @@ struct SscScores {
   int classes_present = 0;
 };
 SscScores scoreSsc(const SscConfusion& c);
+
+/// The most probable class of every coarse voxel of 12 × kSscCoarseCount logits ([class][voxel]).
+std::vector<uint8_t> argmaxClasses(const std::vector<float>& logits);
+
+/// Scores a grid-input model's argmax on the samples' evaluation masks (what eval-ssc scores).
+SscConfusion evaluateOnSamples(SceneCompletionModel& model, const std::vector<SscSample>& samples);
 
 }  // namespace foresight

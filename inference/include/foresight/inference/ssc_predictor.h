@@ -5,13 +5,17 @@
 
 #include "foresight/common/image.h"
 #include "foresight/inference/scene_completion_model.h"
+#include "foresight/inference/ssc_grid_encoder.h"
 #include "foresight/mapping/predicted_map.h"
 
 namespace foresight {
 
 struct SscPredictorConfig {
   SscPlacementConfig placement;
+  /// PALNet's input (flipped TSDF on the fine grid).
   SscEncoderConfig encoder;
+  /// UNet2d's input (code on the coarse grid).
+  SscGridEncoderConfig grid_encoder;
   /// Planar depth range of the view mask (the measured map's valid range by default).
   double view_min_range_m = 0.1;
   double view_max_range_m = 5.0;
@@ -47,8 +51,8 @@ class SscPredictor {
   SscPredictor(const SscPredictorConfig& config, const CameraIntrinsics& intrinsics,
                double map_voxel_m, std::unique_ptr<SceneCompletionModel> model);
 
-  /// Places the volume for `frame.T_W_C`, encodes the frame, runs the network. `encoded`, if
-  /// given, receives the network input (for evaluation).
+  /// Places the volume for `frame.T_W_C`, encodes the frame as the model reads it (fine TSDF or
+  /// coarse grid), runs the network. `encoded`, if given, receives the network input.
   SscPrediction predict(const RgbdFrame& frame, SscInput* encoded = nullptr);
 
   /// The stages of predict(), for benchmarks and evaluation.

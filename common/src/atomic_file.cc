@@ -1,4 +1,4 @@
-#include "foresight/pipeline/atomic_file.h"
+#include "foresight/common/atomic_file.h"
 
 #include <unistd.h>
 

@@ -1,0 +1,76 @@
+#pragma once
+/// The scene-completion training set (DESIGN.md §9): per generated house one shard file of
+/// samples (pose, volume, the grid encoder's input code, ground-truth labels and the thesis's
+/// evaluation mask, zlib-compressed), and a manifest that names every shard with its split,
+/// sample count and CRC-32. Any sample can be re-rendered from the manifest's seeds.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "foresight/inference/ssc_grid_encoder.h"
+#include "foresight/inference/ssc_volume.h"
+
+namespace foresight {
+
+/// Bumped whenever the shard layout or the manifest's meaning changes.
+inline constexpr int kSscDatasetFormatVersion = 1;
+
+struct SscSample {
+  uint64_t scene_seed = 0;
+  int frame = 0;
+  Transform T_W_C = Transform::Identity();
+  SscVolume volume = SscVolume::nyuConvention(Vec3d::Zero());
+  /// encodeSscGrid of the frame (kSscCoarseCount bytes, tensor order).
+  std::vector<uint8_t> grid;
+  /// coarseLabelsFromGroundTruth: class 0–11, or kUnknownLabel (255, ignored).
+  std::vector<uint8_t> labels;
+  /// SscCoarseMasks::nonempty of the frame's flipped TSDF: the voxels eval-ssc scores.
+  std::vector<uint8_t> eval_mask;
+};
+
+struct SscDatasetScene {
+  uint64_t seed = 0;
+  std::string preset;  ///< house generator preset
+  std::string split;   ///< "train", "val" or "test"
+  std::string file;    ///< shard, relative to the dataset folder
+  int samples = 0;
+  uint32_t crc32 = 0;  ///< of the whole shard file
+};
+
+struct SscDatasetManifest {
+  int format_version = kSscDatasetFormatVersion;
+  int grid_encoding_version = kSscGridEncodingVersion;
+  uint64_t seed = 0;         ///< first scene seed and pose seed of `foresight dataset`
+  int frames_per_scene = 0;
+  double voxel_size_m = 0.08;
+  SscGridEncoderConfig grid_encoder;
+  /// The full configuration the data was generated with (camera, noise, generator, placement).
+  std::string config_yaml;
+  std::vector<SscDatasetScene> scenes;
+
+  int samples(const std::string& split) const;
+};
+
+/// Writes one shard atomically and returns its CRC-32.
+uint32_t writeSscShard(const std::filesystem::path& file, const std::vector<SscSample>& samples);
+/// Reads a shard; throws std::invalid_argument naming the file (missing, truncated, bad magic
+/// or version, corrupt compressed block, wrong sizes).
+std::vector<SscSample> readSscShard(const std::filesystem::path& file);
+
+/// `dir`/manifest.json, written atomically.
+void writeSscManifest(const std::filesystem::path& dir, const SscDatasetManifest& manifest);
+/// Reads and checks `dir`/manifest.json: a format or grid-encoding version other than this
+/// build's, a missing field or an unknown split throws std::invalid_argument naming the file and
+/// the field.
+SscDatasetManifest readSscManifest(const std::filesystem::path& dir);
+
+struct SscDataset {
+  SscDatasetManifest manifest;
+  std::vector<SscSample> samples;
+};
+/// The samples of one split (all shards of that split, in manifest order). Each shard's CRC-32
+/// and sample count are checked against the manifest.
+SscDataset loadSscDataset(const std::filesystem::path& dir, const std::string& split);
+
+}  // namespace foresight
