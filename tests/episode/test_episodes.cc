@@ -26,8 +26,9 @@ ForesightConfig regressionConfig(const std::string& approach, GainSet gain = Gai
   return c;
 }
 
-// Coverage floors: measured at 60 s on this scene (conventional 0.878, conservative 0.863, see
-// the issue notes) minus a margin for legitimate changes of the planner.
+// Coverage floors: measured at 60 s on this scene (conventional 0.878; with the shipped UNet2d:
+// conservative 0.867, conservative with the SSC gain 0.814; see the issue notes) minus a margin
+// for legitimate changes of the planner or the network.
 void checkEpisode(const std::string& approach, double coverage_floor,
                   GainSet gain = GainSet::kConventional) {
   const ForesightConfig c = regressionConfig(approach, gain);

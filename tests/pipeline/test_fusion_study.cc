@@ -58,11 +58,19 @@ TEST(ScriptedTour, VisitsEveryRoomWithinTheLimitsAndClearOfObstacles) {
 
 TEST(Plot, WritesAPngThroughGnuplot) {
   test::TempDir dir;
-  PlotPanel p{"title with 'quotes'", "t [s]", "value", {}, 0, 1};
-  p.series.push_back({"a", {0, 1, 2}, {0.1, 0.5, std::nan("")}});
-  p.series.push_back({"b", {0, 1, 2}, {0.2, 0.3, 0.9}});
+  PlotPanel p{"title with 'quotes'", "t [s]", "value", {}, 0, 1, {}};
+  p.series.push_back({"a", {0, 1, 2}, {0.1, 0.5, std::nan("")}, {}, {}, false});
+  // A line with a confidence band.
+  p.series.push_back({"b", {0, 1, 2}, {0.2, 0.3, 0.9}, {0.1, 0.2, 0.8}, {0.3, 0.4, 1.0}, false});
+  // Bars over named categories.
+  PlotPanel bars{"bars", "", "count", {}, 0, 5, {"one", "two's"}};
+  bars.series.push_back({"n", {0, 1}, {3, 4}, {}, {}, true});
   const auto png = dir.path() / "plot.png";
-  writePlotPng(png, {p, p}, 2, 400, 200);
+  writePlotPng(png, {p, bars}, 2, 400, 200);
+  PlotPanel broken = p;
+  broken.series[1].y_low.pop_back();
+  EXPECT_THROW(writePlotPng(dir.path() / "broken.png", {broken}, 1, 400, 200),
+               std::invalid_argument);
   std::ifstream f(png, std::ios::binary);
   char magic[8] = {};
   f.read(magic, 8);

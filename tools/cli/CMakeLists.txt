@@ -4,7 +4,8 @@ find_package(Open3D REQUIRED)
 find_package(octomap REQUIRED)
 add_executable(foresight main.cc scene_commands.cc render_command.cc bench_commands.cc
                bench_mapping.cc map_commands.cc ssc_commands.cc
-               model_options.cc explore_command.cc learn_commands.cc)
+               model_options.cc explore_command.cc learn_commands.cc
+               sweep_commands.cc)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(foresight PRIVATE foresight::pipeline CLI11::CLI11 spdlog::spdlog
                                         nlohmann_json::nlohmann_json)

@@ -18,5 +18,7 @@ void registerSscCommands(CLI::App& app, Action* run);
 void registerExploreCommands(CLI::App& app, Action* run);
 /// dataset and train.
 void registerLearnCommands(CLI::App& app, Action* run);
+/// sweep and report.
+void registerSweepCommands(CLI::App& app, Action* run);
 
 }  // namespace foresight::cli

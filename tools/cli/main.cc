@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   foresight::cli::registerSscCommands(app, &run);
   foresight::cli::registerExploreCommands(app, &run);
   foresight::cli::registerLearnCommands(app, &run);
+  foresight::cli::registerSweepCommands(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -13,7 +13,7 @@ foresight_library(pipeline
           src/scene_report.cc src/map_io.cc
           src/camera_paths.cc src/ssc_eval.cc src/ssc_setup.cc src/plot.cc
           src/map_snapshot.cc src/scripted_tour.cc src/fusion_study.cc
-          src/episode.cc src/ssc_dataset_gen.cc src/train_config.cc
+          src/episode.cc src/ssc_dataset_gen.cc src/train_config.cc src/sweep.cc src/report.cc
   PUBLIC_DEPS foresight::common foresight::scenes foresight::sim foresight::render foresight::mapping
               foresight::inference foresight::planning
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json assimp::assimp ${FORESIGHT_OPENCV_LIBRARIES})

@@ -237,7 +237,6 @@ void Episode::writeRecord(const std::filesystem::path& dir, const EpisodeResult&
   const State& s = *s_;
   ensureDirectory(dir);
   writeFileAtomic(dir / "config.yaml", configToYaml(config_));
-  writeFileAtomic(dir / "summary.json", episodeSummaryJson(config_, r, s.scene.name));
   std::ostringstream m;
   m << "time_s,map," << internal::metricsCsvColumns() << '\n';
   for (const EpisodeSample& e : r.samples) {
@@ -295,6 +294,8 @@ void Episode::writeRecord(const std::filesystem::path& dir, const EpisodeResult&
                                config_.ground_truth.voxel_size_m, s.scene.bounds, width, cut,
                                VoxelColoring::kClass));
   }
+  // Last: a folder with summary.json holds a complete record (sweeps rely on it).
+  writeFileAtomic(dir / "summary.json", episodeSummaryJson(config_, r, s.scene.name));
 }
 
 }  // namespace foresight

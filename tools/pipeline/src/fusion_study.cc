@@ -153,10 +153,10 @@ FusionStudySummary runFusionStudy(const FusionStudySpec& spec, const std::filesy
     return ps;
   };
   std::vector<PlotPanel> panels(4);
-  panels[0] = {"IoU of occupied, predicted map", "time [s]", "IoU", {}, 0, 1};
-  panels[1] = {"precision of free, predicted map", "time [s]", "precision", {}, 0, 1};
-  panels[2] = {"coverage: measured vs hierarchical", "time [s]", "coverage", {}, 0, 1};
-  panels[3] = {"IoU of occupied, excluding measured voxels", "time [s]", "IoU", {}, 0, 1};
+  panels[0] = {"IoU of occupied, predicted map", "time [s]", "IoU", {}, 0, 1, {}};
+  panels[1] = {"precision of free, predicted map", "time [s]", "precision", {}, 0, 1, {}};
+  panels[2] = {"coverage: measured vs hierarchical", "time [s]", "coverage", {}, 0, 1, {}};
+  panels[3] = {"IoU of occupied, excluding measured voxels", "time [s]", "IoU", {}, 0, 1, {}};
   panels[2].series.push_back(seriesOf("-", "measured", false, &MapMetrics::coverage));
   for (FusionStrategyKind k : spec.strategies) {
     const std::string n = fusionStrategyName(k);

@@ -37,6 +37,11 @@ void writePlotPng(const std::filesystem::path& png, const std::vector<PlotPanel>
   for (const PlotPanel& p : panels) {
     for (const PlotSeries& series : p.series) {
       s << "$d" << block++ << " << EOD\n";
+      const bool band = !series.y_low.empty();
+      if (band && (series.y_low.size() != series.x.size() ||
+                   series.y_high.size() != series.x.size())) {
+        throw std::invalid_argument("plot: band of '" + series.label + "' has the wrong size");
+      }
       for (size_t i = 0; i < series.x.size(); ++i) {
         auto v = [](double x) {
           std::ostringstream o;
@@ -48,7 +53,9 @@ void writePlotPng(const std::filesystem::path& png, const std::vector<PlotPanel>
           }
           return o.str();
         };
-        s << v(series.x[i]) << ' ' << v(series.y[i]) << '\n';
+        s << v(series.x[i]) << ' ' << v(series.y[i]);
+        if (band) s << ' ' << v(series.y_low[i]) << ' ' << v(series.y_high[i]);
+        s << '\n';
       }
       s << "EOD\n";
     }
@@ -62,10 +69,30 @@ void writePlotPng(const std::filesystem::path& png, const std::vector<PlotPanel>
     } else {
       s << "set autoscale y\n";
     }
-    s << "plot ";
+    if (!p.x_labels.empty()) {
+      s << "set xtics rotate by -30 (";
+      for (size_t i = 0; i < p.x_labels.size(); ++i) {
+        s << (i ? ", " : "") << quoted(p.x_labels[i]) << ' ' << i;
+      }
+      s << ")\nset xrange [-0.6:" << double(p.x_labels.size()) - 0.4 << "]\n";
+    } else {
+      s << "set xtics autofreq norotate\nset autoscale x\n";
+    }
+    s << "set boxwidth 0.6\nplot ";
     for (size_t i = 0; i < p.series.size(); ++i) {
-      s << (i ? ", " : "") << "$d" << block++ << " using 1:2 with lines lw 2 title "
-        << quoted(p.series[i].label);
+      const std::string d = "$d" + std::to_string(block++);
+      const std::string colour = " lc " + std::to_string(i + 1);
+      s << (i ? ", " : "");
+      if (!p.series[i].y_low.empty()) {
+        s << d << " using 1:3:4 with filledcurves fs transparent solid 0.2 noborder" << colour
+          << " notitle, ";
+      }
+      if (p.series[i].boxes) {
+        s << d << " using 1:2 with boxes fs solid 0.6" << colour << " title "
+          << quoted(p.series[i].label);
+      } else {
+        s << d << " using 1:2 with lines lw 2" << colour << " title " << quoted(p.series[i].label);
+      }
     }
     if (p.series.empty()) s << "NaN notitle";
     s << "\n";
