@@ -22,6 +22,7 @@ foresight_test(test_render SOURCES render/test_offscreen_renderer.cc
                DEPS foresight::render foresight::sim)
 foresight_test(test_pipeline SOURCES pipeline/test_config.cc pipeline/test_scene_io.cc
                pipeline/test_cli.cc pipeline/test_map_io.cc pipeline/test_fusion_study.cc
+               pipeline/test_report.cc
                DEPS foresight::pipeline)
 target_compile_definitions(test_pipeline PRIVATE
                            FORESIGHT_CLI_PATH="$<TARGET_FILE:foresight>")
@@ -49,10 +50,13 @@ gtest_discover_tests(test_palnet PROPERTIES LABELS torch DISCOVERY_TIMEOUT 60
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 foresight_test(test_planning SOURCES planning/test_planner.cc DEPS foresight::planning)
 # Closed-loop regression episodes: a minute of simulated flight each, labelled `episode`.
-add_executable(test_episodes episode/test_episodes.cc allocator_main.cc)
-target_link_libraries(test_episodes PRIVATE foresight::pipeline GTest::gtest)
+add_executable(test_episodes episode/test_episodes.cc episode/test_sweep.cc allocator_main.cc)
+target_link_libraries(test_episodes PRIVATE foresight::pipeline GTest::gtest
+                      nlohmann_json::nlohmann_json)
 target_include_directories(test_episodes PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(test_episodes PRIVATE FORESIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(test_episodes PRIVATE FORESIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           FORESIGHT_CLI_PATH="$<TARGET_FILE:foresight>")
+add_dependencies(test_episodes foresight)
 foresight_configure_target(test_episodes)
 gtest_discover_tests(test_episodes PROPERTIES LABELS episode DISCOVERY_TIMEOUT 60
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -1,0 +1,121 @@
+// `foresight sweep` and `report` end to end (label `episode`): the CI smoke experiment, and a
+// sweep killed mid-way that, restarted, finishes with every episode run to completion once.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "foresight/common/atomic_file.h"
+#include "test_paths.h"
+
+namespace foresight {
+namespace {
+
+nlohmann::json sweepManifest(const std::filesystem::path& dir) {
+  return nlohmann::json::parse(readFile(dir / "sweep.json"));
+}
+
+int run(const std::string& args, const std::filesystem::path& log) {
+  const std::string cmd = std::string(FORESIGHT_CLI_PATH) + " " + args + " > " + log.string() +
+                          " 2>&1";
+  return std::system(cmd.c_str());
+}
+
+std::string smoke() { return (test::sourceDir() / "config/experiments/smoke.yaml").string(); }
+
+TEST(Sweep, SmokeExperimentRunsEveryEpisodeAndReports) {
+  test::TempDir tmp;
+  const auto out = tmp.path() / "sweep";
+  ASSERT_EQ(run("sweep " + smoke() + " --jobs 2 --out " + out.string(), tmp.path() / "sweep.log"), 0)
+      << readFile(tmp.path() / "sweep.log");
+  const auto m = sweepManifest(out);
+  ASSERT_EQ(m["episodes"].size(), 4u);
+  for (const auto& e : m["episodes"]) {
+    EXPECT_EQ(e["status"], "done") << e.dump();
+    EXPECT_EQ(e["runs"], 1) << e.dump();
+    EXPECT_TRUE(std::filesystem::exists(out / e["folder"].get<std::string>() / "log.txt"));
+  }
+  const std::string log = readFile(tmp.path() / "sweep.log");
+  EXPECT_NE(log.find("4/4 (0 failed"), std::string::npos) << log;
+  // Rerunning a finished sweep runs nothing.
+  ASSERT_EQ(run("sweep " + smoke() + " --jobs 2 --out " + out.string(), tmp.path() / "again.log"), 0);
+  EXPECT_NE(readFile(tmp.path() / "again.log").find("4 of 4 episodes already have valid records"),
+            std::string::npos);
+  const auto again = sweepManifest(out);
+  for (const auto& e : again["episodes"]) EXPECT_EQ(e["runs"], 1) << e.dump();
+  ASSERT_EQ(run("report " + out.string(), tmp.path() / "report.log"), 0)
+      << readFile(tmp.path() / "report.log");
+  const std::string md = readFile(out / "report" / "report.md");
+  EXPECT_NE(md.find("| conventional+conventional | 2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| conservative+conventional | 2 |"), std::string::npos) << md;
+  for (const char* f : {"coverage.png", "map_quality.png", "collisions.png", "groups.csv",
+                        "snapshots/conventional_conventional_measured.png",
+                        "snapshots/conservative_conventional_predicted.png",
+                        "snapshots/scene_apartment_1_x0.80.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(out / "report" / f)) << f;
+  }
+}
+
+TEST(Sweep, AKilledSweepResumesAndRunsEachEpisodeToCompletionOnce) {
+  test::TempDir tmp;
+  const auto out = tmp.path() / "sweep";
+  const std::string exe = FORESIGHT_CLI_PATH;
+  const std::string log = (tmp.path() / "first.log").string();
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    freopen(log.c_str(), "w", stdout);
+    execl(exe.c_str(), exe.c_str(), "sweep", smoke().c_str(), "--jobs", "1", "--out",
+          out.string().c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Kill the sweep (SIGKILL: no clean-up) as soon as one episode has finished.
+  const auto t0 = std::chrono::steady_clock::now();
+  int done = 0;
+  while (done == 0 && std::chrono::steady_clock::now() - t0 < std::chrono::minutes(3)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    try {
+      done = 0;
+      const auto now = sweepManifest(out);  // kept alive: the loop reads into it
+      for (const auto& e : now["episodes"]) done += e["status"] == "done";
+    } catch (const std::exception&) {
+    }
+  }
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_GE(done, 1) << readFile(log);
+  const auto before = sweepManifest(out);
+  ASSERT_LT(done, 4) << "the sweep finished before it could be killed";
+  std::map<std::string, std::filesystem::file_time_type> finished;
+  for (const auto& e : before["episodes"]) {
+    if (e["status"] == "done") {
+      finished[e["id"]] = std::filesystem::last_write_time(out / e["folder"].get<std::string>() / "summary.json");
+    }
+  }
+  // The episode that was running died with the sweep (no orphan keeps writing).
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ASSERT_EQ(run("sweep " + smoke() + " --jobs 2 --out " + out.string(), tmp.path() / "second.log"), 0)
+      << readFile(tmp.path() / "second.log");
+  const auto after = sweepManifest(out);
+  for (const auto& e : after["episodes"]) {
+    EXPECT_EQ(e["status"], "done") << e.dump();
+    const auto summary = out / e["folder"].get<std::string>() / "summary.json";
+    ASSERT_TRUE(std::filesystem::exists(summary));
+    if (finished.count(e["id"])) {
+      EXPECT_EQ(e["runs"], 1) << e.dump();
+      EXPECT_EQ(std::filesystem::last_write_time(summary), finished[e["id"]])
+          << e["id"] << " was run again";
+    } else {
+      EXPECT_LE(e["runs"].get<int>(), 2) << e.dump();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace foresight
