@@ -153,6 +153,19 @@ TEST(Experiment, FilesAreCheckedAndExpandToTheCrossProduct) {
   EXPECT_EQ(eps[0].config.ssc.network.weights, (tmp.path() / "w.pt").lexically_normal().string());
 
   EXPECT_NE(error(ok + "bogus: 1\n").find("e.yaml: bogus: unknown key"), std::string::npos);
+  // Explicit groups instead of the cross product.
+  writeFileAtomic(tmp.path() / "g.yaml",
+                  "groups:\n  - {approach: conventional, gain_set: conventional}\n"
+                  "  - {approach: conservative, gain_set: ssc}\n"
+                  "config:\n  ssc: {model: unet2d, weights: w.pt}\n"
+                  "scenes: [{preset: house, seed: 2}]\nseeds: [7]\n");
+  const auto grouped = expandExperiment(loadExperiment(tmp.path() / "g.yaml"));
+  ASSERT_EQ(grouped.size(), 2u);
+  EXPECT_EQ(grouped[1].id, "conservative-ssc-house_2-s7");
+  EXPECT_NE(error("groups: [{approach: conventional, gain_set: conventional}]\n"
+                  "approaches: [conventional]\nscenes: [{preset: house}]\nseeds: [1]\n")
+                .find("not both"),
+            std::string::npos);
   EXPECT_NE(error("approaches: [sideways]\ngain_sets: [ssc]\nscenes: [{preset: house}]\nseeds: [1]\n")
                 .find("sideways"),
             std::string::npos);

@@ -126,9 +126,9 @@ std::string ExperimentScene::name() const {
 ExperimentSpec loadExperiment(const std::filesystem::path& file) {
   const YAML::Node root = loadYaml(file);
   if (!root.IsMap()) fail(file, "(top level)", "expected a mapping");
-  static const std::set<std::string> known = {"name",      "base_config", "config",  "approaches",
-                                              "gain_sets", "scenes",      "seeds",   "variants",
-                                              "duration_s", "timeout_s"};
+  static const std::set<std::string> known = {
+      "name",  "base_config", "config",   "approaches", "gain_sets", "groups",
+      "scenes", "seeds",      "variants", "duration_s", "timeout_s"};
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
     if (!known.count(key)) fail(file, key, "unknown key");
@@ -153,14 +153,37 @@ ExperimentSpec loadExperiment(const std::filesystem::path& file) {
   }
   spec.base_yaml = YAML::Dump(base);
 
-  spec.approaches = stringList(root["approaches"], file, "approaches");
-  for (size_t i = 0; i < spec.approaches.size(); ++i) {
-    approachByName(spec.approaches[i],
-                   file.string() + ": approaches[" + std::to_string(i) + "]");
-  }
-  spec.gain_sets = stringList(root["gain_sets"], file, "gain_sets");
-  for (size_t i = 0; i < spec.gain_sets.size(); ++i) {
-    parseGainSet(spec.gain_sets[i], file.string() + ": gain_sets[" + std::to_string(i) + "]");
+  if (root["groups"]) {
+    if (root["approaches"] || root["gain_sets"]) {
+      fail(file, "groups", "give either groups or approaches and gain_sets, not both");
+    }
+    const YAML::Node g = root["groups"];
+    if (!g.IsSequence() || g.size() == 0) {
+      fail(file, "groups", "expected a non-empty list of {approach, gain_set}");
+    }
+    for (size_t i = 0; i < g.size(); ++i) {
+      const std::string f = "groups[" + std::to_string(i) + "]";
+      if (!g[i].IsMap() || !g[i]["approach"] || !g[i]["gain_set"] || g[i].size() != 2) {
+        fail(file, f, "expected {approach, gain_set}");
+      }
+      const std::string approach = g[i]["approach"].as<std::string>();
+      const std::string gain = g[i]["gain_set"].as<std::string>();
+      approachByName(approach, file.string() + ": " + f + ".approach");
+      parseGainSet(gain, file.string() + ": " + f + ".gain_set");
+      spec.groups.emplace_back(approach, gain);
+    }
+  } else {
+    const auto approaches = stringList(root["approaches"], file, "approaches");
+    const auto gains = stringList(root["gain_sets"], file, "gain_sets");
+    for (size_t i = 0; i < approaches.size(); ++i) {
+      approachByName(approaches[i], file.string() + ": approaches[" + std::to_string(i) + "]");
+    }
+    for (size_t i = 0; i < gains.size(); ++i) {
+      parseGainSet(gains[i], file.string() + ": gain_sets[" + std::to_string(i) + "]");
+    }
+    for (const std::string& a : approaches) {
+      for (const std::string& g : gains) spec.groups.emplace_back(a, g);
+    }
   }
   const YAML::Node scenes = root["scenes"];
   if (!scenes || !scenes.IsSequence() || scenes.size() == 0) {
@@ -233,36 +256,34 @@ ExperimentSpec loadExperiment(const std::filesystem::path& file) {
 std::vector<SweepEpisode> expandExperiment(const ExperimentSpec& spec) {
   std::vector<SweepEpisode> out;
   const bool with_variant = spec.variants.size() > 1;
-  for (const std::string& approach : spec.approaches) {
-    for (const std::string& gain : spec.gain_sets) {
-      for (const ExperimentVariant& variant : spec.variants) {
-        for (const ExperimentScene& scene : spec.scenes) {
-          for (uint64_t seed : spec.seeds) {
-            YAML::Node n = YAML::Load(spec.base_yaml);
-            if (!n.IsMap()) n = YAML::Node(YAML::NodeType::Map);
-            if (!variant.overrides_yaml.empty()) merge(n, YAML::Load(variant.overrides_yaml));
-            n["approach"] = approach;
-            n["planner"]["gain"]["set"] = gain;
-            n["seed"] = seed;
-            n["episode"]["duration_s"] = spec.duration_s;
-            if (scene.file.empty()) {
-              n["scene"]["file"] = "";
-              n["scene"]["preset"] = scene.preset;
-              n["scene"]["seed"] = scene.seed;
-              n["scene"]["size_scale"] = scene.size_scale;
-            } else {
-              n["scene"]["file"] = scene.file;
-            }
-            SweepEpisode e;
-            e.approach = approach;
-            e.gain_set = gain;
-            e.variant = variant.name;
-            e.scene = scene.name();
-            e.seed = seed;
-            e.id = episodeId(e, with_variant);
-            e.config = parseConfig(YAML::Dump(n), spec.file.string() + " (episode " + e.id + ")");
-            out.push_back(std::move(e));
+  for (const auto& [approach, gain] : spec.groups) {
+    for (const ExperimentVariant& variant : spec.variants) {
+      for (const ExperimentScene& scene : spec.scenes) {
+        for (uint64_t seed : spec.seeds) {
+          YAML::Node n = YAML::Load(spec.base_yaml);
+          if (!n.IsMap()) n = YAML::Node(YAML::NodeType::Map);
+          if (!variant.overrides_yaml.empty()) merge(n, YAML::Load(variant.overrides_yaml));
+          n["approach"] = approach;
+          n["planner"]["gain"]["set"] = gain;
+          n["seed"] = seed;
+          n["episode"]["duration_s"] = spec.duration_s;
+          if (scene.file.empty()) {
+            n["scene"]["file"] = "";
+            n["scene"]["preset"] = scene.preset;
+            n["scene"]["seed"] = scene.seed;
+            n["scene"]["size_scale"] = scene.size_scale;
+          } else {
+            n["scene"]["file"] = scene.file;
           }
+          SweepEpisode e;
+          e.approach = approach;
+          e.gain_set = gain;
+          e.variant = variant.name;
+          e.scene = scene.name();
+          e.seed = seed;
+          e.id = episodeId(e, with_variant);
+          e.config = parseConfig(YAML::Dump(n), spec.file.string() + " (episode " + e.id + ")");
+          out.push_back(std::move(e));
         }
       }
     }

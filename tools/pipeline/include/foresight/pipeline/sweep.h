@@ -32,8 +32,9 @@ struct ExperimentSpec {
   std::filesystem::path file;  ///< where it was read from (relative paths resolve against it)
   /// The base config: the merged YAML of `base_config` (a file) and `config` (a mapping).
   std::string base_yaml;
-  std::vector<std::string> approaches;
-  std::vector<std::string> gain_sets;
+  /// (approach, gain set) pairs: the cross product of `approaches` × `gain_sets`, or the
+  /// experiment's explicit `groups` list.
+  std::vector<std::pair<std::string, std::string>> groups;
   std::vector<ExperimentScene> scenes;
   std::vector<uint64_t> seeds;
   std::vector<ExperimentVariant> variants;
@@ -54,7 +55,7 @@ struct SweepEpisode {
   ForesightConfig config;
 };
 
-/// The cross product, in a fixed order (approach, gain set, variant, scene, seed).
+/// The cross product, in a fixed order (group, variant, scene, seed).
 std::vector<SweepEpisode> expandExperiment(const ExperimentSpec& spec);
 
 struct SweepEpisodeStatus {
