@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The main job on a fresh Debian 12 machine: installs the packages, builds, generates the
 # default house, renders the camera frame at its start, then runs a default exploration episode
-# (config/default.yaml: the conventional planner, 15 simulated minutes) and writes its record
-# and snapshots into out/demo/episode.
+# (the conservative approach with the scene-completion gain and the shipped UNet2d, 15 simulated
+# minutes on the default house) and writes its record and snapshots into out/demo/episode.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bash "$root/scripts/setup.sh"
@@ -12,4 +12,5 @@ out="${1:-$root/out/demo}"
 cli="$root/build/tools/cli/foresight"
 "$cli" scene generate --config "$root/config/default.yaml" --out "$out/scene"
 "$cli" render --config "$root/config/default.yaml" --scene "$out/scene" --out "$out"
-"$cli" explore --config "$root/config/default.yaml" --scene "$out/scene" --out "$out/episode"
+"$cli" explore --config "$root/config/approaches/conservative_ssc_gain.yaml" --scene "$out/scene" \
+  --out "$out/episode"

@@ -130,42 +130,54 @@ c10::Dict<c10::IValue, c10::IValue> readTensorDict(const std::filesystem::path& 
   return value.toGenericDict();
 }
 
-void loadWeights(Palnet& net, const std::filesystem::path& file) {
-  const auto dict = readTensorDict(file);
-  const std::string f = file.string();
+std::map<std::string, at::Tensor> readTensorMap(const std::filesystem::path& file) {
   std::map<std::string, at::Tensor> given;
-  for (const auto& e : dict) {
+  for (const auto& e : readTensorDict(file)) {
     if (!e.key().isString() || !e.value().isTensor()) {
-      throw std::invalid_argument(f + ": every entry must map a name to a tensor");
+      throw std::invalid_argument(file.string() + ": every entry must map a name to a tensor");
     }
     given.emplace(e.key().toStringRef(), e.value().toTensor());
   }
+  return given;
+}
+
+void copyTensorsStrictly(const std::map<std::string, at::Tensor>& given,
+                         const std::vector<std::pair<std::string, at::Tensor>>& targets,
+                         const std::filesystem::path& file, const std::string& network) {
+  const std::string f = file.string();
   torch::NoGradGuard no_grad;
   std::set<std::string> expected;
-  for (auto& p : net->named_parameters()) {
-    expected.insert(p.key());
-    const auto it = given.find(p.key());
+  for (const auto& [name, target] : targets) {
+    expected.insert(name);
+    const auto it = given.find(name);
     if (it == given.end()) {
-      throw std::invalid_argument(f + ": missing tensor '" + p.key() + "' (PALNet has " +
-                                  std::to_string(net->named_parameters().size()) + " tensors)");
+      throw std::invalid_argument(f + ": missing tensor '" + name + "' (" + network + " has " +
+                                  std::to_string(targets.size()) + " tensors)");
     }
     if (it->second.scalar_type() != torch::kFloat32) {
-      throw std::invalid_argument(f + ": tensor '" + p.key() + "' is " +
+      throw std::invalid_argument(f + ": tensor '" + name + "' is " +
                                   std::string(c10::toString(it->second.scalar_type())) +
                                   ", expected float32");
     }
-    if (it->second.sizes() != p.value().sizes()) {
-      throw std::invalid_argument(f + ": tensor '" + p.key() + "' has shape " +
-                                  shapeOf(it->second) + ", PALNet expects " + shapeOf(p.value()));
+    if (it->second.sizes() != target.sizes()) {
+      throw std::invalid_argument(f + ": tensor '" + name + "' has shape " + shapeOf(it->second) +
+                                  ", " + network + " expects " + shapeOf(target));
     }
-    p.value().copy_(it->second);
+    at::Tensor t = target;  // shares storage with the module's tensor
+    t.copy_(it->second);
   }
   for (const auto& [name, tensor] : given) {
     if (!expected.count(name)) {
       throw std::invalid_argument(f + ": unexpected tensor '" + name + "' " + shapeOf(tensor) +
-                                  " (not a PALNet parameter)");
+                                  " (not a " + network + " parameter)");
     }
   }
+}
+
+void loadWeights(Palnet& net, const std::filesystem::path& file) {
+  std::vector<std::pair<std::string, at::Tensor>> targets;
+  for (const auto& p : net->named_parameters()) targets.emplace_back(p.key(), p.value());
+  copyTensorsStrictly(readTensorMap(file), targets, file, "PALNet");
 }
 
 }  // namespace palnet

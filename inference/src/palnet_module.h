@@ -5,7 +5,10 @@
 #include <torch/torch.h>
 
 #include <filesystem>
+#include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace foresight::palnet {
 
@@ -37,5 +40,15 @@ void loadWeights(Palnet& net, const std::filesystem::path& file);
 /// Reads a pickled {name: tensor} dict; throws std::invalid_argument naming the file when it is
 /// missing, unreadable or not such a dict.
 c10::Dict<c10::IValue, c10::IValue> readTensorDict(const std::filesystem::path& file);
+
+/// readTensorDict as a map; an entry that is not string → tensor throws naming the file.
+std::map<std::string, at::Tensor> readTensorMap(const std::filesystem::path& file);
+
+/// The strict loader both networks share: copies given[name] into every `targets` tensor; a
+/// missing, non-float32 or mis-shaped tensor, or a given tensor no target takes, throws
+/// std::invalid_argument naming `file`, the tensor and `network` (e.g. "PALNet").
+void copyTensorsStrictly(const std::map<std::string, at::Tensor>& given,
+                         const std::vector<std::pair<std::string, at::Tensor>>& targets,
+                         const std::filesystem::path& file, const std::string& network);
 
 }  // namespace foresight::palnet

@@ -1,8 +1,6 @@
 // One of the three translation units of Foresight's libraries that include libtorch: UNet2d's
 // layers, its weight files and the SceneCompletionModel that wraps it.
 #include <map>
-#include <set>
-#include <sstream>
 
 #include "foresight/common/atomic_file.h"
 #include "foresight/common/check.h"
@@ -25,12 +23,6 @@ void addConv(nn::Sequential& seq, int64_t in, int64_t out, int64_t dilation = 1)
       nn::Conv2dOptions(in, out, 3).padding(dilation).dilation(dilation).bias(false)));
   seq->push_back(nn::BatchNorm2d(out));
   seq->push_back(nn::ReLU());
-}
-
-std::string shapeOf(const at::Tensor& t) {
-  std::ostringstream s;
-  s << t.sizes();
-  return s.str();
 }
 
 torch::Tensor upsampleTo(const torch::Tensor& x, const torch::Tensor& like) {
@@ -111,14 +103,7 @@ void saveWeights(Unet2d& net, const std::filesystem::path& file) {
 
 Unet2d loadWeights(const std::filesystem::path& file) {
   const std::string f = file.string();
-  const auto dict = palnet::readTensorDict(file);
-  std::map<std::string, at::Tensor> given;
-  for (const auto& e : dict) {
-    if (!e.key().isString() || !e.value().isTensor()) {
-      throw std::invalid_argument(f + ": every entry must map a name to a tensor");
-    }
-    given.emplace(e.key().toStringRef(), e.value().toTensor());
-  }
+  std::map<std::string, at::Tensor> given = palnet::readTensorMap(file);
   const auto meta = given.find("foresight.meta");
   if (meta == given.end() || meta->second.scalar_type() != torch::kInt64 ||
       meta->second.numel() != 3) {
@@ -142,34 +127,12 @@ Unet2d loadWeights(const std::filesystem::path& file) {
   }
   given.erase(meta);
   Unet2d net(width);
-  torch::NoGradGuard no_grad;
-  std::set<std::string> expected;
-  auto load = [&](const std::string& name, at::Tensor& target) {
-    expected.insert(name);
-    const auto it = given.find(name);
-    if (it == given.end()) throw std::invalid_argument(f + ": missing tensor '" + name + "'");
-    if (it->second.scalar_type() != torch::kFloat32) {
-      throw std::invalid_argument(f + ": tensor '" + name + "' is " +
-                                  std::string(c10::toString(it->second.scalar_type())) +
-                                  ", expected float32");
-    }
-    if (it->second.sizes() != target.sizes()) {
-      throw std::invalid_argument(f + ": tensor '" + name + "' has shape " + shapeOf(it->second) +
-                                  ", UNet2d (width " + std::to_string(width) + ") expects " +
-                                  shapeOf(target));
-    }
-    target.copy_(it->second);
-  };
-  for (auto& p : net->named_parameters()) load(p.key(), p.value());
-  for (auto& b : net->named_buffers()) {
-    if (b.value().scalar_type() == torch::kFloat32) load(b.key(), b.value());
+  std::vector<std::pair<std::string, at::Tensor>> targets;
+  for (const auto& p : net->named_parameters()) targets.emplace_back(p.key(), p.value());
+  for (const auto& b : net->named_buffers()) {
+    if (b.value().scalar_type() == torch::kFloat32) targets.emplace_back(b.key(), b.value());
   }
-  for (const auto& [name, tensor] : given) {
-    if (!expected.count(name)) {
-      throw std::invalid_argument(f + ": unexpected tensor '" + name + "' " + shapeOf(tensor) +
-                                  " (not a UNet2d parameter)");
-    }
-  }
+  palnet::copyTensorsStrictly(given, targets, file, "UNet2d (width " + std::to_string(width) + ")");
   return net;
 }
 

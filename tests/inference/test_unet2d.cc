@@ -16,19 +16,23 @@
 namespace foresight {
 namespace {
 
-// A tiny dataset, generated once per test program: three small houses (train, val, test), four
-// frames each; depth noise off so that surfaces are exact.
+// Small houses, four frames each, depth noise off so that surfaces are exact.
+SscDatasetSpec tinySpec(int scenes) {
+  SscDatasetSpec spec;
+  spec.config.camera.noise.enabled = false;
+  spec.config.scene.generator.size_scale = 0.8;
+  spec.scenes = scenes;
+  spec.frames_per_scene = 4;
+  spec.seed = 7;
+  return spec;
+}
+
+// Generated once per test program: three houses (train, val, test).
 const std::filesystem::path& tinyDataset() {
   static test::TempDir* dir = nullptr;
   if (!dir) {
     dir = new test::TempDir();
-    SscDatasetSpec spec;
-    spec.config.camera.noise.enabled = false;
-    spec.config.scene.generator.size_scale = 0.8;
-    spec.scenes = 3;
-    spec.frames_per_scene = 4;
-    spec.seed = 7;
-    generateSscDataset(spec, dir->path(), nullptr);
+    generateSscDataset(tinySpec(3), dir->path(), nullptr);
   }
   return dir->path();
 }
@@ -272,13 +276,7 @@ TEST(SscDatasetGeneration, LabelsAgreeWithWhatTheCameraSees) {
   EXPECT_EQ(m.scenes[1].split, "val");
   EXPECT_EQ(m.scenes[2].split, "test");
   test::TempDir again;
-  SscDatasetSpec spec;
-  spec.config.camera.noise.enabled = false;
-  spec.config.scene.generator.size_scale = 0.8;
-  spec.scenes = 1;
-  spec.frames_per_scene = 4;
-  spec.seed = 7;
-  const SscDatasetManifest one = generateSscDataset(spec, again.path(), nullptr);
+  const SscDatasetManifest one = generateSscDataset(tinySpec(1), again.path(), nullptr);
   EXPECT_EQ(one.scenes[0].crc32, m.scenes[0].crc32);
 }
 

@@ -18,12 +18,12 @@ foresight_library(pipeline
               foresight::inference foresight::planning
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json assimp::assimp ${FORESIGHT_OPENCV_LIBRARIES})
 target_include_directories(foresight_pipeline SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR})
-# The revision a record names (configure time; "unknown" outside a git checkout).
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE FORESIGHT_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET RESULT_VARIABLE git_result)
-if(NOT git_result EQUAL 0 OR FORESIGHT_GIT_REVISION STREQUAL "")
-  set(FORESIGHT_GIT_REVISION "unknown")
-endif()
-set_source_files_properties(src/episode.cc PROPERTIES
-  COMPILE_DEFINITIONS FORESIGHT_GIT_REVISION="${FORESIGHT_GIT_REVISION}")
+# The revision records and model manifests name, refreshed at every build.
+set(FORESIGHT_REVISION_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/foresight_git_revision.h)
+add_custom_target(foresight_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${FORESIGHT_REVISION_HEADER}
+          -P ${PROJECT_SOURCE_DIR}/cmake/GitRevision.cmake
+  BYPRODUCTS ${FORESIGHT_REVISION_HEADER}
+  COMMENT "git revision")
+add_dependencies(foresight_pipeline foresight_git_revision)
+target_include_directories(foresight_pipeline PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -18,11 +18,8 @@
 #include "foresight/pipeline/ssc_setup.h"
 #include "foresight/render/scene_snapshot.h"
 #include "foresight/sim/rgbd_camera.h"
+#include "foresight_git_revision.h"  // generated at build time (cmake/GitRevision.cmake)
 #include "record_text.h"
-
-#ifndef FORESIGHT_GIT_REVISION
-#define FORESIGHT_GIT_REVISION "unknown"
-#endif
 
 namespace foresight {
 
