@@ -22,7 +22,8 @@ std::vector<uint8_t> encodeSscGrid(const DepthImage& depth, const CameraIntrinsi
   const int threads = config.num_threads;
   const int W = depth.width, H = depth.height;
   const Transform T_C_W = T_W_C.inverse();
-  const double cv = volume.coarseVoxelM();
+  const double inv_cv = 1.0 / volume.coarseVoxelM();
+  const double inv_fx = 1.0 / K.fx, inv_fy = 1.0 / K.fy;
   std::vector<uint8_t> code(size_t(kSscCoarseCount), kGridUnseen);
 
   // 1. Seen voxels: project each centre into the image (each worker owns a slab of i).
@@ -34,8 +35,9 @@ std::vector<uint8_t> encodeSscGrid(const DepthImage& depth, const CameraIntrinsi
           const Vec3d p_C = T_C_W * volume.coarseCenter_W(Vec3i(int(i), j, k));
           const double z = p_C.z();
           if (z <= 0.0) continue;
-          const double u = K.fx * p_C.x() / z + K.cx;
-          const double v = K.fy * p_C.y() / z + K.cy;
+          const double inv_z = 1.0 / z;
+          const double u = K.fx * p_C.x() * inv_z + K.cx;
+          const double v = K.fy * p_C.y() * inv_z + K.cy;
           if (!(u >= 0.0 && v >= 0.0 && u < W && v < H)) continue;
           const float d = depth.data[size_t(int(v)) * size_t(W) + size_t(int(u))];
           if (!std::isfinite(d) || d < config.min_depth_m || d > config.max_depth_m) continue;
@@ -57,12 +59,14 @@ std::vector<uint8_t> encodeSscGrid(const DepthImage& depth, const CameraIntrinsi
       for (int u = 0; u < W; ++u) {
         const float d = depth.data[size_t(v) * size_t(W) + size_t(u)];
         if (!std::isfinite(d) || d < config.min_depth_m || d > config.max_depth_m) continue;
-        const Vec3d p_C((double(u) + 0.5 - K.cx) * d / K.fx, (double(v) + 0.5 - K.cy) * d / K.fy,
-                        double(d));
-        const Vec3d q = volume.toVolume(R * p_C + t) / cv;
-        const Vec3i c(int(std::floor(q.x())), int(std::floor(q.y())), int(std::floor(q.z())));
-        if (c.x() < 0 || c.y() < 0 || c.z() < 0 || c.x() >= kSscCoarseDims[0] ||
-            c.y() >= kSscCoarseDims[1] || c.z() >= kSscCoarseDims[2]) {
+        // Divisions replaced by reciprocals: they dominated this loop.
+        const Vec3d p_C((double(u) + 0.5 - K.cx) * d * inv_fx,
+                        (double(v) + 0.5 - K.cy) * d * inv_fy, double(d));
+        const Vec3d q = volume.toVolume(R * p_C + t) * inv_cv;
+        // Non-negative first, so truncation is floor (std::floor is a slow call without SSE4.1).
+        if (!(q.x() >= 0.0 && q.y() >= 0.0 && q.z() >= 0.0)) continue;
+        const Vec3i c(int(q.x()), int(q.y()), int(q.z()));
+        if (c.x() >= kSscCoarseDims[0] || c.y() >= kSscCoarseDims[1] || c.z() >= kSscCoarseDims[2]) {
           continue;
         }
         hits[size_t(w)].push_back(SscVolume::coarseIndex(c.x(), c.y(), c.z()));

@@ -48,7 +48,8 @@ void checkEpisode(const std::string& approach, double coverage_floor,
   first.writeRecord(dir.path(), a);
   for (const char* f : {"config.yaml", "summary.json", "metrics.csv", "trajectory.csv",
                         "collisions.csv", "timing.json", "measured_map.fsmap",
-                        "measured_surface.ply", "snapshot_scene.png", "snapshot_measured.png"}) {
+                        "measured_surface.ply", "snapshot_scene.png", "snapshot_explorable.png",
+                        "snapshot_measured.png"}) {
     EXPECT_TRUE(std::filesystem::exists(dir.path() / f)) << f;
   }
   if (c.ssc.network.enabled()) {

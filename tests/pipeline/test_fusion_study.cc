@@ -121,3 +121,42 @@ TEST(MapSnapshot, OccupiedVoxelsAppearInTheirClassColourBelowTheCut) {
 
 }  // namespace
 }  // namespace foresight
+
+namespace foresight {
+namespace {
+
+TEST(MapSnapshot, ExplorableTintCoversTheExplorableFloorColumns) {
+  HouseGeneratorConfig g;
+  g.preset = HousePreset::kApartment;
+  const Scene scene = generateHouse(g, 1);
+  const GroundTruth gt = computeGroundTruth(scene, GroundTruthConfig{});
+  const RenderView view = RenderView::topDown(scene.bounds, 300);
+  ColorImage img(view.intrinsics.width, view.intrinsics.height, Rgb{0, 0, 0});
+  tintExplorableTopDown(view, gt, {255, 255, 255}, 1.0, &img);
+  int64_t tinted = 0;
+  for (const Rgb& p : img.data) tinted += p.r == 255;
+  // Brute force: floor columns with any explorable free voxel.
+  int64_t columns = 0;
+  const VoxelBox& b = gt.occupancy.box;
+  for (int x = 0; x < b.dims.x(); ++x) {
+    for (int y = 0; y < b.dims.y(); ++y) {
+      bool any = false;
+      for (int z = 0; z < b.dims.z() && !any; ++z) {
+        any = gt.explorableAt(b.origin + Vec3i(x, y, z)) == Explorable::kFree;
+      }
+      columns += any;
+    }
+  }
+  const double voxel = gt.occupancy.voxel_size_m, px = view.ortho_m_per_px;
+  ASSERT_GT(columns, 100);
+  EXPECT_NEAR(double(tinted) * px * px, double(columns) * voxel * voxel,
+              0.05 * double(columns) * voxel * voxel);
+  // The start is explorable; the bounds' corner (outside the walls) is not.
+  const Vec3d start = scene.T_W_start.translation();
+  const Vec3d c = view.T_W_C.inverse() * start;
+  EXPECT_EQ(img.at(int(c.x() / px + view.intrinsics.cx), int(c.y() / px + view.intrinsics.cy)).r, 255);
+  EXPECT_EQ(img.at(0, 0).r, 0);
+}
+
+}  // namespace
+}  // namespace foresight

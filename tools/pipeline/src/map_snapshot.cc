@@ -60,6 +60,36 @@ RenderedImage renderVoxelMapTopDown(OffscreenRenderer& renderer, const VoxelStat
   return renderer.render(colored, RenderView::topDown(region, width_px));
 }
 
+void tintExplorableTopDown(const RenderView& view, const GroundTruth& gt, Rgb color, double alpha,
+                           ColorImage* image) {
+  const VoxelBox& box = gt.occupancy.box;
+  const double voxel = gt.occupancy.voxel_size_m;
+  const Vec3i n = box.dims;
+  std::vector<uint8_t> column(size_t(n.x()) * size_t(n.y()), 0);
+  for (int x = 0; x < n.x(); ++x) {
+    for (int y = 0; y < n.y(); ++y) {
+      for (int z = 0; z < n.z() && !column[size_t(x) * size_t(n.y()) + size_t(y)]; ++z) {
+        column[size_t(x) * size_t(n.y()) + size_t(y)] =
+            gt.explorableAt(box.origin + Vec3i(x, y, z)) == Explorable::kFree;
+      }
+    }
+  }
+  const double s = view.ortho_m_per_px;
+  for (int v = 0; v < image->height; ++v) {
+    for (int u = 0; u < image->width; ++u) {
+      const Vec3d p_W = view.T_W_C * Vec3d((u + 0.5 - view.intrinsics.cx) * s,
+                                           (v + 0.5 - view.intrinsics.cy) * s, 0.0);
+      const int x = int(std::floor(p_W.x() / voxel)) - box.origin.x();
+      const int y = int(std::floor(p_W.y() / voxel)) - box.origin.y();
+      if (x < 0 || y < 0 || x >= n.x() || y >= n.y()) continue;
+      if (!column[size_t(x) * size_t(n.y()) + size_t(y)]) continue;
+      Rgb& px = image->at(u, v);
+      auto mix = [&](uint8_t a, uint8_t b) { return uint8_t(std::lround((1 - alpha) * a + alpha * b)); };
+      px = {mix(px.r, color.r), mix(px.g, color.g), mix(px.b, color.b)};
+    }
+  }
+}
+
 void drawPathTopDown(const RenderView& view, const std::vector<Vec3d>& points_W, Rgb color,
                      ColorImage* image) {
   const Transform T_C_W = view.T_W_C.inverse();

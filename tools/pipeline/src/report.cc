@@ -373,7 +373,13 @@ std::string writeReport(const std::filesystem::path& sweep_dir, const std::files
     md << "\n";
   }
   for (const ReportRun& r : runs) {
-    if (scenes.insert(r.scene).second) copy(r.dir / "snapshot_scene.png", "scene_" + r.scene + ".png");
+    if (scenes.insert(r.scene).second) {
+      copy(r.dir / "snapshot_explorable.png", "scene_" + r.scene + ".png");
+    }
+  }
+  for (const std::string& scene : scenes) {
+    md << "- scene " << scene << " with its explorable space: [snapshots/scene_" << scene
+       << ".png](snapshots/scene_" << scene << ".png)\n";
   }
   md << "\nPlots: [coverage](coverage.png), [map quality](map_quality.png), "
         "[collisions](collisions.png); tables: groups.csv, coverage_over_time.csv.\n";

@@ -20,6 +20,12 @@ RenderedImage renderVoxelMapTopDown(OffscreenRenderer& renderer, const VoxelStat
                                     const VoxelBox& box, double voxel_size_m, const Aabb& region,
                                     int width_px, double max_height_m, VoxelColoring coloring);
 
+/// Tints the pixels of a top-down image of `view` over floor columns that hold explorable free
+/// space of `gt` (thesis Fig. 4.3–4.5: the scene with its explorable space), blending `color`
+/// with weight `alpha`.
+void tintExplorableTopDown(const RenderView& view, const GroundTruth& gt, Rgb color, double alpha,
+                           ColorImage* image);
+
 /// Draws a polyline of world points (e.g. a trajectory) into a top-down image of `view`.
 void drawPathTopDown(const RenderView& view, const std::vector<Vec3d>& points_W, Rgb color,
                      ColorImage* image);
