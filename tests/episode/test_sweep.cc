@@ -117,5 +117,41 @@ TEST(Sweep, AKilledSweepResumesAndRunsEachEpisodeToCompletionOnce) {
   }
 }
 
+TEST(Sweep, CrashedAndHungEpisodesAreRecordedAsFailedAndTheSweepGoesOn) {
+  test::TempDir tmp;
+  // Second scene: a folder that does not exist, so its episode exits with an error.
+  writeFileAtomic(tmp.path() / "crash.yaml",
+                  "approaches: [conventional]\ngain_sets: [conventional]\n"
+                  "scenes:\n  - {preset: apartment, seed: 1, size_scale: 0.8}\n"
+                  "  - {file: no_such_scene}\nseeds: [1]\nduration_s: 4\n");
+  const auto out = tmp.path() / "crash";
+  EXPECT_NE(run("sweep " + (tmp.path() / "crash.yaml").string() + " --jobs 2 --out " + out.string(),
+                tmp.path() / "crash.log"), 0);
+  const auto m = sweepManifest(out);
+  ASSERT_EQ(m["episodes"].size(), 2u);
+  EXPECT_EQ(m["episodes"][0]["status"], "done") << m.dump(2);
+  EXPECT_EQ(m["episodes"][1]["status"], "failed") << m.dump(2);
+  const std::string reason = m["episodes"][1]["reason"];
+  EXPECT_NE(reason.find("exit status 2"), std::string::npos) << reason;
+  EXPECT_NE(reason.find("no_such_scene"), std::string::npos) << reason;
+  EXPECT_TRUE(std::filesystem::exists(out / "episodes" / m["episodes"][1]["id"].get<std::string>() / "log.txt"));
+  EXPECT_NE(readFile(tmp.path() / "crash.log").find("1 failed"), std::string::npos);
+
+  // A hung episode (far longer than its wall-clock limit) is killed and recorded.
+  writeFileAtomic(tmp.path() / "hang.yaml",
+                  "approaches: [conventional]\ngain_sets: [conventional]\n"
+                  "scenes:\n  - {preset: apartment, seed: 1, size_scale: 0.8}\nseeds: [1]\n"
+                  "duration_s: 100000\ntimeout_s: 3\n");
+  const auto hung = tmp.path() / "hang";
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_NE(run("sweep " + (tmp.path() / "hang.yaml").string() + " --out " + hung.string(),
+                tmp.path() / "hang.log"), 0);
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(60));
+  const auto h = sweepManifest(hung);
+  EXPECT_EQ(h["episodes"][0]["status"], "failed");
+  EXPECT_NE(h["episodes"][0]["reason"].get<std::string>().find("timeout"), std::string::npos)
+      << h.dump(2);
+}
+
 }  // namespace
 }  // namespace foresight
