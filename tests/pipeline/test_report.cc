@@ -82,6 +82,8 @@ TEST(ReportStatistics, SyntheticSweepGivesTheHandComputedTables) {
   const std::vector<ReportRun> runs = loadSweepRuns(d);
   ASSERT_EQ(runs.size(), 5u);
   EXPECT_EQ(timeToCoverage(runs[0], 0.5), 60.0);
+  EXPECT_EQ(coverageAt(runs[0], 45.0), 0.4);
+  EXPECT_TRUE(std::isnan(coverageAt(runs[0], -1.0)));
   EXPECT_TRUE(std::isnan(timeToCoverage(runs[0], 0.9)));
   const std::vector<GroupStats> g = groupStatistics(runs);
   ASSERT_EQ(g.size(), 2u);
@@ -100,6 +102,8 @@ TEST(ReportStatistics, SyntheticSweepGivesTheHandComputedTables) {
   EXPECT_NEAR(g[1].final_coverage.mean, 0.7, 1e-9);
   EXPECT_NEAR(g[1].final_coverage.half_width, 12.7062 * std::sqrt(0.02) / std::sqrt(2.0), 1e-4);
   EXPECT_NEAR(g[1].improvement_pct, 100.0 * (0.7 / 0.6 - 1.0), 1e-9);
+  EXPECT_NEAR(g[1].half_coverage.mean, 0.6, 1e-9);
+  EXPECT_NEAR(g[1].half_improvement_pct, 20.0, 1e-9);
   EXPECT_EQ(g[1].collisions_total, 1);
   EXPECT_EQ(g[1].runs_with_collision, 1);
   EXPECT_EQ(g[1].median_run, "b1");  // the lower median of two
@@ -109,10 +113,13 @@ TEST(ReportStatistics, SyntheticSweepGivesTheHandComputedTables) {
   EXPECT_NEAR(g[1].final_metrics.at("predicted").at("iou_occupied").half_width, 0.0, 1e-12);
 
   const std::string md = writeReport(d, d / "report");
-  EXPECT_NE(md.find("| conventional+conventional | 3 | 60.0 ± 24.8 % | +0.0 % | 0 / 0 |"),
+  // Coverage at a quarter (15 s: the 0 s sample) and half (30 s) of the longest run.
+  EXPECT_NE(md.find("| conventional+conventional | 3 | 20.0 ± 24.8 % | 50.0 ± 24.8 % | +0.0 % | "
+                    "60.0 ± 24.8 % | +0.0 % | 0 / 0 |"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("| conservative+conventional | 2 | 70.0 ± 127.1 % | +16.7 % | 1 / 1 |"),
+  EXPECT_NE(md.find("| conservative+conventional | 2 | 35.0 ± 63.5 % | 60.0 ± 127.1 % | +20.0 % | "
+                    "70.0 ± 127.1 % | +16.7 % | 1 / 1 |"),
             std::string::npos)
       << md;
   for (const char* f : {"report.md", "groups.csv", "coverage_over_time.csv", "coverage.png",

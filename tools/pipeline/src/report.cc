@@ -179,7 +179,17 @@ double timeToCoverage(const ReportRun& run, double fraction) {
   return kNaN;
 }
 
+double coverageAt(const ReportRun& run, double time_s) {
+  double c = kNaN;
+  for (const auto& [t, v] : run.coverage) {
+    if (t <= time_s + 1e-9) c = v;
+  }
+  return c;
+}
+
 std::vector<GroupStats> groupStatistics(const std::vector<ReportRun>& runs) {
+  double longest = 0;
+  for (const ReportRun& r : runs) longest = std::max(longest, r.sim_time_s);
   std::vector<std::string> order;
   std::map<std::string, std::vector<const ReportRun*>> by;
   for (const ReportRun& r : runs) {
@@ -192,9 +202,11 @@ std::vector<GroupStats> groupStatistics(const std::vector<ReportRun>& runs) {
     GroupStats s;
     s.group = g;
     s.runs = int(rs.size());
-    std::vector<double> cov, t50, t90, path;
+    std::vector<double> cov, quarter, half, t50, t90, path;
     for (const ReportRun* r : rs) {
       cov.push_back(r->coverage.empty() ? kNaN : r->coverage.back().second);
+      quarter.push_back(coverageAt(*r, longest / 4));
+      half.push_back(coverageAt(*r, longest / 2));
       t50.push_back(timeToCoverage(*r, 0.5));
       t90.push_back(timeToCoverage(*r, 0.9));
       path.push_back(r->path_length_m);
@@ -202,6 +214,8 @@ std::vector<GroupStats> groupStatistics(const std::vector<ReportRun>& runs) {
       s.runs_with_collision += r->collisions > 0;
     }
     s.final_coverage = meanConfidence95(cov);
+    s.quarter_coverage = meanConfidence95(quarter);
+    s.half_coverage = meanConfidence95(half);
     s.time_to_50 = meanConfidence95(t50);
     s.time_to_90 = meanConfidence95(t90);
     s.path_length_m = meanConfidence95(path);
@@ -235,10 +249,13 @@ std::vector<GroupStats> groupStatistics(const std::vector<ReportRun>& runs) {
     const size_t slash = s.group.find('/');
     const std::string ref = "conventional+conventional" +
                             (slash == std::string::npos ? std::string() : s.group.substr(slash));
-    s.improvement_pct = kNaN;
+    s.improvement_pct = s.half_improvement_pct = kNaN;
     for (const GroupStats& r : out) {
       if (r.group == ref && r.final_coverage.mean > 0) {
         s.improvement_pct = 100.0 * (s.final_coverage.mean / r.final_coverage.mean - 1.0);
+      }
+      if (r.group == ref && r.half_coverage.mean > 0) {
+        s.half_improvement_pct = 100.0 * (s.half_coverage.mean / r.half_coverage.mean - 1.0);
       }
     }
   }
@@ -262,31 +279,39 @@ std::string writeReport(const std::filesystem::path& sweep_dir, const std::files
   md << "# Sweep report: " << sweep_dir.filename().string() << "\n\n" << runs.size()
      << " finished episodes; mean ± 95 % confidence half-width (Student t) over runs (scenes × "
         "seeds).\n\n";
-  md << "## Exploration (measured map)\n\n| group | runs | coverage at end | vs conventional | "
-        "collisions (total / runs with any) | time to 50 % (s) | time to 90 % (s) | path length "
-        "(m) |\n|---|---|---|---|---|---|---|---|\n";
+  const double longest = duration;
+  md << "## Exploration (measured map)\n\n| group | runs | coverage at " << fixed(longest / 4, 0)
+     << " s | coverage at " << fixed(longest / 2, 0) << " s | vs conventional | coverage at end | "
+        "vs conventional | collisions (total / runs with any) | time to 50 % (s) | time to 90 % "
+        "(s) | path length (m) |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::ostringstream csv;
-  csv << "group,runs,coverage_mean,coverage_ci95,improvement_pct,collisions_total,"
-         "runs_with_collision,time_to_50_mean,time_to_50_runs,time_to_90_mean,time_to_90_runs,"
-         "path_length_mean,path_length_ci95,median_run\n";
+  csv << "group,runs,coverage_quarter_mean,coverage_quarter_ci95,coverage_half_mean,"
+         "coverage_half_ci95,half_improvement_pct,coverage_mean,coverage_ci95,improvement_pct,"
+         "collisions_total,runs_with_collision,time_to_50_mean,time_to_50_runs,time_to_90_mean,"
+         "time_to_90_runs,path_length_mean,path_length_ci95,median_run\n";
+  auto pct = [](double v) {
+    return std::isnan(v) ? std::string("–") : (v >= 0 ? "+" : "") + fixed(v, 1) + " %";
+  };
   for (const GroupStats& g : groups) {
-    md << "| " << g.group << " | " << g.runs << " | " << meanCi(g.final_coverage, 1, 100) << " % | "
-       << (std::isnan(g.improvement_pct) ? std::string("–")
-                                         : (g.improvement_pct >= 0 ? "+" : "") +
-                                               fixed(g.improvement_pct, 1) + " %")
-       << " | " << g.collisions_total << " / " << g.runs_with_collision << " | "
+    md << "| " << g.group << " | " << g.runs << " | " << meanCi(g.quarter_coverage, 1, 100)
+       << " % | " << meanCi(g.half_coverage, 1, 100) << " % | " << pct(g.half_improvement_pct)
+       << " | " << meanCi(g.final_coverage, 1, 100) << " % | " << pct(g.improvement_pct) << " | "
+       << g.collisions_total << " / " << g.runs_with_collision << " | "
        << meanCi(g.time_to_50, 0) << " (" << g.time_to_50.n << ") | " << meanCi(g.time_to_90, 0)
        << " (" << g.time_to_90.n << ") | " << meanCi(g.path_length_m, 1) << " |\n";
-    csv << g.group << ',' << g.runs << ',' << fixed(g.final_coverage.mean, 6) << ','
-        << fixed(g.final_coverage.half_width, 6) << ',' << fixed(g.improvement_pct, 3) << ','
-        << g.collisions_total << ',' << g.runs_with_collision << ',' << fixed(g.time_to_50.mean, 3)
+    csv << g.group << ',' << g.runs << ',' << fixed(g.quarter_coverage.mean, 6) << ','
+        << fixed(g.quarter_coverage.half_width, 6) << ',' << fixed(g.half_coverage.mean, 6) << ','
+        << fixed(g.half_coverage.half_width, 6) << ',' << fixed(g.half_improvement_pct, 3) << ','
+        << fixed(g.final_coverage.mean, 6) << ',' << fixed(g.final_coverage.half_width, 6) << ','
+        << fixed(g.improvement_pct, 3) << ',' << g.collisions_total << ',' << g.runs_with_collision << ',' << fixed(g.time_to_50.mean, 3)
         << ',' << g.time_to_50.n << ',' << fixed(g.time_to_90.mean, 3) << ',' << g.time_to_90.n
         << ',' << fixed(g.path_length_m.mean, 3) << ',' << fixed(g.path_length_m.half_width, 3)
         << ',' << g.median_run << '\n';
   }
-  md << "\nCoverage at the end of the episodes (" << fixed(duration, 0)
-     << " s simulated); times to 50/90 % are over the runs that reached them (count in "
-        "brackets).\n\n## Map quality at the end (%)\n\n| group | map | precision of free | "
+  md << "\nCoverage of the explorable space by the measured map; \"vs conventional\" is the "
+        "relative difference of the mean to the conventional planner's. Times to 50/90 % are "
+        "over the runs that reached them (count in brackets), at the resolution of the "
+        "episodes' evaluation period.\n\n## Map quality at the end (%)\n\n| group | map | precision of free | "
         "recall of occupied | IoU of occupied |\n|---|---|---|---|---|\n";
   for (const GroupStats& g : groups) {
     for (const auto& [map, metrics] : g.final_metrics) {

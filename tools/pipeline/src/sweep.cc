@@ -7,9 +7,11 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
@@ -397,6 +399,7 @@ SweepSummary runSweep(const ExperimentSpec& spec, const std::filesystem::path& o
   size_t next = 0;
   const pid_t sweep_pid = getpid();
   while (next < pending.size() || !running.empty()) {
+    bool spawned = false;
     while (next < pending.size() && int(running.size()) < jobs) {
       const size_t i = pending[next++];
       const std::filesystem::path dir = out_dir / "episodes" / episodes[i].id;
@@ -427,8 +430,9 @@ SweepSummary runSweep(const ExperimentSpec& spec, const std::filesystem::path& o
       ++summary.episodes[i].runs;
       summary.episodes[i].status = "running";
       running.push_back({i, pid, elapsed()});
+      spawned = true;
     }
-    writeManifest();
+    if (spawned) writeManifest();
     int status = 0;
     const pid_t done_pid = waitpid(-1, &status, WNOHANG);
     if (done_pid <= 0) {

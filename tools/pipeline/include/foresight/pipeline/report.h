@@ -42,6 +42,10 @@ struct GroupStats {
   int runs = 0;
   MeanCi final_coverage;
   double improvement_pct = 0;  ///< mean final coverage vs. the conventional+conventional group
+  /// Coverage at a quarter and at half of the longest run (the last sample at or before), where
+  /// planners differ before the house is explored; and its improvement as above.
+  MeanCi quarter_coverage, half_coverage;
+  double half_improvement_pct = 0;
   int collisions_total = 0, runs_with_collision = 0;
   MeanCi time_to_50, time_to_90;  ///< over the runs that reached it
   MeanCi path_length_m;
@@ -53,6 +57,8 @@ std::vector<GroupStats> groupStatistics(const std::vector<ReportRun>& runs);
 
 /// First time the run's coverage reaches `fraction` (NaN if never).
 double timeToCoverage(const ReportRun& run, double fraction);
+/// The run's coverage at the last sample at or before `time_s` (NaN if none).
+double coverageAt(const ReportRun& run, double time_s);
 
 /// Writes into `out_dir`: report.md, groups.csv, coverage_over_time.csv, coverage.png,
 /// map_quality.png, collisions.png and snapshots/ (median run of each group: measured and
