@@ -8,6 +8,8 @@ config:
     model: unet2d
     weights: ../../models/unet2d.pt
     num_threads: 1
+  episode:
+    eval_period_s: 10              # times to 50/90 % coverage at 10 s resolution
 approaches: [conventional, conservative, cautiously_optimistic]
 gain_sets: [conventional, ssc]
 scenes:

@@ -9,6 +9,8 @@ config:
     model: unet2d
     weights: ../../models/unet2d.pt
     num_threads: 1
+  episode:
+    eval_period_s: 10              # times to 50/90 % coverage at 10 s resolution
 groups:
   - {approach: conventional, gain_set: conventional}
   - {approach: conservative, gain_set: conventional}

@@ -189,5 +189,24 @@ TEST(Experiment, FilesAreCheckedAndExpandToTheCrossProduct) {
             std::string::npos);
 }
 
+TEST(Experiment, TheShippedExperimentFilesLoadAndNameExistingWeights) {
+  int files = 0;
+  for (const auto& e :
+       std::filesystem::directory_iterator(test::sourceDir() / "config" / "experiments")) {
+    if (e.path().extension() != ".yaml") continue;
+    ++files;
+    const ExperimentSpec spec = loadExperiment(e.path());
+    const auto episodes = expandExperiment(spec);
+    EXPECT_FALSE(episodes.empty()) << e.path();
+    for (const auto& ep : episodes) {
+      if (ep.config.ssc.network.enabled()) {
+        EXPECT_TRUE(std::filesystem::exists(ep.config.ssc.network.weights))
+            << e.path() << ": " << ep.config.ssc.network.weights;
+      }
+    }
+  }
+  EXPECT_GE(files, 4);
+}
+
 }  // namespace
 }  // namespace foresight
