@@ -109,9 +109,9 @@ uint32_t writeSscShard(const std::filesystem::path& file, const std::vector<SscS
   return crcOf(w.bytes);
 }
 
-std::vector<SscSample> readSscShard(const std::filesystem::path& path) {
-  const std::string file = path.string();
-  const std::string bytes = readAll(path);
+namespace {
+
+std::vector<SscSample> parseShard(const std::string& bytes, const std::string& file) {
   Reader r(bytes, file);
   if (std::memcmp(r.take(4), kMagic, 4) != 0) {
     throw std::invalid_argument(file + ": not a Foresight SSC shard (bad magic)");
@@ -162,6 +162,12 @@ std::vector<SscSample> readSscShard(const std::filesystem::path& path) {
   }
   if (!r.done()) throw std::invalid_argument(file + ": trailing bytes after the last sample");
   return out;
+}
+
+}  // namespace
+
+std::vector<SscSample> readSscShard(const std::filesystem::path& path) {
+  return parseShard(readAll(path), path.string());
 }
 
 void writeSscManifest(const std::filesystem::path& dir, const SscDatasetManifest& m) {
@@ -255,13 +261,14 @@ SscDataset loadSscDataset(const std::filesystem::path& dir, const std::string& s
   for (const SscDatasetScene& s : d.manifest.scenes) {
     if (s.split != split) continue;
     const std::filesystem::path shard = dir / s.file;
-    const uint32_t crc = crcOf(readAll(shard));
+    const std::string bytes = readAll(shard);  // read once: checked, then parsed
+    const uint32_t crc = crcOf(bytes);
     if (crc != s.crc32) {
       throw std::invalid_argument(shard.string() + ": CRC-32 " + std::to_string(crc) +
                                   " differs from the manifest's " + std::to_string(s.crc32) +
                                   " (file changed or damaged)");
     }
-    std::vector<SscSample> samples = readSscShard(shard);
+    std::vector<SscSample> samples = parseShard(bytes, shard.string());
     if (int(samples.size()) != s.samples) {
       throw std::invalid_argument(shard.string() + ": holds " + std::to_string(samples.size()) +
                                   " samples, the manifest says " + std::to_string(s.samples));

@@ -93,19 +93,20 @@ std::array<double, kNumSemanticClasses> classWeights(const SscTrainConfig& c,
   w.fill(1.0);
   w[0] = c.empty_weight;
   if (!c.frequency_weighting) return w;
-  std::vector<double> freq;
   double total = 0;
   for (int k = 0; k < kNumSemanticClasses; ++k) total += double(counts[k].item<int64_t>());
+  std::array<double, kNumSemanticClasses> f{};
+  std::vector<double> present;
   for (int k = 1; k < kNumSemanticClasses; ++k) {
-    const double f = double(counts[k].item<int64_t>()) / std::max(1.0, total);
-    if (f > 0) freq.push_back(f);
+    f[size_t(k)] = double(counts[k].item<int64_t>()) / std::max(1.0, total);
+    if (f[size_t(k)] > 0) present.push_back(f[size_t(k)]);
   }
-  if (freq.empty()) return w;
-  std::sort(freq.begin(), freq.end());
-  const double median = freq[freq.size() / 2];
+  if (present.empty()) return w;
+  std::sort(present.begin(), present.end());
+  const double median = present[present.size() / 2];
   for (int k = 1; k < kNumSemanticClasses; ++k) {
-    const double f = double(counts[k].item<int64_t>()) / std::max(1.0, total);
-    w[size_t(k)] = f > 0 ? std::clamp(std::sqrt(median / f), 0.5, 4.0) : 1.0;
+    const double fk = f[size_t(k)];
+    w[size_t(k)] = fk > 0 ? std::clamp(std::sqrt(median / fk), 0.5, 4.0) : 1.0;
   }
   return w;
 }

@@ -31,6 +31,9 @@ void addModelOptions(CLI::App* cmd, ModelOptions* o);
 /// Throws std::invalid_argument naming the option when none is given or counts differ.
 std::vector<SscEvalModel> resolveModels(const ModelOptions& o, const ForesightConfig& c);
 
+/// Prints one progress line and flushes (the progress callback of the long-running commands).
+void printLine(const std::string& line);
+
 /// Adds --config, --preset, --scene-seed, --size-scale and --scene to `cmd`.
 void addConfigOptions(CLI::App* cmd, ConfigOptions* o);
 

@@ -44,11 +44,6 @@ ForesightConfig resolveExplore(const ExploreOptions& o) {
   return c;
 }
 
-void printLine(const std::string& line) {
-  std::printf("%s\n", line.c_str());
-  std::fflush(stdout);
-}
-
 }  // namespace
 
 void registerExploreCommands(CLI::App& app, Action* run) {

@@ -9,15 +9,6 @@
 #include "foresight/pipeline/train_config.h"
 
 namespace foresight::cli {
-namespace {
-
-void printLine(const std::string& line) {
-  std::printf("%s\n", line.c_str());
-  std::fflush(stdout);
-}
-
-}  // namespace
-
 void registerLearnCommands(CLI::App& app, Action* run) {
   {
     auto* cmd = app.add_subcommand(

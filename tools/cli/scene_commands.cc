@@ -22,6 +22,11 @@ void addConfigOptions(CLI::App* cmd, ConfigOptions* o) {
   cmd->add_option("--scene", o->scene_file, "scene.yaml (or its folder) instead of generating");
 }
 
+void printLine(const std::string& line) {
+  std::printf("%s\n", line.c_str());
+  std::fflush(stdout);
+}
+
 ForesightConfig resolveConfig(const ConfigOptions& o) {
   ForesightConfig c = o.config_file.empty() ? ForesightConfig{} : loadConfig(o.config_file);
   if (o.preset) {

@@ -66,7 +66,7 @@ void registerSscCommands(CLI::App& app, Action* run) {
         }
         const std::vector<SscEvalModel> m = resolveModels(*models, spec.config);
         const SscEvalResult r = runSscEvaluation(
-            spec, m, [](const std::string& line) { std::printf("%s\n", line.c_str()); std::fflush(stdout); });
+            spec, m, printLine);
         const std::string table = formatSscEvalTable(r);
         writeSscEvalCsv(*out, r);
         writeFileAtomic(std::filesystem::path(*out) / "summary.md", table);
@@ -110,7 +110,7 @@ void registerSscCommands(CLI::App& app, Action* run) {
         spec.sample_period_s = *period;
         spec.max_duration_s = *max_duration;
         const FusionStudySummary s = runFusionStudy(
-            spec, *out, [](const std::string& line) { std::printf("%s\n", line.c_str()); std::fflush(stdout); });
+            spec, *out, printLine);
         std::printf("\n%s\n%.1f s simulated in %.1f s wall (%d frames, %d completions, %d "
                     "collisions); wrote %s/{summary.md,metrics.csv,metrics.png,*.png,config.yaml}\n",
                     formatFusionStudyTable(s).c_str(), s.duration_s, s.wall_s, s.frames, s.ssc_runs,
@@ -168,10 +168,10 @@ void registerSscCommands(CLI::App& app, Action* run) {
         SscGridEncoderConfig g = c.ssc.predictor.grid_encoder;
         g.num_threads = threads;
         std::vector<double> grid_ms;
-        for (SscInput& in : inputs) {
+        for (size_t i = 0; i < inputs.size(); ++i) {
           const auto t0 = std::chrono::steady_clock::now();
-          in.grid = encodeSscGrid(shots[size_t(&in - inputs.data())].depth, c.camera.intrinsics,
-                                  shots[size_t(&in - inputs.data())].T_W_C, in.volume, g);
+          inputs[i].grid = encodeSscGrid(shots[i].depth, c.camera.intrinsics, shots[i].T_W_C,
+                                         inputs[i].volume, g);
           grid_ms.push_back(msSince(t0));
         }
         std::printf("| encode grid (UNet2d input) | %d | %.1f |\n", threads, median(grid_ms));

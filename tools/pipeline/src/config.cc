@@ -416,12 +416,7 @@ void emitSimulator(YAML::Emitter& out, const SimulatorConfig& s) {
 }  // namespace
 
 ForesightConfig parseConfig(const std::string& yaml_text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(source + ": not valid YAML: " + e.what());
-  }
+  const YAML::Node root = internal::parseYaml(yaml_text, source);
   ForesightConfig c;
   YamlReader r(root, source, "");
   r.read("seed", &c.seed);
@@ -453,18 +448,9 @@ ForesightConfig parseConfig(const std::string& yaml_text, const std::string& sou
 }
 
 ForesightConfig loadConfig(const std::filesystem::path& path) {
-  std::string text;
-  try {
-    text = readFile(path);
-  } catch (const std::runtime_error& e) {
-    throw std::invalid_argument(e.what());
-  }
-  ForesightConfig c = parseConfig(text, path.string());
+  ForesightConfig c = parseConfig(internal::readConfigText(path), path.string());
   // A weight file named relative to the config is found next to it, wherever the run starts.
-  std::filesystem::path w(c.ssc.network.weights);
-  if (!w.empty() && w.is_relative()) {
-    c.ssc.network.weights = (path.parent_path() / w).lexically_normal().string();
-  }
+  c.ssc.network.weights = internal::resolveAgainst(path.parent_path(), c.ssc.network.weights);
   return c;
 }
 

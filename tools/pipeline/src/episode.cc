@@ -280,11 +280,13 @@ void Episode::writeRecord(const std::filesystem::path& dir, const EpisodeResult&
     writePng(dir / name, img.color);
   };
   const double cut = 2.2;
-  save("snapshot_scene.png", renderSceneTopDown(renderer, s.scene, width));
-  {  // The scene with its explorable space tinted (thesis Fig. 4.3–4.5), without the path.
-    RenderedImage img = renderSceneTopDown(renderer, s.scene, width);
-    tintExplorableTopDown(view, s.gt, {40, 110, 230}, 0.35, &img.color);
-    writePng(dir / "snapshot_explorable.png", img.color);
+  {
+    const RenderedImage scene = renderSceneTopDown(renderer, s.scene, width);
+    // The scene with its explorable space tinted (thesis Fig. 4.3–4.5), without the path.
+    RenderedImage explorable = scene;
+    tintExplorableTopDown(view, s.gt, {40, 110, 230}, 0.35, &explorable.color);
+    writePng(dir / "snapshot_explorable.png", explorable.color);
+    save("snapshot_scene.png", scene);
   }
   save("snapshot_measured.png",
        renderVoxelMapTopDown(renderer, *s.measured, s.gt.occupancy.box,

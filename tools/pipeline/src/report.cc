@@ -179,6 +179,12 @@ double timeToCoverage(const ReportRun& run, double fraction) {
   return kNaN;
 }
 
+double longestRun(const std::vector<ReportRun>& runs) {
+  double longest = 0;
+  for (const ReportRun& r : runs) longest = std::max(longest, r.sim_time_s);
+  return longest;
+}
+
 double coverageAt(const ReportRun& run, double time_s) {
   double c = kNaN;
   for (const auto& [t, v] : run.coverage) {
@@ -188,8 +194,7 @@ double coverageAt(const ReportRun& run, double time_s) {
 }
 
 std::vector<GroupStats> groupStatistics(const std::vector<ReportRun>& runs) {
-  double longest = 0;
-  for (const ReportRun& r : runs) longest = std::max(longest, r.sim_time_s);
+  const double longest = longestRun(runs);
   std::vector<std::string> order;
   std::map<std::string, std::vector<const ReportRun*>> by;
   for (const ReportRun& r : runs) {
@@ -270,8 +275,7 @@ std::string writeReport(const std::filesystem::path& sweep_dir, const std::files
   }
   ensureDirectory(out_dir);
   const std::vector<GroupStats> groups = groupStatistics(runs);
-  double duration = 0;
-  for (const ReportRun& r : runs) duration = std::max(duration, r.sim_time_s);
+  const double longest = longestRun(runs);
   std::map<std::string, std::vector<const ReportRun*>> by;
   for (const ReportRun& r : runs) by[r.group].push_back(&r);
 
@@ -279,7 +283,6 @@ std::string writeReport(const std::filesystem::path& sweep_dir, const std::files
   md << "# Sweep report: " << sweep_dir.filename().string() << "\n\n" << runs.size()
      << " finished episodes; mean ± 95 % confidence half-width (Student t) over runs (scenes × "
         "seeds).\n\n";
-  const double longest = duration;
   md << "## Exploration (measured map)\n\n| group | runs | coverage at " << fixed(longest / 4, 0)
      << " s | coverage at " << fixed(longest / 2, 0) << " s | vs conventional | coverage at end | "
         "vs conventional | collisions (total / runs with any) | time to 50 % (s) | time to 90 % "

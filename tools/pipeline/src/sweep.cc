@@ -21,6 +21,7 @@
 #include "foresight/planning/gain.h"
 #include "foresight/scenes/house_generator.h"
 #include "record_text.h"
+#include "yaml_reader.h"
 
 namespace foresight {
 namespace {
@@ -31,13 +32,7 @@ namespace {
 }
 
 YAML::Node loadYaml(const std::filesystem::path& file) {
-  try {
-    return YAML::Load(readFile(file));
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(file.string() + ": not valid YAML: " + e.what());
-  } catch (const std::runtime_error& e) {
-    throw std::invalid_argument(e.what());
-  }
+  return internal::parseYaml(internal::readConfigText(file), file.string());
 }
 
 // Deep merge of mapping `src` over `dst` (both owned copies).
@@ -56,10 +51,8 @@ void merge(YAML::Node dst, const YAML::Node& src) {
 void absolutize(YAML::Node node, const std::filesystem::path& dir) {
   auto fix = [&](YAML::Node parent, const char* key) {
     if (!parent || !parent.IsMap() || !parent[key] || !parent[key].IsScalar()) return;
-    const std::filesystem::path p(parent[key].as<std::string>());
-    if (!p.empty() && p.is_relative()) {
-      parent[key] = std::filesystem::absolute(dir / p).lexically_normal().string();
-    }
+    parent[key] = internal::resolveAgainst(std::filesystem::absolute(dir),
+                                           parent[key].as<std::string>());
   };
   if (!node.IsMap()) return;
   fix(node["ssc"], "weights");
@@ -208,7 +201,7 @@ ExperimentSpec loadExperiment(const std::filesystem::path& file) {
       } else if (key == "size_scale") {
         e.size_scale = scalar<double>(kv.second, file, f + ".size_scale");
       } else if (key == "file") {
-        e.file = std::filesystem::absolute(dir / kv.second.as<std::string>()).lexically_normal().string();
+        e.file = internal::resolveAgainst(dir, kv.second.as<std::string>());
       } else {
         fail(file, f + "." + key, "unknown key (allowed: preset, seed, size_scale, file)");
       }

@@ -14,12 +14,7 @@ namespace foresight {
 using internal::YamlReader;
 
 SscTrainConfig parseTrainConfig(const std::string& yaml_text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(source + ": not valid YAML: " + e.what());
-  }
+  const YAML::Node root = internal::parseYaml(yaml_text, source);
   SscTrainConfig c;
   YamlReader top(root, source, "");
   YamlReader r = top.child("train");
@@ -50,17 +45,8 @@ SscTrainConfig parseTrainConfig(const std::string& yaml_text, const std::string&
 }
 
 SscTrainConfig loadTrainConfig(const std::filesystem::path& path) {
-  std::string text;
-  try {
-    text = readFile(path);
-  } catch (const std::runtime_error& e) {
-    throw std::invalid_argument(e.what());
-  }
-  SscTrainConfig c = parseTrainConfig(text, path.string());
-  const std::filesystem::path w(c.init_weights);
-  if (!w.empty() && w.is_relative()) {
-    c.init_weights = (path.parent_path() / w).lexically_normal().string();
-  }
+  SscTrainConfig c = parseTrainConfig(internal::readConfigText(path), path.string());
+  c.init_weights = internal::resolveAgainst(path.parent_path(), c.init_weights);
   return c;
 }
 

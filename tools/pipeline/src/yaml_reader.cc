@@ -3,7 +3,31 @@
 #include <cmath>
 #include <limits>
 
+#include "foresight/common/atomic_file.h"
+
 namespace foresight::internal {
+
+YAML::Node parseYaml(const std::string& text, const std::string& source) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(source + ": not valid YAML: " + e.what());
+  }
+}
+
+std::string readConfigText(const std::filesystem::path& file) {
+  try {
+    return readFile(file);
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument(e.what());
+  }
+}
+
+std::string resolveAgainst(const std::filesystem::path& dir, const std::string& path) {
+  const std::filesystem::path p(path);
+  if (p.empty() || p.is_absolute()) return path;
+  return (dir / p).lexically_normal().string();
+}
 
 YamlReader::YamlReader(YAML::Node node, std::string file, std::string path)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {

@@ -3,12 +3,21 @@
 // every message names the file and the dotted field path.
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
 #include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace foresight::internal {
+
+/// Parses YAML text; malformed text throws std::invalid_argument naming `source`.
+YAML::Node parseYaml(const std::string& text, const std::string& source);
+/// Reads a config file's text; an unreadable file throws std::invalid_argument naming it.
+std::string readConfigText(const std::filesystem::path& file);
+/// `path` as written in a config file in `dir`: relative paths are taken from `dir`
+/// (empty stays empty).
+std::string resolveAgainst(const std::filesystem::path& dir, const std::string& path);
 
 class YamlReader {
  public:

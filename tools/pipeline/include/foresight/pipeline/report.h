@@ -57,6 +57,8 @@ std::vector<GroupStats> groupStatistics(const std::vector<ReportRun>& runs);
 
 /// First time the run's coverage reaches `fraction` (NaN if never).
 double timeToCoverage(const ReportRun& run, double fraction);
+/// Simulated duration of the longest run (the report's time axis; coverage at ¼ and ½ of it).
+double longestRun(const std::vector<ReportRun>& runs);
 /// The run's coverage at the last sample at or before `time_s` (NaN if none).
 double coverageAt(const ReportRun& run, double time_s);
 
