@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "foresight/common/atomic_file.h"
 #include "foresight/common/check.h"
 #include "foresight/common/semantic_class.h"
 #include "foresight/inference/scene_completion_model.h"
@@ -178,6 +179,13 @@ void loadWeights(Palnet& net, const std::filesystem::path& file) {
   std::vector<std::pair<std::string, at::Tensor>> targets;
   for (const auto& p : net->named_parameters()) targets.emplace_back(p.key(), p.value());
   copyTensorsStrictly(readTensorMap(file), targets, file, "PALNet");
+}
+
+void saveWeights(Palnet& net, const std::filesystem::path& file) {
+  c10::Dict<std::string, at::Tensor> dict;
+  for (const auto& p : net->named_parameters()) dict.insert(p.key(), p.value().detach().clone());
+  const std::vector<char> bytes = torch::pickle_save(c10::IValue(dict));
+  writeFileAtomic(file, std::string(bytes.begin(), bytes.end()));
 }
 
 }  // namespace palnet

@@ -37,6 +37,10 @@ TORCH_MODULE(Palnet);
 /// std::invalid_argument naming the file and the tensor.
 void loadWeights(Palnet& net, const std::filesystem::path& file);
 
+/// Writes every parameter as a pickled {name: tensor} dict, the layout of shared/models/ (so
+/// loadWeights and `ssc.model: palnet` read it), atomically.
+void saveWeights(Palnet& net, const std::filesystem::path& file);
+
 /// Reads a pickled {name: tensor} dict; throws std::invalid_argument naming the file when it is
 /// missing, unreadable or not such a dict.
 c10::Dict<c10::IValue, c10::IValue> readTensorDict(const std::filesystem::path& file);

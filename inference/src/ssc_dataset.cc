@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -68,7 +69,41 @@ std::string readAll(const std::filesystem::path& file) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
+// Depth in steps of kSscDepthQuantumM; 0 for invalid pixels and those beyond the uint16 range.
+uint16_t depthSteps(float d) {
+  const double steps = std::isfinite(d) && d > 0 ? std::round(double(d) / kSscDepthQuantumM) : 0;
+  return steps >= 1 && steps <= 65535 ? uint16_t(steps) : 0;
+}
+
+// zlib block: uint64 size, then the compressed bytes.
+void putCompressed(Writer& w, const void* data, size_t bytes) {
+  std::vector<uint8_t> packed(compressBound(uLong(bytes)));
+  uLongf size = uLongf(packed.size());
+  FORESIGHT_CHECK(compress2(packed.data(), &size, static_cast<const Bytef*>(data), uLong(bytes),
+                            6) == Z_OK,
+                  "zlib compression failed");
+  w.put(uint64_t(size));
+  w.bytes.append(reinterpret_cast<const char*>(packed.data()), size);
+}
+
+void takeCompressed(Reader& r, void* out, size_t bytes, const std::string& what) {
+  const uint64_t size = r.get<uint64_t>();
+  const char* packed = r.take(size);
+  uLongf raw_size = uLongf(bytes);
+  if (uncompress(static_cast<Bytef*>(out), &raw_size, reinterpret_cast<const Bytef*>(packed),
+                 uLong(size)) != Z_OK ||
+      raw_size != bytes) {
+    throw std::invalid_argument(what);
+  }
+}
+
 }  // namespace
+
+DepthImage quantizeSscDepth(const DepthImage& depth) {
+  DepthImage q = depth;
+  for (float& d : q.data) d = float(double(depthSteps(d)) * kSscDepthQuantumM);
+  return q;
+}
 
 int SscDatasetManifest::samples(const std::string& split) const {
   int n = 0;
@@ -82,7 +117,7 @@ uint32_t writeSscShard(const std::filesystem::path& file, const std::vector<SscS
   w.put(uint32_t(kSscDatasetFormatVersion));
   w.put(uint32_t(samples.size()));
   std::vector<uint8_t> raw(3 * kVoxels);
-  std::vector<uint8_t> packed(compressBound(uLong(raw.size())));
+  std::vector<uint16_t> depth;
   for (const SscSample& s : samples) {
     FORESIGHT_CHECK(s.grid.size() == kVoxels && s.labels.size() == kVoxels &&
                         s.eval_mask.size() == kVoxels,
@@ -99,11 +134,17 @@ uint32_t writeSscShard(const std::filesystem::path& file, const std::vector<SscS
     std::memcpy(raw.data(), s.grid.data(), kVoxels);
     std::memcpy(raw.data() + kVoxels, s.labels.data(), kVoxels);
     std::memcpy(raw.data() + 2 * kVoxels, s.eval_mask.data(), kVoxels);
-    uLongf size = uLongf(packed.size());
-    FORESIGHT_CHECK(compress2(packed.data(), &size, raw.data(), uLong(raw.size()), 6) == Z_OK,
-                    "zlib compression failed");
-    w.put(uint64_t(size));
-    w.bytes.append(reinterpret_cast<const char*>(packed.data()), size);
+    putCompressed(w, raw.data(), raw.size());
+    // Depth: int32 width and height (0 × 0 when not stored), then uint16 steps of
+    // kSscDepthQuantumM (0 = invalid), compressed.
+    w.put(int32_t(s.depth.width));
+    w.put(int32_t(s.depth.height));
+    if (s.depth.size() == 0) continue;
+    FORESIGHT_CHECK(s.depth.size() == size_t(s.depth.width) * size_t(s.depth.height),
+                    "SSC sample depth has the wrong size");
+    depth.resize(s.depth.size());
+    for (size_t k = 0; k < depth.size(); ++k) depth[k] = depthSteps(s.depth.data[k]);
+    putCompressed(w, depth.data(), depth.size() * sizeof(uint16_t));
   }
   writeFileAtomic(file, w.bytes);
   return crcOf(w.bytes);
@@ -126,6 +167,7 @@ std::vector<SscSample> parseShard(const std::string& bytes, const std::string& f
   std::vector<SscSample> out;
   out.reserve(count);
   std::vector<uint8_t> raw(3 * kVoxels);
+  std::vector<uint16_t> depth;
   for (uint32_t i = 0; i < count; ++i) {
     SscSample s;
     s.scene_seed = r.get<uint64_t>();
@@ -146,18 +188,26 @@ std::vector<SscSample> parseShard(const std::string& bytes, const std::string& f
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(file + ": sample " + std::to_string(i) + ": " + e.what());
     }
-    const uint64_t size = r.get<uint64_t>();
-    const char* packed = r.take(size);
-    uLongf raw_size = uLongf(raw.size());
-    if (uncompress(raw.data(), &raw_size, reinterpret_cast<const Bytef*>(packed), uLong(size)) !=
-            Z_OK ||
-        raw_size != raw.size()) {
-      throw std::invalid_argument(file + ": sample " + std::to_string(i) +
-                                  ": corrupt compressed volume block");
-    }
+    const std::string where = file + ": sample " + std::to_string(i);
+    takeCompressed(r, raw.data(), raw.size(), where + ": corrupt compressed volume block");
     s.grid.assign(raw.begin(), raw.begin() + long(kVoxels));
     s.labels.assign(raw.begin() + long(kVoxels), raw.begin() + long(2 * kVoxels));
     s.eval_mask.assign(raw.begin() + long(2 * kVoxels), raw.end());
+    const int32_t width = r.get<int32_t>(), height = r.get<int32_t>();
+    if (width < 0 || height < 0 || width > 16384 || height > 16384 ||
+        (width == 0) != (height == 0)) {
+      throw std::invalid_argument(where + ": depth size " + std::to_string(width) + "x" +
+                                  std::to_string(height) + " is not an image size");
+    }
+    if (width > 0) {
+      depth.resize(size_t(width) * size_t(height));
+      takeCompressed(r, depth.data(), depth.size() * sizeof(uint16_t),
+                     where + ": corrupt compressed depth block");
+      s.depth = DepthImage(width, height);
+      for (size_t k = 0; k < depth.size(); ++k) {
+        s.depth.data[k] = float(double(depth[k]) * kSscDepthQuantumM);
+      }
+    }
     out.push_back(std::move(s));
   }
   if (!r.done()) throw std::invalid_argument(file + ": trailing bytes after the last sample");
@@ -180,6 +230,16 @@ void writeSscManifest(const std::filesystem::path& dir, const SscDatasetManifest
   j["grid_encoder"] = {{"truncation_m", m.grid_encoder.truncation_m},
                        {"min_depth_m", m.grid_encoder.min_depth_m},
                        {"max_depth_m", m.grid_encoder.max_depth_m}};
+  j["with_depth"] = m.with_depth;
+  if (m.with_depth) {
+    j["intrinsics"] = {{"width", m.intrinsics.width}, {"height", m.intrinsics.height},
+                       {"fx", m.intrinsics.fx},       {"fy", m.intrinsics.fy},
+                       {"cx", m.intrinsics.cx},       {"cy", m.intrinsics.cy}};
+    j["encoder"] = {{"margin_m", m.encoder.margin_m},
+                    {"min_depth_m", m.encoder.min_depth_m},
+                    {"max_depth_m", m.encoder.max_depth_m},
+                    {"sample_offset", m.encoder.sample_offset}};
+  }
   j["samples"] = {{"train", m.samples("train")}, {"val", m.samples("val")},
                   {"test", m.samples("test")}};
   nlohmann::ordered_json scenes = nlohmann::ordered_json::array();
@@ -232,6 +292,27 @@ SscDatasetManifest readSscManifest(const std::filesystem::path& dir) {
     m.grid_encoder.min_depth_m = field(g, "min_depth_m", "grid_encoder.min_depth_m").get<double>();
     m.grid_encoder.max_depth_m = field(g, "max_depth_m", "grid_encoder.max_depth_m").get<double>();
     m.config_yaml = field(j, "config", "config").get<std::string>();
+    m.with_depth = field(j, "with_depth", "with_depth").get<bool>();
+    if (m.with_depth) {
+      const auto& k = field(j, "intrinsics", "intrinsics");
+      m.intrinsics.width = field(k, "width", "intrinsics.width").get<int>();
+      m.intrinsics.height = field(k, "height", "intrinsics.height").get<int>();
+      m.intrinsics.fx = field(k, "fx", "intrinsics.fx").get<double>();
+      m.intrinsics.fy = field(k, "fy", "intrinsics.fy").get<double>();
+      m.intrinsics.cx = field(k, "cx", "intrinsics.cx").get<double>();
+      m.intrinsics.cy = field(k, "cy", "intrinsics.cy").get<double>();
+      const auto& enc = field(j, "encoder", "encoder");
+      m.encoder.margin_m = field(enc, "margin_m", "encoder.margin_m").get<double>();
+      m.encoder.min_depth_m = field(enc, "min_depth_m", "encoder.min_depth_m").get<double>();
+      m.encoder.max_depth_m = field(enc, "max_depth_m", "encoder.max_depth_m").get<double>();
+      m.encoder.sample_offset = field(enc, "sample_offset", "encoder.sample_offset").get<double>();
+      try {
+        m.intrinsics.validate("intrinsics");
+        m.encoder.validate("encoder");
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(file + ": " + e.what());
+      }
+    }
     const auto& scenes = field(j, "scenes", "scenes");
     if (!scenes.is_array()) throw std::invalid_argument(file + ": 'scenes' must be a list");
     for (size_t i = 0; i < scenes.size(); ++i) {
@@ -273,7 +354,21 @@ SscDataset loadSscDataset(const std::filesystem::path& dir, const std::string& s
       throw std::invalid_argument(shard.string() + ": holds " + std::to_string(samples.size()) +
                                   " samples, the manifest says " + std::to_string(s.samples));
     }
-    for (SscSample& x : samples) d.samples.push_back(std::move(x));
+    for (SscSample& x : samples) {
+      const bool has = x.depth.size() > 0;
+      if (has != d.manifest.with_depth ||
+          (has && (x.depth.width != d.manifest.intrinsics.width ||
+                   x.depth.height != d.manifest.intrinsics.height))) {
+        throw std::invalid_argument(
+            shard.string() + ": sample " + std::to_string(x.frame) + " has a " +
+            std::to_string(x.depth.width) + "x" + std::to_string(x.depth.height) +
+            " depth image, the manifest says " +
+            (d.manifest.with_depth ? std::to_string(d.manifest.intrinsics.width) + "x" +
+                                         std::to_string(d.manifest.intrinsics.height)
+                                   : std::string("none (with_depth false)")));
+      }
+      d.samples.push_back(std::move(x));
+    }
   }
   return d;
 }

@@ -96,12 +96,24 @@ std::vector<uint8_t> argmaxClasses(const std::vector<float>& logits) {
   return out;
 }
 
-SscConfusion evaluateOnSamples(SceneCompletionModel& model, const std::vector<SscSample>& samples) {
-  FORESIGHT_CHECK(model.inputKind() == SscInputKind::kCoarseGrid,
-                  "dataset samples hold the grid encoding only");
+SscInput sampleInput(const SscSample& sample, const SscDatasetManifest& manifest,
+                     SscInputKind kind) {
+  if (kind == SscInputKind::kCoarseGrid) {
+    return SscInput{sample.volume, 0, 0, {}, {}, {}, 0, sample.grid};
+  }
+  if (!manifest.with_depth || sample.depth.size() == 0) {
+    throw std::invalid_argument(
+        "the dataset stores no depth images, which PALNet's encoder needs (regenerate it with "
+        "`foresight dataset --with-depth`)");
+  }
+  return encodeSscFrame(sample.depth, manifest.intrinsics, sample.T_W_C, sample.volume,
+                        manifest.encoder);
+}
+
+SscConfusion evaluateOnSamples(SceneCompletionModel& model, const SscDataset& data) {
   SscConfusion total;
-  for (const SscSample& s : samples) {
-    const SscInput in{s.volume, 0, 0, {}, {}, {}, 0, s.grid};
+  for (const SscSample& s : data.samples) {
+    const SscInput in = sampleInput(s, data.manifest, model.inputKind());
     total.add(argmaxClasses(model.predictLogits(in)), s.labels, s.eval_mask);
   }
   return total;

@@ -1,8 +1,9 @@
 // One of the three translation units of Foresight's libraries that include libtorch: the
-// UNet2d trainer behind `foresight train`.
+// trainer behind `foresight train` (UNet2d, or PALNet fine-tuning).
 #include "foresight/inference/ssc_training.h"
 
 #include <chrono>
+#include <limits>
 #include <cmath>
 #include <fstream>
 #include <numeric>
@@ -11,11 +12,21 @@
 #include "foresight/common/atomic_file.h"
 #include "foresight/common/check.h"
 #include "foresight/common/random.h"
+#include "foresight/inference/ssc_evaluation.h"
+#include "palnet_module.h"
 #include "unet2d_module.h"
 
 namespace foresight {
 
 void SscTrainConfig::validate(const std::string& prefix) const {
+  if (model != "unet2d" && model != "palnet") {
+    throwInvalid(prefix + ".model", "'" + model + "' is not a trainable network; allowed: unet2d, palnet");
+  }
+  if (model == "palnet" && mirror_augmentation) {
+    throwInvalid(prefix + ".mirror_augmentation",
+                 "must be false for palnet (its fine TSDF is encoded from the stored depth "
+                 "image, which is not mirrored)");
+  }
   requireInRange(prefix + ".width", width, 4, 512);
   if (optimizer != "adam" && optimizer != "sgd") {
     throwInvalid(prefix + ".optimizer", "'" + optimizer + "' is not an optimizer; allowed: adam, sgd");
@@ -64,7 +75,7 @@ SscConfusion confusionFromVector(const int64_t* v) {
 std::string fingerprint(const SscTrainConfig& c, size_t train_samples, size_t val_samples) {
   std::ostringstream s;
   s.precision(17);
-  s << c.width << ' ' << c.optimizer << ' ' << c.learning_rate << ' ' << c.momentum << ' '
+  s << c.model << ' ' << c.width << ' ' << c.optimizer << ' ' << c.learning_rate << ' ' << c.momentum << ' '
     << c.weight_decay << ' ' << c.batch_size << ' ' << c.lr_step_epochs << ' '
     << c.lr_gamma << ' ' << c.empty_weight << ' ' << c.frequency_weighting << ' '
     << c.mirror_augmentation << ' ' << c.seed << ' ' << c.init_weights << ' ' << train_samples
@@ -132,29 +143,110 @@ void setLearningRate(torch::optim::Optimizer& opt, const std::string& kind, doub
   }
 }
 
-SscConfusion validate(unet2d::Unet2d& net, const torch::Tensor& codes, const torch::Tensor& labels,
-                      const torch::Tensor& masks, int batch) {
-  SscConfusion total;
-  net->eval();
-  torch::NoGradGuard no_grad;
-  const int64_t n = codes.size(0);
-  std::vector<uint8_t> pred(kVoxels), lab(kVoxels), mask(kVoxels);
-  for (int64_t b0 = 0; b0 < n; b0 += batch) {
-    const int64_t b1 = std::min<int64_t>(n, b0 + batch);
-    const torch::Tensor y =
-        unet2d::logitsToVolume(net->forward(unet2d::gridFeatures(codes.slice(0, b0, b1))));
-    const torch::Tensor arg = y.argmax(1).to(torch::kUInt8).contiguous();
-    for (int64_t i = b0; i < b1; ++i) {
-      const uint8_t* p = arg[i - b0].data_ptr<uint8_t>();
-      const uint8_t* l = labels[i].data_ptr<uint8_t>();
-      const uint8_t* m = masks[i].data_ptr<uint8_t>();
-      pred.assign(p, p + kVoxels);
-      lab.assign(l, l + kVoxels);
-      mask.assign(m, m + kVoxels);
-      total.add(pred, lab, mask);
+// What the training loop needs from a network: its module (parameters, train/eval mode,
+// checkpoint archives), a forward pass over dataset samples and its weight file.
+class TrainableNet {
+ public:
+  virtual ~TrainableNet() = default;
+  virtual torch::nn::Module& module() = 0;
+  /// Most samples one forward pass takes; a batch is split into passes of at most this many
+  /// whose gradients add up.
+  virtual int64_t maxPass() const = 0;
+  /// Logits [n, 12, 60, 36, 60] of data.samples[idx[i]], mirrored along axis c where
+  /// mirror[i].
+  virtual torch::Tensor forward(const SscDataset& data, const std::vector<int64_t>& idx,
+                                const std::vector<bool>& mirror) = 0;
+  virtual void saveWeights(const std::filesystem::path& file) = 0;
+};
+
+class Unet2dTrainable final : public TrainableNet {
+ public:
+  explicit Unet2dTrainable(const SscTrainConfig& c)
+      : net_(c.init_weights.empty() ? unet2d::Unet2d(c.width) : unet2d::loadWeights(c.init_weights)) {
+    if (net_->width() != c.width) {
+      throw std::invalid_argument(c.init_weights + ": UNet2d width " +
+                                  std::to_string(net_->width()) + ", train.width is " +
+                                  std::to_string(c.width));
     }
   }
-  net->train();
+  torch::nn::Module& module() override { return *net_; }
+  int64_t maxPass() const override { return std::numeric_limits<int64_t>::max(); }
+  torch::Tensor forward(const SscDataset& data, const std::vector<int64_t>& idx,
+                        const std::vector<bool>& mirror) override {
+    std::vector<torch::Tensor> codes;
+    for (size_t i = 0; i < idx.size(); ++i) {
+      const std::vector<uint8_t>& g = data.samples[size_t(idx[i])].grid;
+      FORESIGHT_CHECK(g.size() == kVoxels, "sample volume has the wrong size");
+      torch::Tensor c = torch::from_blob(const_cast<uint8_t*>(g.data()),
+                                         {kSscCoarseDims[0], kSscCoarseDims[1], kSscCoarseDims[2]},
+                                         torch::kUInt8);
+      codes.push_back(mirror[i] ? c.flip({2}) : c);
+    }
+    return unet2d::logitsToVolume(net_->forward(unet2d::gridFeatures(torch::stack(codes))));
+  }
+  void saveWeights(const std::filesystem::path& file) override { unet2d::saveWeights(net_, file); }
+
+ private:
+  unet2d::Unet2d net_;
+};
+
+// PALNet reads the fine TSDF and the pixel index, encoded from each sample's stored depth with
+// the dataset's camera and encoder (as the pipeline encodes a frame); one sample per pass.
+class PalnetTrainable final : public TrainableNet {
+ public:
+  explicit PalnetTrainable(const SscTrainConfig& c) {
+    if (!c.init_weights.empty()) palnet::loadWeights(net_, c.init_weights);
+  }
+  torch::nn::Module& module() override { return *net_; }
+  int64_t maxPass() const override { return 1; }
+  torch::Tensor forward(const SscDataset& data, const std::vector<int64_t>& idx,
+                        const std::vector<bool>& mirror) override {
+    FORESIGHT_CHECK(idx.size() == 1 && !mirror[0], "PALNet passes take one unmirrored sample");
+    SscInput in = sampleInput(data.samples[size_t(idx[0])], data.manifest, SscInputKind::kFineTsdf);
+    // Owned tensors: autograd keeps the inputs until the backward pass.
+    const torch::Tensor depth =
+        torch::from_blob(in.depth.data(), {1, 1, in.height, in.width}, torch::kFloat32).clone();
+    const torch::Tensor tsdf =
+        torch::from_blob(in.tsdf.data(), {1, 1, kSscFineDims[0], kSscFineDims[1], kSscFineDims[2]},
+                         torch::kFloat32)
+            .clone();
+    const torch::Tensor position =
+        torch::from_blob(in.position.data(), {1, int64_t(in.position.size())}, torch::kInt64)
+            .clone();
+    return net_->forward(depth, tsdf, position);
+  }
+  void saveWeights(const std::filesystem::path& file) override { palnet::saveWeights(net_, file); }
+
+ private:
+  palnet::Palnet net_;
+};
+
+std::unique_ptr<TrainableNet> makeTrainable(const SscTrainConfig& c) {
+  if (c.model == "palnet") return std::make_unique<PalnetTrainable>(c);
+  return std::make_unique<Unet2dTrainable>(c);
+}
+
+SscConfusion validate(TrainableNet& net, const SscDataset& val, int batch) {
+  SscConfusion total;
+  net.module().eval();
+  torch::NoGradGuard no_grad;
+  const int64_t n = int64_t(val.samples.size());
+  const int64_t pass = std::min<int64_t>(batch, net.maxPass());
+  std::vector<uint8_t> pred(kVoxels);
+  for (int64_t b0 = 0; b0 < n; b0 += pass) {
+    const int64_t b1 = std::min<int64_t>(n, b0 + pass);
+    std::vector<int64_t> idx(size_t(b1 - b0));
+    std::iota(idx.begin(), idx.end(), b0);
+    const torch::Tensor arg =
+        net.forward(val, idx, std::vector<bool>(idx.size(), false)).argmax(1).to(torch::kUInt8).contiguous();
+    for (int64_t i = b0; i < b1; ++i) {
+      const uint8_t* p = arg[i - b0].data_ptr<uint8_t>();
+      pred.assign(p, p + kVoxels);
+      const SscSample& s = val.samples[size_t(i)];
+      total.add(pred, s.labels, s.eval_mask);
+    }
+  }
+  net.module().train();
   return total;
 }
 
@@ -185,11 +277,12 @@ SscTrainResult trainSceneCompletion(const SscTrainConfig& config, const SscDatas
   };
   torch::set_num_threads(config.num_threads);
 
-  const torch::Tensor codes = stackVolumes(train.samples, &SscSample::grid);
+  if (config.model == "palnet" && (!train.manifest.with_depth || !val.manifest.with_depth)) {
+    throw std::invalid_argument(
+        "train.model is palnet, but the dataset stores no depth images, which PALNet's encoder "
+        "needs (regenerate it with `foresight dataset --with-depth`)");
+  }
   const torch::Tensor labels = stackVolumes(train.samples, &SscSample::labels);
-  const torch::Tensor val_codes = stackVolumes(val.samples, &SscSample::grid);
-  const torch::Tensor val_labels = stackVolumes(val.samples, &SscSample::labels);
-  const torch::Tensor val_masks = stackVolumes(val.samples, &SscSample::eval_mask);
 
   SscTrainResult result;
   result.class_weights = classWeights(config, labels);
@@ -197,23 +290,18 @@ SscTrainResult trainSceneCompletion(const SscTrainConfig& config, const SscDatas
   const torch::Tensor weight = torch::tensor(wv, torch::kFloat32);
 
   torch::manual_seed(config.seed);
-  unet2d::Unet2d net = config.init_weights.empty() ? unet2d::Unet2d(config.width)
-                                                   : unet2d::loadWeights(config.init_weights);
-  if (net->width() != config.width) {
-    throw std::invalid_argument(config.init_weights + ": UNet2d width " +
-                                std::to_string(net->width()) + ", train.width is " +
-                                std::to_string(config.width));
-  }
+  const std::unique_ptr<TrainableNet> trainable = makeTrainable(config);
+  TrainableNet& net = *trainable;
   std::unique_ptr<torch::optim::Optimizer> opt;
   if (config.optimizer == "adam") {
     opt = std::make_unique<torch::optim::Adam>(
-        net->parameters(),
+        net.module().parameters(),
         torch::optim::AdamOptions(config.learning_rate).weight_decay(config.weight_decay));
   } else {
     opt = std::make_unique<torch::optim::SGD>(
-        net->parameters(), torch::optim::SGDOptions(config.learning_rate)
-                               .momentum(config.momentum)
-                               .weight_decay(config.weight_decay));
+        net.module().parameters(), torch::optim::SGDOptions(config.learning_rate)
+                                       .momentum(config.momentum)
+                                       .weight_decay(config.weight_decay));
   }
 
   const std::string print = fingerprint(config, train.samples.size(), val.samples.size());
@@ -242,7 +330,7 @@ SscTrainResult trainSceneCompletion(const SscTrainConfig& config, const SscDatas
     torch::serialize::InputArchive model_archive, opt_archive;
     in.read("model", model_archive);
     in.read("optimizer", opt_archive);
-    net->load(model_archive);
+    net.module().load(model_archive);
     opt->load(opt_archive);
     torch::Tensor epochs_t, confusion_t, best_t;
     in.read("epochs", epochs_t);
@@ -268,9 +356,11 @@ SscTrainResult trainSceneCompletion(const SscTrainConfig& config, const SscDatas
     say("resumed from " + checkpoint.string() + " after epoch " + std::to_string(done));
   }
 
-  const int64_t n = codes.size(0);
+  const int64_t n = labels.size(0);
   const int64_t steps = (n + config.batch_size - 1) / config.batch_size;
-  net->train();
+  const auto ce = torch::nn::functional::CrossEntropyFuncOptions().weight(weight).ignore_index(
+      kUnknownLabel);
+  net.module().train();
   for (int epoch = start_epoch; epoch <= config.epochs; ++epoch) {
     const auto t0 = std::chrono::steady_clock::now();
     const double lr =
@@ -281,27 +371,44 @@ SscTrainResult trainSceneCompletion(const SscTrainConfig& config, const SscDatas
     for (int64_t s = 0; s < steps; ++s) {
       const int64_t b0 = s * config.batch_size;
       const int64_t b1 = std::min<int64_t>(n, b0 + config.batch_size);
-      std::vector<torch::Tensor> bc, bl;
+      std::vector<int64_t> idx;
+      std::vector<bool> mirror;
+      std::vector<torch::Tensor> bl;
       for (int64_t i = b0; i < b1; ++i) {
         const int64_t k = order[size_t(i)];
-        torch::Tensor c = codes[k], l = labels[k];
-        if (config.mirror_augmentation && (hash64(config.seed ^ 0x6d6972726f72ULL, uint64_t(epoch),
-                                                  uint64_t(k)) & 1)) {
-          c = c.flip({2});
-          l = l.flip({2});
-        }
-        bc.push_back(c);
-        bl.push_back(l);
+        const bool m = config.mirror_augmentation &&
+                       (hash64(config.seed ^ 0x6d6972726f72ULL, uint64_t(epoch), uint64_t(k)) & 1);
+        idx.push_back(k);
+        mirror.push_back(m);
+        bl.push_back(m ? labels[k].flip({2}) : labels[k]);
       }
-      const torch::Tensor x = unet2d::gridFeatures(torch::stack(bc));
       const torch::Tensor y = torch::stack(bl).to(torch::kInt64);
-      const torch::Tensor logits = unet2d::logitsToVolume(net->forward(x));
-      const torch::Tensor loss = torch::nn::functional::cross_entropy(
-          logits, y,
-          torch::nn::functional::CrossEntropyFuncOptions().weight(weight).ignore_index(
-              kUnknownLabel));
       opt->zero_grad();
-      loss.backward();
+      torch::Tensor loss;
+      const int64_t pass = std::min<int64_t>(b1 - b0, net.maxPass());
+      if (pass == b1 - b0) {
+        loss = torch::nn::functional::cross_entropy(net.forward(train, idx, mirror), y, ce);
+        loss.backward();
+      } else {
+        // Passes of a few samples: each pass's summed weighted loss over the batch's total
+        // weight, so the gradients add up to those of the batch's weighted mean.
+        const torch::Tensor known = y != int64_t(kUnknownLabel);
+        const torch::Tensor denom =
+            weight.index({y.masked_select(known)}).to(torch::kFloat64).sum();
+        loss = torch::zeros({}, torch::kFloat64);
+        for (int64_t p0 = 0; p0 < b1 - b0; p0 += pass) {
+          const int64_t p1 = std::min<int64_t>(b1 - b0, p0 + pass);
+          const std::vector<int64_t> pi(idx.begin() + p0, idx.begin() + p1);
+          const std::vector<bool> pm(mirror.begin() + p0, mirror.begin() + p1);
+          const torch::Tensor part =
+              torch::nn::functional::cross_entropy(
+                  net.forward(train, pi, pm), y.slice(0, p0, p1),
+                  torch::nn::functional::CrossEntropyFuncOptions(ce).reduction(torch::kSum)) /
+              denom.to(torch::kFloat32);
+          part.backward();
+          loss += part.detach().to(torch::kFloat64);
+        }
+      }
       opt->step();
       const double l = loss.item<double>();
       loss_sum += l;
@@ -316,7 +423,7 @@ SscTrainResult trainSceneCompletion(const SscTrainConfig& config, const SscDatas
         say(line.str());
       }
     }
-    const SscConfusion vc = validate(net, val_codes, val_labels, val_masks, config.batch_size);
+    const SscConfusion vc = validate(net, val, config.batch_size);
     SscTrainEpoch ep;
     ep.epoch = epoch;
     ep.learning_rate = lr;
@@ -329,13 +436,13 @@ SscTrainResult trainSceneCompletion(const SscTrainConfig& config, const SscDatas
     if (best) {
       result.best_epoch = epoch;
       result.best_validation = ep.validation;
-      unet2d::saveWeights(net, out_dir / "best.pt");
+      net.saveWeights(out_dir / "best.pt");
     }
-    unet2d::saveWeights(net, out_dir / "last.pt");
+    net.saveWeights(out_dir / "last.pt");
 
     // Checkpoint: written beside the target and renamed, so an interruption leaves the last one.
     torch::serialize::OutputArchive out, model_archive, opt_archive;
-    net->save(model_archive);
+    net.module().save(model_archive);
     opt->save(opt_archive);
     out.write("fingerprint", c10::IValue(print));
     out.write("model", model_archive);

@@ -137,6 +137,69 @@ TEST(SscDataset, ShardsAndManifestsRoundTripExactly) {
   EXPECT_TRUE(loadSscDataset(dir.path(), "val").samples.empty());
 }
 
+TEST(SscDataset, DepthIsQuantisedToAnEighthOfAMillimetre) {
+  DepthImage d(5, 1);
+  d.data = {0.0f, 1.23456f, 8.19f, 8.2f, std::nanf("")};
+  const DepthImage q = quantizeSscDepth(d);
+  EXPECT_EQ(q.data[0], 0.0f);
+  EXPECT_NEAR(q.data[1], 1.23456, kSscDepthQuantumM / 2 + 1e-7);
+  EXPECT_NE(q.data[1], d.data[1]);
+  EXPECT_NEAR(q.data[2], 8.19, kSscDepthQuantumM / 2 + 1e-6);
+  EXPECT_EQ(q.data[3], 0.0f);  // beyond 65535 steps: invalid
+  EXPECT_EQ(q.data[4], 0.0f);
+  EXPECT_EQ(quantizeSscDepth(q).data, q.data);
+}
+
+TEST(SscDataset, StoredDepthRoundTripsAndMustMatchTheManifest) {
+  test::TempDir dir;
+  auto samples = randomSamples(2, 3);
+  const CameraIntrinsics K = CameraIntrinsics::fromHorizontalFov(32, 24, M_PI / 2);
+  for (size_t s = 0; s < samples.size(); ++s) {
+    samples[s].depth = DepthImage(K.width, K.height);
+    for (size_t p = 0; p < samples[s].depth.size(); ++p) {
+      const uint64_t h = hash64(17, s, p);
+      samples[s].depth.data[p] = h % 7 == 0 ? 0.0f : float(0.1 + double(h % 100000) * 1e-4);
+    }
+  }
+  const uint32_t crc = writeSscShard(dir.path() / "a.fssd", samples);
+  SscDatasetManifest m = manifestFor("a.fssd", 2, crc);
+  m.with_depth = true;
+  m.intrinsics = K;
+  m.encoder.margin_m = 0.04;
+  writeSscManifest(dir.path(), m);
+  const SscDataset d = loadSscDataset(dir.path(), "train");
+  EXPECT_TRUE(d.manifest.with_depth);
+  EXPECT_EQ(d.manifest.intrinsics.width, 32);
+  EXPECT_EQ(d.manifest.intrinsics.fx, K.fx);
+  EXPECT_EQ(d.manifest.encoder.margin_m, 0.04);
+  ASSERT_EQ(d.samples.size(), 2u);
+  for (size_t s = 0; s < 2; ++s) {
+    EXPECT_EQ(d.samples[s].depth.width, 32);
+    EXPECT_EQ(d.samples[s].depth.data, quantizeSscDepth(samples[s].depth).data);
+    EXPECT_EQ(d.samples[s].grid, samples[s].grid);
+  }
+  // Depth-less samples under a manifest that promises depth (and the reverse) name the shard.
+  const uint32_t crc2 = writeSscShard(dir.path() / "b.fssd", randomSamples(1, 4));
+  m.scenes = {{41, "house", "train", "b.fssd", 1, crc2}};
+  writeSscManifest(dir.path(), m);
+  try {
+    loadSscDataset(dir.path(), "train");
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("b.fssd"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("32x24"), std::string::npos) << e.what();
+  }
+  m.with_depth = false;
+  m.scenes = {{40, "apartment", "train", "a.fssd", 2, crc}};
+  writeSscManifest(dir.path(), m);
+  try {
+    loadSscDataset(dir.path(), "train");
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("with_depth false"), std::string::npos) << e.what();
+  }
+}
+
 void expectInvalid(const std::function<void()>& f, const std::vector<std::string>& parts) {
   try {
     f();
@@ -160,8 +223,8 @@ TEST(SscDataset, MismatchedVersionsAndDamagedFilesAreClearErrors) {
     writeFileAtomic(dir.path() / "manifest.json", m);
   };
   const std::string file = (dir.path() / "manifest.json").string();
-  edit("\"format_version\": 1", "\"format_version\": 2");
-  expectInvalid([&] { readSscManifest(dir.path()); }, {file, "format_version is 2", "reads 1"});
+  edit("\"format_version\": 2", "\"format_version\": 1");
+  expectInvalid([&] { readSscManifest(dir.path()); }, {file, "format_version is 1", "reads 2"});
   edit("\"grid_encoding_version\": 1", "\"grid_encoding_version\": 7");
   expectInvalid([&] { readSscManifest(dir.path()); }, {file, "grid_encoding_version is 7"});
   edit("\"split\": \"train\"", "\"split\": \"holdout\"");

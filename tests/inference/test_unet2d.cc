@@ -1,5 +1,6 @@
-// UNet2d and its trainer: tensor layouts, exact weight files and checkpoints, a loss that falls,
-// and the dataset's labels against what the camera sees. Torch label (seconds per test).
+// UNet2d and the trainer (UNet2d, PALNet fine-tuning): tensor layouts, exact weight files and
+// checkpoints, a loss that falls, and the dataset's labels and stored depth against what the
+// camera sees. Torch label (seconds per test).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,15 +11,18 @@
 #include "foresight/inference/ssc_evaluation.h"
 #include "foresight/inference/ssc_training.h"
 #include "foresight/pipeline/ssc_dataset_gen.h"
+#include "palnet_module.h"
 #include "test_paths.h"
 #include "unet2d_module.h"
 
 namespace foresight {
 namespace {
 
-// Small houses, four frames each, depth noise off so that surfaces are exact.
+// Small houses, four frames each with their depth images, depth noise off so that surfaces are
+// exact.
 SscDatasetSpec tinySpec(int scenes) {
   SscDatasetSpec spec;
+  spec.with_depth = true;
   spec.config.camera.noise.enabled = false;
   spec.config.scene.generator.size_scale = 0.8;
   spec.scenes = scenes;
@@ -175,7 +179,7 @@ TEST(Unet2dTraining, AFewIterationsLowerTheLossAndScoresAreReported) {
   mc.model = "unet2d";
   mc.weights = (out.path() / "best.pt").string();
   const auto model = loadSceneCompletionModel(mc);
-  const SscScores s = scoreSsc(evaluateOnSamples(*model, val.samples));
+  const SscScores s = scoreSsc(evaluateOnSamples(*model, val));
   EXPECT_NEAR(s.sc_iou, r.best_validation.sc_iou, 1e-12);
   EXPECT_NEAR(s.miou, r.best_validation.miou, 1e-12);
   EXPECT_TRUE(std::filesystem::exists(out.path() / "log.csv"));
@@ -278,6 +282,100 @@ TEST(SscDatasetGeneration, LabelsAgreeWithWhatTheCameraSees) {
   test::TempDir again;
   const SscDatasetManifest one = generateSscDataset(tinySpec(1), again.path(), nullptr);
   EXPECT_EQ(one.scenes[0].crc32, m.scenes[0].crc32);
+}
+
+TEST(SscDatasetGeneration, StoredDepthReencodesToTheStoredInputs) {
+  // The dataset encodes from the depth it stores, so PALNet's fine TSDF encoded from a stored
+  // depth image is the frame the grid code and the evaluation mask came from.
+  const SscDataset d = loadSscDataset(tinyDataset(), "train");
+  ASSERT_TRUE(d.manifest.with_depth);
+  ASSERT_EQ(d.samples.size(), 4u);
+  for (const SscSample& s : d.samples) {
+    ASSERT_EQ(s.depth.width, d.manifest.intrinsics.width);
+    ASSERT_EQ(s.depth.height, d.manifest.intrinsics.height);
+    EXPECT_EQ(quantizeSscDepth(s.depth).data, s.depth.data);
+    int valid = 0;
+    for (float z : s.depth.data) valid += z > 0;
+    EXPECT_GT(valid, s.depth.width * s.depth.height / 2);
+    EXPECT_EQ(encodeSscGrid(s.depth, d.manifest.intrinsics, s.T_W_C, s.volume,
+                            d.manifest.grid_encoder),
+              s.grid);
+    const SscInput in = sampleInput(s, d.manifest, SscInputKind::kFineTsdf);
+    EXPECT_EQ(coarseEvaluationMasks(in.tsdf).nonempty, s.eval_mask);
+    EXPECT_GT(in.surface_voxels, 1000);
+  }
+  // A dataset without depth cannot feed PALNet: the error says how to make one.
+  SscDataset no_depth = d;
+  no_depth.manifest.with_depth = false;
+  for (SscSample& s : no_depth.samples) s.depth = DepthImage();
+  try {
+    sampleInput(no_depth.samples[0], no_depth.manifest, SscInputKind::kFineTsdf);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--with-depth"), std::string::npos) << e.what();
+  }
+}
+
+TEST(PalnetFineTuning, TheSameTrainerLowersPalnetsLossAndItsWeightsScoreAsReported) {
+  // PALNet takes seconds per sample on 2 cores: two training frames, one validation frame.
+  SscDataset train = loadSscDataset(tinyDataset(), "train");
+  SscDataset val = loadSscDataset(tinyDataset(), "val");
+  train.samples.resize(2);
+  val.samples.resize(1);
+  SscTrainConfig c = tinyConfig();
+  c.model = "palnet";
+  c.mirror_augmentation = false;
+  c.epochs = 2;
+  c.batch_size = 2;  // two passes of one sample per step: gradients summed over the passes
+  c.lr_step_epochs = 100;
+  c.learning_rate = 1e-3;
+  test::TempDir out;
+  const SscTrainResult r = trainSceneCompletion(c, train, val, out.path(), false, nullptr);
+  ASSERT_EQ(r.epochs.size(), 2u);
+  EXPECT_LT(r.epochs[1].train_loss, r.epochs[0].train_loss);
+  for (const auto& e : r.epochs) EXPECT_TRUE(std::isfinite(e.validation.sc_iou));
+  // best.pt is a PALNet weight file (the layout of shared/models/) that `ssc.model: palnet`
+  // loads, and it scores on the validation split exactly as the trainer reported.
+  SceneCompletionModelConfig mc;
+  mc.model = "palnet";
+  mc.weights = (out.path() / "best.pt").string();
+  const auto model = loadSceneCompletionModel(mc);
+  const SscScores s = scoreSsc(evaluateOnSamples(*model, val));
+  EXPECT_EQ(s.sc_iou, r.best_validation.sc_iou);
+  EXPECT_EQ(s.miou, r.best_validation.miou);
+
+  // Fine-tuning from a weight file starts where that file is: one epoch at a learning rate too
+  // small to move the weights far reproduces last.pt's validation scores (a seeded start would
+  // score far from them).
+  SscTrainConfig tune = c;
+  tune.init_weights = (out.path() / "last.pt").string();
+  tune.epochs = 1;
+  tune.learning_rate = 1e-8;
+  tune.optimizer = "sgd";
+  tune.momentum = 0;
+  tune.weight_decay = 0;
+  test::TempDir out2;
+  const SscTrainResult t = trainSceneCompletion(tune, train, val, out2.path(), false, nullptr);
+  EXPECT_NEAR(t.epochs[0].validation.sc_iou, r.epochs.back().validation.sc_iou, 1e-3);
+
+  // PALNet reads depth: a dataset without it, or mirroring, is refused with the reason.
+  SscDataset no_depth = train;
+  no_depth.manifest.with_depth = false;
+  try {
+    trainSceneCompletion(c, no_depth, val, out2.path(), false, nullptr);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--with-depth"), std::string::npos) << e.what();
+  }
+  SscTrainConfig mirrored = c;
+  mirrored.mirror_augmentation = true;
+  try {
+    mirrored.validate("train");
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("train.mirror_augmentation"), std::string::npos)
+        << e.what();
+  }
 }
 
 int runCli(const std::string& args, const std::filesystem::path& log) {

@@ -4,6 +4,7 @@
 
 #include "foresight/pipeline/config.h"
 #include "foresight/pipeline/ssc_setup.h"
+#include "foresight/pipeline/train_config.h"
 #include "test_paths.h"
 
 namespace foresight {
@@ -146,6 +147,49 @@ TEST(Config, MissingFileIsAnError) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/foresight.yaml"), std::string::npos);
   }
+}
+
+}  // namespace
+}  // namespace foresight
+
+namespace foresight {
+namespace {
+
+TEST(TrainConfig, TheShippedTrainingConfigsLoadAndRoundTrip) {
+  int files = 0;
+  for (const auto& e :
+       std::filesystem::directory_iterator(test::sourceDir() / "config" / "train")) {
+    if (e.path().extension() != ".yaml") continue;
+    ++files;
+    const SscTrainConfig c = loadTrainConfig(e.path());
+    const SscTrainConfig again = parseTrainConfig(trainConfigToYaml(c), "again");
+    EXPECT_EQ(trainConfigToYaml(again), trainConfigToYaml(c)) << e.path();
+  }
+  EXPECT_GE(files, 2);
+  const SscTrainConfig palnet =
+      loadTrainConfig(test::sourceDir() / "config" / "train" / "palnet_finetune.yaml");
+  EXPECT_EQ(palnet.model, "palnet");
+  // Its start is the thesis's weights, next to the repository, resolved against the file.
+  EXPECT_EQ(std::filesystem::path(palnet.init_weights).filename(), "palnet_nyu.pt");
+  EXPECT_TRUE(std::filesystem::path(palnet.init_weights).is_absolute());
+}
+
+TEST(TrainConfig, AnUnknownNetworkOrMirroredPalnetIsRefusedNamingFileAndField) {
+  auto error = [](const std::string& yaml) {
+    try {
+      parseTrainConfig(yaml, "t.yaml");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string unknown = error("train:\n  model: resnet\n");
+  EXPECT_NE(unknown.find("t.yaml"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("train.model"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("unet2d, palnet"), std::string::npos) << unknown;
+  const std::string mirrored = error("train:\n  model: palnet\n  mirror_augmentation: true\n");
+  EXPECT_NE(mirrored.find("train.mirror_augmentation"), std::string::npos) << mirrored;
+  EXPECT_EQ(error("train:\n  model: palnet\n  mirror_augmentation: false\n"), "no error");
 }
 
 }  // namespace

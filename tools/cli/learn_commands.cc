@@ -1,5 +1,5 @@
 // foresight dataset: SSC training frames from generated houses; and
-// foresight train: UNet2d trained on such a dataset, with checkpoints, resume and a manifest.
+// foresight train: UNet2d trained (or PALNet fine-tuned) on such a dataset, with checkpoints, resume and a manifest.
 #include <cstdio>
 
 #include "commands.h"
@@ -29,6 +29,8 @@ void registerLearnCommands(CLI::App& app, Action* run) {
         ->check(CLI::Range(0.0, 0.5));
     cmd->add_option("--presets", *presets,
                     "generator presets cycled over the houses (default: apartment house office)");
+    cmd->add_flag("--with-depth", spec->with_depth,
+                  "also store each frame's depth image (needed to train or score PALNet)");
     cmd->add_option("--out", *out, "output folder (shards + manifest.json)")->required();
     cmd->callback([=] {
       *run = [=] {
@@ -52,7 +54,7 @@ void registerLearnCommands(CLI::App& app, Action* run) {
     });
   }
   {
-    auto* cmd = app.add_subcommand("train", "train UNet2d on a dataset from `foresight dataset`");
+    auto* cmd = app.add_subcommand("train", "train UNet2d (or fine-tune PALNet) on a dataset from `foresight dataset`");
     auto config = std::make_shared<std::string>("config/train/unet2d.yaml");
     auto data = std::make_shared<std::string>();
     auto out = std::make_shared<std::string>();
@@ -60,7 +62,10 @@ void registerLearnCommands(CLI::App& app, Action* run) {
     auto resume = std::make_shared<bool>(false);
     auto epochs = std::make_shared<std::optional<int>>();
     auto threads = std::make_shared<std::optional<int>>();
+    auto init = std::make_shared<std::optional<std::string>>();
     cmd->add_option("--config", *config, "training config (YAML, `train:` section)");
+    cmd->add_option("--init-weights", *init,
+                    "override train.init_weights (a weight file to start from, e.g. PALNet's)");
     cmd->add_option("--data", *data, "dataset folder")->required();
     cmd->add_option("--out", *out, "run folder (checkpoint.pt, best.pt, log.csv, manifest.json)")
         ->required();
@@ -75,6 +80,7 @@ void registerLearnCommands(CLI::App& app, Action* run) {
         SscTrainConfig c = loadTrainConfig(*config);
         if (*epochs) c.epochs = **epochs;
         if (*threads) c.num_threads = **threads;
+        if (*init) c.init_weights = **init;
         c.validate("train");
         const TrainRunResult r = runTraining(c, *data, *out, *resume, *exported, printLine);
         std::printf(

@@ -49,6 +49,9 @@ SscDatasetManifest generateSscDataset(const SscDatasetSpec& spec,
   manifest.voxel_size_m = voxel;
   manifest.grid_encoder = cfg.ssc.predictor.grid_encoder;
   manifest.config_yaml = configToYaml(cfg);
+  manifest.with_depth = spec.with_depth;
+  manifest.intrinsics = cfg.camera.intrinsics;
+  manifest.encoder = cfg.ssc.predictor.encoder;
   for (int i = 0; i < spec.scenes; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     SceneSourceConfig source = cfg.scene;
@@ -66,15 +69,17 @@ SscDatasetManifest generateSscDataset(const SscDatasetSpec& spec,
     for (int f = 0; f < spec.frames_per_scene; ++f) {
       const RgbdFrame frame =
           camera.render(poses[size_t(f)], hash64(cfg.seed, source.seed), uint64_t(f));
+      // Every input is encoded from the depth as stored, so stored depth re-encodes exactly.
+      const DepthImage depth = quantizeSscDepth(frame.depth);
       SscSample s;
       s.scene_seed = source.seed;
       s.frame = f;
       s.T_W_C = frame.T_W_C;
       s.volume = placeSscVolume(frame.T_W_C, cfg.ssc.predictor.placement, voxel);
-      s.grid = encodeSscGrid(frame.depth, cfg.camera.intrinsics, frame.T_W_C, s.volume,
+      s.grid = encodeSscGrid(depth, cfg.camera.intrinsics, frame.T_W_C, s.volume,
                              cfg.ssc.predictor.grid_encoder);
       s.labels = coarseLabelsFromGroundTruth(s.volume, gt);
-      s.eval_mask = coarseEvaluationMasks(encodeSscFrame(frame.depth, cfg.camera.intrinsics,
+      s.eval_mask = coarseEvaluationMasks(encodeSscFrame(depth, cfg.camera.intrinsics,
                                                          frame.T_W_C, s.volume,
                                                          cfg.ssc.predictor.encoder)
                                               .tsdf)
@@ -83,6 +88,7 @@ SscDatasetManifest generateSscDataset(const SscDatasetSpec& spec,
         surface += s.grid[v] == kGridSurface;
         known += s.labels[v] != kUnknownLabel;
       }
+      if (spec.with_depth) s.depth = depth;
       samples.push_back(std::move(s));
     }
     SscDatasetScene entry;

@@ -18,6 +18,7 @@ SscTrainConfig parseTrainConfig(const std::string& yaml_text, const std::string&
   SscTrainConfig c;
   YamlReader top(root, source, "");
   YamlReader r = top.child("train");
+  r.read("model", &c.model);
   r.read("width", &c.width);
   r.read("optimizer", &c.optimizer);
   r.read("learning_rate", &c.learning_rate);
@@ -54,6 +55,7 @@ std::string trainConfigToYaml(const SscTrainConfig& c) {
   YAML::Emitter out;
   out.SetDoublePrecision(17);
   out << YAML::BeginMap << YAML::Key << "train" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "model" << YAML::Value << c.model;
   out << YAML::Key << "width" << YAML::Value << c.width;
   out << YAML::Key << "optimizer" << YAML::Value << c.optimizer;
   out << YAML::Key << "learning_rate" << YAML::Value << c.learning_rate;
@@ -112,12 +114,12 @@ TrainRunResult runTraining(const SscTrainConfig& config, const std::filesystem::
   r.training = trainSceneCompletion(config, train, val, out_dir, resume, progress);
 
   SceneCompletionModelConfig mc;
-  mc.model = "unet2d";
+  mc.model = config.model;
   mc.weights = r.training.best_weights.string();
   mc.num_threads = config.num_threads;
   const auto model = loadSceneCompletionModel(mc);
   const auto t0 = std::chrono::steady_clock::now();
-  r.test = scoreSsc(evaluateOnSamples(*model, test.samples));
+  r.test = scoreSsc(evaluateOnSamples(*model, test));
   r.test_ms_per_frame =
       test.samples.empty()
           ? 0.0
@@ -125,7 +127,7 @@ TrainRunResult runTraining(const SscTrainConfig& config, const std::filesystem::
                 double(test.samples.size());
 
   nlohmann::ordered_json j;
-  j["model"] = "unet2d";
+  j["model"] = config.model;
   j["weights"] = "best.pt";
   j["git_revision"] = gitRevision();
   const SscDatasetManifest& dm = train.manifest;
@@ -135,6 +137,7 @@ TrainRunResult runTraining(const SscTrainConfig& config, const std::filesystem::
   data["frames_per_scene"] = dm.frames_per_scene;
   data["format_version"] = dm.format_version;
   data["grid_encoding_version"] = dm.grid_encoding_version;
+  data["with_depth"] = dm.with_depth;
   for (const char* split : {"train", "val", "test"}) {
     nlohmann::ordered_json seeds = nlohmann::ordered_json::array();
     for (const SscDatasetScene& s : dm.scenes) {

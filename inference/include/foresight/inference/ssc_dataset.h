@@ -1,20 +1,32 @@
 #pragma once
 /// The scene-completion training set (DESIGN.md §9): per generated house one shard file of
 /// samples (pose, volume, the grid encoder's input code, ground-truth labels and the thesis's
-/// evaluation mask, zlib-compressed), and a manifest that names every shard with its split,
-/// sample count and CRC-32. Any sample can be re-rendered from the manifest's seeds.
+/// evaluation mask, and optionally the depth image that PALNet's encoder needs, zlib-compressed),
+/// and a manifest that names every shard with its split, sample count and CRC-32. Any sample can
+/// be re-rendered from the manifest's seeds.
 #include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "foresight/common/camera_intrinsics.h"
+#include "foresight/common/image.h"
+#include "foresight/inference/ssc_encoder.h"
 #include "foresight/inference/ssc_grid_encoder.h"
 #include "foresight/inference/ssc_volume.h"
 
 namespace foresight {
 
 /// Bumped whenever the shard layout or the manifest's meaning changes.
-inline constexpr int kSscDatasetFormatVersion = 1;
+/// Version 2 added the optional depth image per sample.
+inline constexpr int kSscDatasetFormatVersion = 2;
+
+/// Depth in dataset samples is quantised to this step (1/8 mm, stored as uint16: 0–8.19 m);
+/// deeper pixels are invalid (0). The dataset encodes every input from the quantised depth, so a
+/// stored depth image re-encodes to exactly the stored grid code.
+inline constexpr double kSscDepthQuantumM = 1.0 / 8000.0;
+/// `depth` rounded to kSscDepthQuantumM, pixels beyond the uint16 range set invalid (0).
+DepthImage quantizeSscDepth(const DepthImage& depth);
 
 struct SscSample {
   uint64_t scene_seed = 0;
@@ -27,6 +39,9 @@ struct SscSample {
   std::vector<uint8_t> labels;
   /// SscCoarseMasks::nonempty of the frame's flipped TSDF: the voxels eval-ssc scores.
   std::vector<uint8_t> eval_mask;
+  /// The frame's depth (quantised, see kSscDepthQuantumM) when the dataset stores depth
+  /// (`foresight dataset --with-depth`), else empty. PALNet's inputs are encoded from it.
+  DepthImage depth;
 };
 
 struct SscDatasetScene {
@@ -47,6 +62,12 @@ struct SscDatasetManifest {
   SscGridEncoderConfig grid_encoder;
   /// The full configuration the data was generated with (camera, noise, generator, placement).
   std::string config_yaml;
+  /// Whether every sample holds its depth image; then `intrinsics` is the camera that took it
+  /// and `encoder` the fine-TSDF encoder configuration of the pipeline that generated it (what
+  /// PALNet training and evaluation encode with).
+  bool with_depth = false;
+  CameraIntrinsics intrinsics;
+  SscEncoderConfig encoder;
   std::vector<SscDatasetScene> scenes;
 
   int samples(const std::string& split) const;

@@ -45,7 +45,15 @@ SscScores scoreSsc(const SscConfusion& c);
 /// The most probable class of every coarse voxel of 12 × kSscCoarseCount logits ([class][voxel]).
 std::vector<uint8_t> argmaxClasses(const std::vector<float>& logits);
 
-/// Scores a grid-input model's argmax on the samples' evaluation masks (what eval-ssc scores).
-SscConfusion evaluateOnSamples(SceneCompletionModel& model, const std::vector<SscSample>& samples);
+/// Scores a model's argmax on the dataset's samples and their evaluation masks (what eval-ssc
+/// scores). A grid-input model reads the stored grid code; a fine-TSDF model (PALNet) needs the
+/// stored depth (manifest.with_depth, else std::invalid_argument) and is encoded with the
+/// manifest's camera and encoder configuration.
+SscConfusion evaluateOnSamples(SceneCompletionModel& model, const SscDataset& data);
+
+/// The model input of one sample for `kind`: the grid code as stored, or the fine TSDF encoded
+/// from the stored depth with the manifest's camera and encoder (requires manifest.with_depth).
+SscInput sampleInput(const SscSample& sample, const SscDatasetManifest& manifest,
+                     SscInputKind kind);
 
 }  // namespace foresight

@@ -1,7 +1,8 @@
 #pragma once
-/// `foresight train` (DESIGN.md §9): UNet2d trained in libtorch on an SSC dataset with weighted
-/// cross-entropy, Adam or SGD with step decay, seeded; a checkpoint after every epoch, resume,
-/// validation IoU/mIoU per epoch and the best epoch's weights by validation mIoU.
+/// `foresight train` (DESIGN.md §9): UNet2d trained, or the thesis PALNet fine-tuned, in libtorch
+/// on an SSC dataset with weighted cross-entropy, Adam or SGD with step decay, seeded; a
+/// checkpoint after every epoch, resume, validation IoU/mIoU per epoch and the best epoch's
+/// weights by validation mIoU. One loop for both networks.
 #include <array>
 #include <filesystem>
 #include <functional>
@@ -14,7 +15,10 @@
 namespace foresight {
 
 struct SscTrainConfig {
-  /// UNet2d base width (channels of the full-resolution layers).
+  /// unet2d, or palnet (its inputs are encoded from the dataset's stored depth images, one
+  /// sample per forward pass; a batch's gradients are summed over its passes).
+  std::string model = "unet2d";
+  /// UNet2d base width (channels of the full-resolution layers); unused by palnet.
   int width = 32;
   std::string optimizer = "adam";  ///< adam | sgd
   double learning_rate = 2e-3;
@@ -29,11 +33,12 @@ struct SscTrainConfig {
   /// of the training labels when frequency_weighting, clipped to [0.5, 4], else 1.
   double empty_weight = 0.3;
   bool frequency_weighting = true;
-  /// Mirror each sample along the lateral axis c with probability 1/2 (seeded).
+  /// Mirror each sample along the lateral axis c with probability 1/2 (seeded); unet2d only.
   bool mirror_augmentation = true;
   uint64_t seed = 1;
   int num_threads = 2;
-  /// Weights to start from (a UNet2d file of the same width); empty = seeded initialisation.
+  /// Weights to start from (a UNet2d file of the same width, or a PALNet file such as the
+  /// thesis's NYU weights to fine-tune); empty = seeded initialisation.
   std::string init_weights;
   /// Training-loss line every this many steps (0: once per epoch).
   int log_every_steps = 50;
@@ -59,7 +64,7 @@ struct SscTrainResult {
 
 /// Trains on `train`, validates on `val` after every epoch and writes into `out_dir`:
 /// checkpoint.pt (model, optimizer, epoch and history, after every epoch, atomically),
-/// best.pt (UNet2d weights of the best validation mIoU), last.pt and log.csv. With `resume`,
+/// best.pt (the network's weights of the best validation mIoU, a file `ssc.weights` loads), last.pt and log.csv. With `resume`,
 /// continues from out_dir/checkpoint.pt (same config and data required, the epoch count may
 /// grow); the result equals an uninterrupted run's. Throws std::invalid_argument for an empty split, a config that differs
 /// from the checkpoint's, or an unreadable init or checkpoint file.

@@ -1,6 +1,6 @@
 #pragma once
 /// `foresight dataset` (DESIGN.md §9): depth frames from seeded valid MAV viewpoints in
-/// generated houses, encoded for UNet2d, labelled from the ground-truth voxelisation, split into
+/// generated houses, encoded for UNet2d (and optionally kept for PALNet), labelled from the ground-truth voxelisation, split into
 /// train / validation / test by scene seed.
 #include <filesystem>
 #include <functional>
@@ -30,6 +30,9 @@ struct SscDatasetSpec {
   double val_fraction = 0.1;
   double test_fraction = 0.1;
   ViewpointSamplerConfig viewpoints;
+  /// Also store every frame's depth image (~0.3 MB a frame compressed), which PALNet training
+  /// and evaluation need to encode its fine TSDF.
+  bool with_depth = false;
 
   void validate() const;
 };

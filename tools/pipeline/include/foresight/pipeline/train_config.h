@@ -1,6 +1,6 @@
 #pragma once
 /// `foresight train`: its YAML config (config/train/*.yaml) and the whole run — dataset in,
-/// trained UNet2d, test-split scores and a model manifest out.
+/// trained UNet2d or fine-tuned PALNet, test-split scores and a model manifest out.
 #include <filesystem>
 #include <functional>
 #include <string>
