@@ -20,17 +20,26 @@ void softmaxOverClasses(std::vector<float>& logits, int num_classes) {
   FORESIGHT_CHECK(num_classes > 0 && logits.size() % size_t(num_classes) == 0,
                   "logit count is not a multiple of the class count");
   const size_t n = logits.size() / size_t(num_classes);
-  for (size_t i = 0; i < n; ++i) {
-    float m = logits[i];
-    for (int c = 1; c < num_classes; ++c) m = std::max(m, logits[size_t(c) * n + i]);
-    double sum = 0.0;
-    for (int c = 0; c < num_classes; ++c) {
-      float& x = logits[size_t(c) * n + i];
-      x = std::exp(x - m);
-      sum += x;
+  // Class-major planes, so every pass runs along contiguous memory (a voxel-by-voxel loop
+  // strides n floats between its classes): max, exp and sum, then scale.
+  std::vector<float> m(logits.begin(), logits.begin() + long(n));
+  for (int c = 1; c < num_classes; ++c) {
+    const float* x = logits.data() + size_t(c) * n;
+    for (size_t i = 0; i < n; ++i) m[i] = std::max(m[i], x[i]);
+  }
+  std::vector<double> sum(n, 0.0);
+  for (int c = 0; c < num_classes; ++c) {
+    float* x = logits.data() + size_t(c) * n;
+    for (size_t i = 0; i < n; ++i) {
+      x[i] = std::exp(x[i] - m[i]);
+      sum[i] += x[i];
     }
-    const float inv = float(1.0 / sum);
-    for (int c = 0; c < num_classes; ++c) logits[size_t(c) * n + i] *= inv;
+  }
+  std::vector<float> inv(n);
+  for (size_t i = 0; i < n; ++i) inv[i] = float(1.0 / sum[i]);
+  for (int c = 0; c < num_classes; ++c) {
+    float* x = logits.data() + size_t(c) * n;
+    for (size_t i = 0; i < n; ++i) x[i] *= inv[i];
   }
 }
 

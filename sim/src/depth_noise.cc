@@ -26,18 +26,24 @@ DepthNoiseModel::DepthNoiseModel(const DepthNoiseConfig& config)
 
 float DepthNoiseModel::apply(float depth_m, double cos_incidence, uint64_t seed, uint64_t frame,
                              uint64_t pixel) const {
+  return apply(depth_m, cos_incidence, Hash64Prefix(seed, frame), pixel);
+}
+
+float DepthNoiseModel::apply(float depth_m, double cos_incidence, const Hash64Prefix& frame_hash,
+                             uint64_t pixel) const {
   const DepthNoiseConfig& config = config_;
   if (!config.enabled || depth_m <= 0.0f) return depth_m;
+  const uint64_t h = frame_hash.after(pixel);
   // The angle is needed only inside the dropout band: compare cosines first (acos and its
   // callers were ~10 % of a noisy frame in perf).
   if (cos_incidence <= cos_dropout_start_) {
     const double angle_deg = std::acos(std::clamp(cos_incidence, 0.0, 1.0)) * 180.0 / M_PI;
     const double span = config.dropout_full_deg - config.dropout_start_deg;
     const double p_drop = span > 0.0 ? (angle_deg - config.dropout_start_deg) / span : 1.0;
-    if (toUnit(hash64(seed, frame, pixel, 0)) < p_drop) return 0.0f;
+    if (toUnit(Hash64Prefix::finish(h, 0)) < p_drop) return 0.0f;
   }
-  double u1 = toUnit(hash64(seed, frame, pixel, 1));
-  const double u2 = toUnit(hash64(seed, frame, pixel, 2));
+  double u1 = toUnit(Hash64Prefix::finish(h, 1));
+  const double u2 = toUnit(Hash64Prefix::finish(h, 2));
   if (u1 <= 0.0) u1 = 0x1.0p-53;
   const double n = std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
   const double noisy = depth_m + axialSigma(config, depth_m) * n;

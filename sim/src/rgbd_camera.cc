@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -41,6 +42,8 @@ struct RgbdCamera::Impl {
   std::vector<Rgb> colors;
   std::vector<uint8_t> labels;
   std::string error;
+  // Kept for the camera's life: a fresh arena per frame cost its threads' start-up every frame.
+  std::unique_ptr<tbb::task_arena> arena;
 
   ~Impl() {
     if (scene) rtcReleaseScene(scene);
@@ -92,6 +95,7 @@ RgbdCamera::RgbdCamera(const Scene& scene, const RgbdCameraConfig& config)
   }
   rtcCommitScene(impl_->scene);
   if (!impl_->error.empty()) throw std::runtime_error("camera: " + impl_->error);
+  impl_->arena = std::make_unique<tbb::task_arena>(config_.num_threads);
 }
 
 RgbdCamera::~RgbdCamera() = default;
@@ -138,6 +142,7 @@ void RgbdCamera::renderInto(const Transform& T_W_C, uint64_t noise_seed, uint64_
   const Impl& impl = *impl_;
 
   const DepthNoiseModel noise(config_.noise);
+  const Hash64Prefix frame_hash(noise_seed, frame_index);
   // Writes the result of the ray through (u, v) with world direction d (camera z = 1).
   auto shade = [&](int u, int v, float t, unsigned geom, const Vec3f& d, float ngx, float ngy,
                    float ngz) {
@@ -152,7 +157,7 @@ void RgbdCamera::renderInto(const Transform& T_W_C, uint64_t noise_seed, uint64_
     const float nd = n.squaredNorm() * d.squaredNorm();
     const float cos_inc = nd > 0.0f ? std::abs(n.dot(d)) / std::sqrt(nd) : 1.0f;
     const uint64_t pixel = uint64_t(v) * uint64_t(K.width) + uint64_t(u);
-    const float depth = noise.apply(t, cos_inc, noise_seed, frame_index, pixel);
+    const float depth = noise.apply(t, cos_inc, frame_hash, pixel);
     if (depth <= 0.0f || depth >= tfar) return invalid();
     frame.depth.at(u, v) = depth;
     const Rgb c = impl.colors[geom];
@@ -232,8 +237,7 @@ void RgbdCamera::renderInto(const Transform& T_W_C, uint64_t noise_seed, uint64_
     return;
   }
   const unsigned int csr = _mm_getcsr();
-  tbb::task_arena arena(config_.num_threads);
-  arena.execute([&] {
+  impl.arena->execute([&] {
     tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 16), [&](const tbb::blocked_range<int>& r) {
       for (int tile = r.begin(); tile != r.end(); ++tile) traceTile(tile);
     });

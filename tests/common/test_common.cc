@@ -46,6 +46,17 @@ TEST(Rng, NormalHasUnitMoments) {
   EXPECT_NEAR(sum2 / n, 1.0, 0.01);
 }
 
+TEST(Hash64Prefix, GivesExactlyTheFullChainsValues) {
+  Rng rng(3);
+  for (int i = 0; i < 1000; ++i) {
+    const uint64_t seed = rng.next(), a = rng.next() % 1000, b = rng.next(), c = rng.next() % 4;
+    const Hash64Prefix p(seed, a);
+    EXPECT_EQ(Hash64Prefix::finish(p.after(b), c), hash64(seed, a, b, c));
+  }
+  EXPECT_NE(Hash64Prefix::finish(Hash64Prefix(1, 2).after(3), 4),
+            Hash64Prefix::finish(Hash64Prefix(1, 2).after(4), 3));
+}
+
 TEST(VoxelGrid, FloorsNegativeCoordinates) {
   EXPECT_EQ(voxelIndexOf(Vec3d(-0.01, 0.0, 0.079), 0.08), Vec3i(-1, 0, 0));
   EXPECT_EQ(voxelIndexOf(Vec3d(-0.08, 0.16, -0.161), 0.08), Vec3i(-1, 2, -3));

@@ -26,6 +26,20 @@ inline uint64_t hash64(uint64_t seed, uint64_t a, uint64_t b = 0, uint64_t c = 0
   return splitMix64(s);
 }
 
+/// hash64(seed, a, b, c) for many draws under one (seed, a), e.g. every pixel of a frame: the
+/// shared half of the chain is computed once, the per-pixel part once per b.
+class Hash64Prefix {
+ public:
+  Hash64Prefix(uint64_t seed, uint64_t a) : h_(step(step(seed) ^ a)) {}
+  /// The state after b; hash64(seed, a, b, c) == finish(after(b), c).
+  uint64_t after(uint64_t b) const { return step(h_ ^ b); }
+  static uint64_t finish(uint64_t after_b, uint64_t c) { return step(after_b ^ c); }
+
+ private:
+  static uint64_t step(uint64_t state) { return splitMix64(state); }  // on a copy
+  uint64_t h_;
+};
+
 /// Uniform in [0, 1) from a 64-bit value (53 mantissa bits).
 inline double toUnit(uint64_t x) { return double(x >> 11) * 0x1.0p-53; }
 

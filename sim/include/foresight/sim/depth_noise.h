@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <string>
 
+#include "foresight/common/random.h"
+
 namespace foresight {
 
 struct DepthNoiseConfig {
@@ -29,6 +31,10 @@ class DepthNoiseModel {
   /// the thread schedule: `seed` is the episode's, `frame` and `pixel` count. `cos_incidence` is
   /// |cos| of the angle between the ray and the surface normal. Returns 0 for a dropped pixel.
   float apply(float depth_m, double cos_incidence, uint64_t seed, uint64_t frame,
+              uint64_t pixel) const;
+  /// The same draw with the (seed, frame) half of the hash computed once per frame:
+  /// apply(d, c, Hash64Prefix(seed, frame), pixel) == apply(d, c, seed, frame, pixel).
+  float apply(float depth_m, double cos_incidence, const Hash64Prefix& frame_hash,
               uint64_t pixel) const;
 
  private:
