@@ -1,6 +1,7 @@
 #include "foresight/sim/depth_noise.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "foresight/common/check.h"
@@ -19,6 +20,31 @@ void DepthNoiseConfig::validate(const std::string& prefix) const {
 double axialSigma(const DepthNoiseConfig& config, double depth_m) {
   const double dz = depth_m - config.sigma_z0_m;
   return config.sigma_a_m + config.sigma_b_per_m * dz * dz;
+}
+
+namespace {
+
+constexpr int kCosineBins = 4096;
+
+const std::array<float, kCosineBins + 1>& cosineTable() {
+  static const std::array<float, kCosineBins + 1> table = [] {
+    std::array<float, kCosineBins + 1> t{};
+    for (int i = 0; i <= kCosineBins; ++i) t[size_t(i)] = float(std::cos(2.0 * M_PI * i / kCosineBins));
+    return t;
+  }();
+  return table;
+}
+
+}  // namespace
+
+float standardNormalFromHash(uint64_t h) {
+  const float u1 = float(h >> 40) * 0x1.0p-24f + 0x1.0p-25f;  // (0, 1), never 0
+  const uint32_t angle = uint32_t(h >> 16) & 0xffffffu;        // the next 24 bits
+  const uint32_t k = angle >> 12;
+  const float f = float(angle & 0xfffu) * (1.0f / 4096.0f);
+  const auto& t = cosineTable();
+  const float c = t[k] + f * (t[k + 1] - t[k]);
+  return std::sqrt(-2.0f * std::log(u1)) * c;
 }
 
 DepthNoiseModel::DepthNoiseModel(const DepthNoiseConfig& config)
@@ -42,10 +68,7 @@ float DepthNoiseModel::apply(float depth_m, double cos_incidence, const Hash64Pr
     const double p_drop = span > 0.0 ? (angle_deg - config.dropout_start_deg) / span : 1.0;
     if (toUnit(Hash64Prefix::finish(h, 0)) < p_drop) return 0.0f;
   }
-  double u1 = toUnit(Hash64Prefix::finish(h, 1));
-  const double u2 = toUnit(Hash64Prefix::finish(h, 2));
-  if (u1 <= 0.0) u1 = 0x1.0p-53;
-  const double n = std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+  const double n = standardNormalFromHash(Hash64Prefix::finish(h, 1));
   const double noisy = depth_m + axialSigma(config, depth_m) * n;
   return noisy > 0.0 ? float(noisy) : 0.0f;
 }

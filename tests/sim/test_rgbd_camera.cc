@@ -193,6 +193,31 @@ TEST(RgbdCamera, NoiseIsDeterministicIndependentOfThreadsAndHasTheModelsSigma) {
   EXPECT_NEAR(std::sqrt(sum2 / n), sigma, 0.03 * sigma);
 }
 
+TEST(DepthNoise, HashedNormalsHaveTheGaussiansMomentsAndTails) {
+  constexpr int kN = 1 << 20;
+  double m1 = 0, m2 = 0, m4 = 0;
+  int beyond1 = 0, beyond2 = 0, beyond3 = 0;
+  for (int i = 0; i < kN; ++i) {
+    const double x = standardNormalFromHash(hash64(5, uint64_t(i)));
+    m1 += x;
+    m2 += x * x;
+    m4 += x * x * x * x;
+    beyond1 += std::abs(x) > 1;
+    beyond2 += std::abs(x) > 2;
+    beyond3 += std::abs(x) > 3;
+  }
+  m1 /= kN;
+  m2 /= kN;
+  m4 /= kN;
+  EXPECT_NEAR(m1, 0.0, 4.0 / std::sqrt(double(kN)));
+  EXPECT_NEAR(m2, 1.0, 0.006);  // sd of the sample variance: sqrt(2 / N) = 0.0014
+  EXPECT_NEAR(m4, 3.0, 0.05);   // kurtosis of a Gaussian
+  // Two-sided tail probabilities of N(0, 1).
+  EXPECT_NEAR(double(beyond1) / kN, 0.317311, 0.002);
+  EXPECT_NEAR(double(beyond2) / kN, 0.0455003, 0.0008);
+  EXPECT_NEAR(double(beyond3) / kN, 0.0026998, 0.0002);
+}
+
 TEST(RgbdCamera, DropsPixelsAtGrazingIncidence) {
   // A floor seen from 1 m: incidence grows towards the horizon.
   const Scene s = test::sceneOf(

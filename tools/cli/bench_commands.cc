@@ -39,9 +39,9 @@ struct Timing {
 };
 
 Timing timeRuns(const Scene& scene, RgbdCameraConfig config, int threads, TraceMode mode,
-                const std::vector<Transform>& poses) {
+                const std::vector<Transform>& poses, bool noise = false) {
   config.num_threads = threads;
-  config.noise.enabled = false;
+  config.noise.enabled = noise;
   const RgbdCamera camera(scene, config);
   // The BVH build leaves TBB workers spinning for a moment; let them sleep before timing.
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
@@ -134,7 +134,8 @@ void registerBenchCommands(CLI::App& app, Action* run) {
       const ForesightConfig c = resolveConfig(*opts);
       const Scene scene = resolveScene(c.scene);
       const auto poses = benchPoses(scene, c.camera.T_B_C, *frames, c.seed);
-      std::printf("scene '%s': %zu triangles; %dx%d, noise off, %d frames per row (median)\n",
+      std::printf("scene '%s': %zu triangles; %dx%d, noise off unless noted, %d frames per row "
+                  "(median)\n",
                   scene.name.c_str(), scene.triangleCount(), c.camera.intrinsics.width,
                   c.camera.intrinsics.height, *frames);
       std::printf("%-10s %8s %12s %10s %10s\n", "mode", "threads", "ms/frame", "frames/s",
@@ -143,6 +144,8 @@ void registerBenchCommands(CLI::App& app, Action* run) {
       const Timing p2 = timeRuns(scene, c.camera, 2, TraceMode::kPacket16, poses);
       const Timing s1 = timeRuns(scene, c.camera, 1, TraceMode::kSingle, poses);
       const Timing s2 = timeRuns(scene, c.camera, 2, TraceMode::kSingle, poses);
+      const Timing n1 = timeRuns(scene, c.camera, 1, TraceMode::kPacket16, poses, true);
+      const Timing n2 = timeRuns(scene, c.camera, 2, TraceMode::kPacket16, poses, true);
       auto row = [](const char* mode, int threads, const Timing& t) {
         std::printf("%-10s %8d %12.2f %10.1f %10.1f\n", mode, threads, t.ms_per_frame,
                     1000.0 / t.ms_per_frame, t.mrays_per_s);
@@ -151,11 +154,15 @@ void registerBenchCommands(CLI::App& app, Action* run) {
       row("packet16", 2, p2);
       row("single", 1, s1);
       row("single", 2, s2);
+      row("+noise", 1, n1);
+      row("+noise", 2, n2);
       std::printf("packet speed-up over single rays: %.2fx (1 thread), %.2fx (2 threads)\n",
                   s1.ms_per_frame / p1.ms_per_frame, s2.ms_per_frame / p2.ms_per_frame);
       std::printf("2-thread scaling of packets: %.2fx; packets per core: %.1f Mrays/s "
                   "(target >= 60)\n",
                   p1.ms_per_frame / p2.ms_per_frame, p1.mrays_per_s);
+      std::printf("depth-noise model (packets): +%.2f ms/frame on 1 thread, +%.2f on 2\n",
+                  n1.ms_per_frame - p1.ms_per_frame, n2.ms_per_frame - p2.ms_per_frame);
     };
   });
 }

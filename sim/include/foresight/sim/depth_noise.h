@@ -23,6 +23,11 @@ struct DepthNoiseConfig {
 /// Axial standard deviation at planar depth z (metres).
 double axialSigma(const DepthNoiseConfig& config, double depth_m);
 
+/// A standard normal draw from 48 bits of a hash: Box–Muller in float, 24 bits for the radius
+/// (|n| ≤ 5.9) and 24 for the angle, cos(2πx) interpolated in a 4096-entry table (error < 3e-7).
+/// ~10 ns instead of ~30 ns for double-precision log and cos: it runs for every pixel.
+float standardNormalFromHash(uint64_t h);
+
 /// The noise model with its per-config constants computed once.
 class DepthNoiseModel {
  public:
