@@ -150,6 +150,15 @@ TEST(SscDataset, DepthIsQuantisedToAnEighthOfAMillimetre) {
   EXPECT_EQ(quantizeSscDepth(q).data, q.data);
 }
 
+void expectInvalid(const std::function<void()>& f, const std::vector<std::string>& parts) {
+  try {
+    f();
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    for (const auto& p : parts) EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
+  }
+}
+
 TEST(SscDataset, StoredDepthRoundTripsAndMustMatchTheManifest) {
   test::TempDir dir;
   auto samples = randomSamples(2, 3);
@@ -182,31 +191,11 @@ TEST(SscDataset, StoredDepthRoundTripsAndMustMatchTheManifest) {
   const uint32_t crc2 = writeSscShard(dir.path() / "b.fssd", randomSamples(1, 4));
   m.scenes = {{41, "house", "train", "b.fssd", 1, crc2}};
   writeSscManifest(dir.path(), m);
-  try {
-    loadSscDataset(dir.path(), "train");
-    ADD_FAILURE() << "no error";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("b.fssd"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("32x24"), std::string::npos) << e.what();
-  }
+  expectInvalid([&] { loadSscDataset(dir.path(), "train"); }, {"b.fssd", "32x24"});
   m.with_depth = false;
   m.scenes = {{40, "apartment", "train", "a.fssd", 2, crc}};
   writeSscManifest(dir.path(), m);
-  try {
-    loadSscDataset(dir.path(), "train");
-    ADD_FAILURE() << "no error";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("with_depth false"), std::string::npos) << e.what();
-  }
-}
-
-void expectInvalid(const std::function<void()>& f, const std::vector<std::string>& parts) {
-  try {
-    f();
-    ADD_FAILURE() << "no error";
-  } catch (const std::invalid_argument& e) {
-    for (const auto& p : parts) EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
-  }
+  expectInvalid([&] { loadSscDataset(dir.path(), "train"); }, {"a.fssd", "with_depth false"});
 }
 
 TEST(SscDataset, MismatchedVersionsAndDamagedFilesAreClearErrors) {
