@@ -4,15 +4,27 @@
 // FORESIGHT_REQUIRE_SHARED is set, as .ci/run does, which turns the skip into a failure).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace foresight::test {
 
 inline std::filesystem::path sourceDir() { return FORESIGHT_SOURCE_DIR; }
+
+/// The .yaml files directly in `dir`, sorted (e.g. the shipped config/experiments/).
+inline std::vector<std::filesystem::path> yamlFilesIn(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> out;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() == ".yaml") out.push_back(e.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
 
 /// A new empty directory under the system temp dir, removed when the object goes away.
 class TempDir {

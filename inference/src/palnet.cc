@@ -181,6 +181,20 @@ void loadWeights(Palnet& net, const std::filesystem::path& file) {
   copyTensorsStrictly(readTensorMap(file), targets, file, "PALNet");
 }
 
+std::array<torch::Tensor, 3> inputTensors(const SscInput& in) {
+  FORESIGHT_CHECK(int64_t(in.tsdf.size()) == kSscFineCount, "TSDF volume has the wrong size");
+  FORESIGHT_CHECK(in.depth.size() == size_t(in.width) * size_t(in.height) &&
+                      in.position.size() == in.depth.size(),
+                  "depth and position sizes differ");
+  return {torch::from_blob(const_cast<float*>(in.depth.data()), {1, 1, in.height, in.width},
+                           torch::kFloat32),
+          torch::from_blob(const_cast<float*>(in.tsdf.data()),
+                           {1, 1, kSscFineDims[0], kSscFineDims[1], kSscFineDims[2]},
+                           torch::kFloat32),
+          torch::from_blob(const_cast<int64_t*>(in.position.data()),
+                           {1, int64_t(in.position.size())}, torch::kInt64)};
+}
+
 void saveWeights(Palnet& net, const std::filesystem::path& file) {
   c10::Dict<std::string, at::Tensor> dict;
   for (const auto& p : net->named_parameters()) dict.insert(p.key(), p.value().detach().clone());
@@ -202,20 +216,9 @@ class PalnetModel final : public SceneCompletionModel {
   SscInputKind inputKind() const override { return SscInputKind::kFineTsdf; }
 
   std::vector<float> predictLogits(const SscInput& in) override {
-    FORESIGHT_CHECK(int64_t(in.tsdf.size()) == kSscFineCount, "TSDF volume has the wrong size");
-    FORESIGHT_CHECK(in.depth.size() == size_t(in.width) * size_t(in.height) &&
-                        in.position.size() == in.depth.size(),
-                    "depth and position sizes differ");
     torch::set_num_threads(threads_);
     torch::InferenceMode guard;
-    // from_blob does not copy; the input outlives the forward pass.
-    auto depth = torch::from_blob(const_cast<float*>(in.depth.data()), {1, 1, in.height, in.width},
-                                  torch::kFloat32);
-    auto tsdf = torch::from_blob(const_cast<float*>(in.tsdf.data()),
-                                 {1, 1, kSscFineDims[0], kSscFineDims[1], kSscFineDims[2]},
-                                 torch::kFloat32);
-    auto position = torch::from_blob(const_cast<int64_t*>(in.position.data()),
-                                     {1, int64_t(in.position.size())}, torch::kInt64);
+    const auto [depth, tsdf, position] = palnet::inputTensors(in);  // views: `in` outlives them
     const torch::Tensor y = net_->forward(depth, tsdf, position).contiguous();
     const float* p = y.data_ptr<float>();
     return std::vector<float>(p, p + y.numel());

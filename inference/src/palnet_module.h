@@ -4,11 +4,14 @@
 /// inference/ (and its torch tests): nothing else sees libtorch.
 #include <torch/torch.h>
 
+#include <array>
 #include <filesystem>
 #include <map>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "foresight/inference/ssc_encoder.h"
 
 namespace foresight::palnet {
 
@@ -31,6 +34,10 @@ class PalnetImpl : public torch::nn::Module {
   torch::nn::Conv3d conv4_1_{nullptr}, conv4_2_{nullptr}, fc12_{nullptr};
 };
 TORCH_MODULE(Palnet);
+
+/// PALNet's three inputs as tensors viewing `in` (no copy; `in` must outlive them): depth
+/// [1,1,H,W], flipped TSDF [1,1,240,144,240], pixel→voxel index int64 [1,H·W]. Checks the sizes.
+std::array<torch::Tensor, 3> inputTensors(const SscInput& in);
 
 /// Copies the tensors of a weight file (a pickled {name: tensor} dict, as in shared/models/)
 /// into `net` with a strict check: a missing, extra, mis-shaped or non-float32 tensor throws

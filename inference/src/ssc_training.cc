@@ -175,11 +175,7 @@ class Unet2dTrainable final : public TrainableNet {
                         const std::vector<bool>& mirror) override {
     std::vector<torch::Tensor> codes;
     for (size_t i = 0; i < idx.size(); ++i) {
-      const std::vector<uint8_t>& g = data.samples[size_t(idx[i])].grid;
-      FORESIGHT_CHECK(g.size() == kVoxels, "sample volume has the wrong size");
-      torch::Tensor c = torch::from_blob(const_cast<uint8_t*>(g.data()),
-                                         {kSscCoarseDims[0], kSscCoarseDims[1], kSscCoarseDims[2]},
-                                         torch::kUInt8);
+      const torch::Tensor c = unet2d::codesTensor(data.samples[size_t(idx[i])].grid)[0];
       codes.push_back(mirror[i] ? c.flip({2}) : c);
     }
     return unet2d::logitsToVolume(net_->forward(unet2d::gridFeatures(torch::stack(codes))));
@@ -202,18 +198,11 @@ class PalnetTrainable final : public TrainableNet {
   torch::Tensor forward(const SscDataset& data, const std::vector<int64_t>& idx,
                         const std::vector<bool>& mirror) override {
     FORESIGHT_CHECK(idx.size() == 1 && !mirror[0], "PALNet passes take one unmirrored sample");
-    SscInput in = sampleInput(data.samples[size_t(idx[0])], data.manifest, SscInputKind::kFineTsdf);
-    // Owned tensors: autograd keeps the inputs until the backward pass.
-    const torch::Tensor depth =
-        torch::from_blob(in.depth.data(), {1, 1, in.height, in.width}, torch::kFloat32).clone();
-    const torch::Tensor tsdf =
-        torch::from_blob(in.tsdf.data(), {1, 1, kSscFineDims[0], kSscFineDims[1], kSscFineDims[2]},
-                         torch::kFloat32)
-            .clone();
-    const torch::Tensor position =
-        torch::from_blob(in.position.data(), {1, int64_t(in.position.size())}, torch::kInt64)
-            .clone();
-    return net_->forward(depth, tsdf, position);
+    const SscInput in =
+        sampleInput(data.samples[size_t(idx[0])], data.manifest, SscInputKind::kFineTsdf);
+    // Owned copies: autograd keeps the inputs until the backward pass, `in` dies here.
+    const auto [depth, tsdf, position] = palnet::inputTensors(in);
+    return net_->forward(depth.clone(), tsdf.clone(), position.clone());
   }
   void saveWeights(const std::filesystem::path& file) override { palnet::saveWeights(net_, file); }
 

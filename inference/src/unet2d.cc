@@ -87,6 +87,14 @@ torch::Tensor logitsToVolume(const torch::Tensor& y) {
       .permute({0, 1, 3, 2, 4});
 }
 
+torch::Tensor codesTensor(const std::vector<uint8_t>& grid) {
+  FORESIGHT_CHECK(int64_t(grid.size()) == kSscCoarseCount,
+                  "UNet2d needs the grid encoding (kSscCoarseCount bytes)");
+  return torch::from_blob(const_cast<uint8_t*>(grid.data()),
+                          {1, kSscCoarseDims[0], kSscCoarseDims[1], kSscCoarseDims[2]},
+                          torch::kUInt8);
+}
+
 void saveWeights(Unet2d& net, const std::filesystem::path& file) {
   c10::Dict<std::string, at::Tensor> dict;
   for (const auto& p : net->named_parameters()) dict.insert(p.key(), p.value().detach().clone());
@@ -150,14 +158,9 @@ class Unet2dModel final : public SceneCompletionModel {
   SscInputKind inputKind() const override { return SscInputKind::kCoarseGrid; }
 
   std::vector<float> predictLogits(const SscInput& in) override {
-    FORESIGHT_CHECK(int64_t(in.grid.size()) == kSscCoarseCount,
-                    "UNet2d needs the grid encoding (SscInput::grid)");
     torch::set_num_threads(threads_);
     torch::InferenceMode guard;
-    const torch::Tensor codes =
-        torch::from_blob(const_cast<uint8_t*>(in.grid.data()),
-                         {1, kSscCoarseDims[0], kSscCoarseDims[1], kSscCoarseDims[2]},
-                         torch::kUInt8);
+    const torch::Tensor codes = unet2d::codesTensor(in.grid);  // a view: `in` outlives it
     const torch::Tensor y =
         unet2d::logitsToVolume(net_->forward(unet2d::gridFeatures(codes))).contiguous();
     const float* p = y.data_ptr<float>();

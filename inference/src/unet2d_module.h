@@ -13,6 +13,7 @@
 #include <torch/torch.h>
 
 #include <filesystem>
+#include <vector>
 
 namespace foresight::unet2d {
 
@@ -35,6 +36,9 @@ class Unet2dImpl : public torch::nn::Module {
 };
 TORCH_MODULE(Unet2d);
 
+/// One frame's grid code (kSscCoarseCount bytes, tensor order) as uint8 [1, 60, 36, 60], a view
+/// of `grid` (no copy). Checks the size.
+torch::Tensor codesTensor(const std::vector<uint8_t>& grid);
 /// Grid codes uint8 [N, 60, 36, 60] (tensor order) → network input [N, 108, 60, 60].
 torch::Tensor gridFeatures(const torch::Tensor& codes);
 /// Network output [N, 432, 60, 60] → logits [N, 12, 60, 36, 60] (tensor order).

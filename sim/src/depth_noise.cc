@@ -50,11 +50,6 @@ float standardNormalFromHash(uint64_t h) {
 DepthNoiseModel::DepthNoiseModel(const DepthNoiseConfig& config)
     : config_(config), cos_dropout_start_(std::cos(config.dropout_start_deg * M_PI / 180.0)) {}
 
-float DepthNoiseModel::apply(float depth_m, double cos_incidence, uint64_t seed, uint64_t frame,
-                             uint64_t pixel) const {
-  return apply(depth_m, cos_incidence, Hash64Prefix(seed, frame), pixel);
-}
-
 float DepthNoiseModel::apply(float depth_m, double cos_incidence, const Hash64Prefix& frame_hash,
                              uint64_t pixel) const {
   const DepthNoiseConfig& config = config_;

@@ -156,16 +156,13 @@ namespace foresight {
 namespace {
 
 TEST(TrainConfig, TheShippedTrainingConfigsLoadAndRoundTrip) {
-  int files = 0;
-  for (const auto& e :
-       std::filesystem::directory_iterator(test::sourceDir() / "config" / "train")) {
-    if (e.path().extension() != ".yaml") continue;
-    ++files;
-    const SscTrainConfig c = loadTrainConfig(e.path());
+  const auto files = test::yamlFilesIn(test::sourceDir() / "config" / "train");
+  for (const auto& file : files) {
+    const SscTrainConfig c = loadTrainConfig(file);
     const SscTrainConfig again = parseTrainConfig(trainConfigToYaml(c), "again");
-    EXPECT_EQ(trainConfigToYaml(again), trainConfigToYaml(c)) << e.path();
+    EXPECT_EQ(trainConfigToYaml(again), trainConfigToYaml(c)) << file;
   }
-  EXPECT_GE(files, 2);
+  EXPECT_GE(files.size(), 2u);
   const SscTrainConfig palnet =
       loadTrainConfig(test::sourceDir() / "config" / "train" / "palnet_finetune.yaml");
   EXPECT_EQ(palnet.model, "palnet");

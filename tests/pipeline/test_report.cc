@@ -190,22 +190,19 @@ TEST(Experiment, FilesAreCheckedAndExpandToTheCrossProduct) {
 }
 
 TEST(Experiment, TheShippedExperimentFilesLoadAndNameExistingWeights) {
-  int files = 0;
-  for (const auto& e :
-       std::filesystem::directory_iterator(test::sourceDir() / "config" / "experiments")) {
-    if (e.path().extension() != ".yaml") continue;
-    ++files;
-    const ExperimentSpec spec = loadExperiment(e.path());
+  const auto files = test::yamlFilesIn(test::sourceDir() / "config" / "experiments");
+  for (const auto& file : files) {
+    const ExperimentSpec spec = loadExperiment(file);
     const auto episodes = expandExperiment(spec);
-    EXPECT_FALSE(episodes.empty()) << e.path();
+    EXPECT_FALSE(episodes.empty()) << file;
     for (const auto& ep : episodes) {
       if (ep.config.ssc.network.enabled()) {
         EXPECT_TRUE(std::filesystem::exists(ep.config.ssc.network.weights))
-            << e.path() << ": " << ep.config.ssc.network.weights;
+            << file << ": " << ep.config.ssc.network.weights;
       }
     }
   }
-  EXPECT_GE(files, 4);
+  EXPECT_GE(files.size(), 4u);
 }
 
 }  // namespace

@@ -25,7 +25,8 @@ double axialSigma(const DepthNoiseConfig& config, double depth_m);
 
 /// A standard normal draw from 48 bits of a hash: Box–Muller in float, 24 bits for the radius
 /// (|n| ≤ 5.9) and 24 for the angle, cos(2πx) interpolated in a 4096-entry table (error < 3e-7).
-/// ~10 ns instead of ~30 ns for double-precision log and cos: it runs for every pixel.
+/// It runs for every pixel: 9 ns against 32 ns for two hashes and double-precision log and cos in
+/// a throw-away micro-benchmark on the 2-core machine (hashing included).
 float standardNormalFromHash(uint64_t h);
 
 /// The noise model with its per-config constants computed once.
@@ -33,12 +34,9 @@ class DepthNoiseModel {
  public:
   explicit DepthNoiseModel(const DepthNoiseConfig& config);
   /// Noisy depth of one pixel, a pure function of its inputs so that a frame does not depend on
-  /// the thread schedule: `seed` is the episode's, `frame` and `pixel` count. `cos_incidence` is
-  /// |cos| of the angle between the ray and the surface normal. Returns 0 for a dropped pixel.
-  float apply(float depth_m, double cos_incidence, uint64_t seed, uint64_t frame,
-              uint64_t pixel) const;
-  /// The same draw with the (seed, frame) half of the hash computed once per frame:
-  /// apply(d, c, Hash64Prefix(seed, frame), pixel) == apply(d, c, seed, frame, pixel).
+  /// the thread schedule: `frame_hash` = Hash64Prefix(episode seed, frame index), computed once
+  /// per frame; `pixel` counts. `cos_incidence` is |cos| of the angle between the ray and the
+  /// surface normal. Returns 0 for a dropped pixel.
   float apply(float depth_m, double cos_incidence, const Hash64Prefix& frame_hash,
               uint64_t pixel) const;
 
