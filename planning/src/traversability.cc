@@ -1,5 +1,6 @@
 #include "foresight/planning/planning_maps.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "foresight/common/check.h"
@@ -14,7 +15,10 @@ void TraversabilityConfig::validate(const std::string& prefix) const {
 
 bool pointTraversable(const MapView& view, const Vec3d& p, const Vec3d& current,
                       const TraversabilityConfig& config) {
-  const double r = config.checkRadiusM();
+  // The safety margin ramps in over its own length from the vehicle: a vehicle that the map now
+  // finds inside its margin (a surface measured after it arrived there) can still leave, while
+  // the collision radius holds everywhere and the full margin from one margin's length on.
+  const double r = std::min(config.checkRadiusM(), config.vehicle_radius_m + (p - current).norm());
   const double v = view.voxelSizeM();
   const Vec3i lo = voxelIndexOf(p - Vec3d::Constant(r), v), hi = voxelIndexOf(p + Vec3d::Constant(r), v);
   const double clear_sq = config.clearing_radius_m * config.clearing_radius_m;

@@ -135,10 +135,32 @@ TEST(Traversability, FullSphereWithClearingRadius) {
   EXPECT_FALSE(pointTraversable(view, outside, far, t));
   TsdfMap empty{TsdfMapConfig{}};
   const MapView blank(MapViewKind::kMeasured, &empty, nullptr);
+  // 0.15 m from the vehicle (the full 0.25 m checked): voxel centres within 0.47 m of it.
+  const Vec3d p(0, 0, 1), vehicle(0.15, 0, 1);
   t.clearing_radius_m = 0.5;
-  EXPECT_TRUE(pointTraversable(blank, Vec3d(0, 0, 1), Vec3d(0, 0, 1), t));
+  EXPECT_TRUE(pointTraversable(blank, p, vehicle, t));
   t.clearing_radius_m = 0.2;
-  EXPECT_FALSE(pointTraversable(blank, Vec3d(0, 0, 1), Vec3d(0, 0, 1), t));
+  EXPECT_FALSE(pointTraversable(blank, p, vehicle, t));
+}
+
+TEST(Traversability, TheMarginRampsInFromTheVehicle) {
+  // A wall whose face is the plane x = 0.96; the vehicle stands 0.2 m from it, inside its
+  // 0.25 m check radius but outside its 0.1 m collision radius (a wall measured after arrival).
+  TsdfMap measured{TsdfMapConfig{}};
+  setMeasured(&measured, vox(-2, -2, 0), vox(2, 2, 2), VoxelState::kFree);
+  setMeasured(&measured, vox(1.0, -2, 0), vox(1.2, 2, 2), VoxelState::kOccupied);
+  const MapView view(MapViewKind::kMeasured, &measured, nullptr);
+  TraversabilityConfig t;
+  const Vec3d at(0.76, 0.04, 1.0);
+  EXPECT_TRUE(pointTraversable(view, at, at, t)) << "only the collision radius at the vehicle";
+  EXPECT_FALSE(pointTraversable(view, at, Vec3d(-1, 0.04, 1.0), t)) << "full margin elsewhere";
+  // Moving straight away is open all the way; along the wall the margin closes in after 0.1 m.
+  EXPECT_EQ(traversableFraction(view, at, at - Vec3d(1.5, 0, 0), at, t), 1.0);
+  EXPECT_TRUE(pointTraversable(view, at + Vec3d(0, 0.08, 0), at, t));
+  EXPECT_FALSE(pointTraversable(view, at + Vec3d(0, 0.12, 0), at, t));
+  // Never nearer than the collision radius, however close to the vehicle.
+  EXPECT_FALSE(pointTraversable(view, Vec3d(0.88, 0.04, 1.0), Vec3d(0.84, 0.04, 1.0), t));
+  EXPECT_TRUE(pointTraversable(view, Vec3d(0.84, 0.04, 1.0), Vec3d(0.84, 0.04, 1.0), t));
 }
 
 // A known free hall 10 x 10 x 2.4 m with walls; one side beyond the hall is unknown.
@@ -215,6 +237,20 @@ TEST(InformativePlanner, ExecutedSegmentsKeepTheVehicleRadiusFromObstacles) {
     yaw = d.segment.endYaw();
   }
   EXPECT_GT(flown, 3);
+}
+
+TEST(InformativePlanner, LeavesASpotFoundInsideItsMargin) {
+  // The hall, a wall measured 0.2 m from where the vehicle stands (inside the 0.25 m check
+  // radius): the planner must still fly away from it, not turn in place and give up.
+  Hall hall(Vec3d(-1, 0, 0));
+  setMeasured(&hall.measured, vox(1.0, -5, 0), vox(1.2, 5, 2.4), VoxelState::kOccupied);
+  const MapView view(MapViewKind::kMeasured, &hall.measured, nullptr);
+  const PlanningMaps maps{&hall.measured, nullptr, &view, &view};
+  InformativePlanner planner(PlannerConfig{}, CameraIntrinsics::fromHorizontalFov(640, 480, M_PI / 2), 2);
+  const Vec3d at(0.76, 0.04, 1.2);
+  const PlannerDecision d = planner.plan(at, 0, maps);
+  ASSERT_EQ(d.kind, PlannerDecision::Kind::kExplore);
+  EXPECT_LT(d.segment.end().x(), at.x() - 0.4) << "away from the wall";
 }
 
 TEST(InformativePlanner, SameSeedSameDecisions) {

@@ -24,7 +24,10 @@ struct TraversabilityConfig {
 };
 
 /// True if every voxel whose cube comes within the check radius of `p_W` (a full sphere, not a
-/// shell) is FREE in `view` — or UNKNOWN within the clearing radius of `current_W`.
+/// shell) is FREE in `view` — or UNKNOWN within the clearing radius of `current_W`. The check
+/// radius is the vehicle radius plus min(safety margin, |p_W − current_W|): the full margin
+/// everywhere except within one margin's length of the vehicle, so that a vehicle later found
+/// inside its margin can move away (never nearer than its radius).
 bool pointTraversable(const MapView& view, const Vec3d& p_W, const Vec3d& current_W,
                       const TraversabilityConfig& config);
 
