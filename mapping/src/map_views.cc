@@ -41,22 +41,10 @@ VoxelState MapView::state(const Vec3i& voxel) const {
 }
 
 VoxelState MapView::state(const Vec3i& voxel, VoxelSource* source) const {
-  *source = VoxelSource::kNone;
-  if (kind_ != MapViewKind::kPredicted) {
-    const VoxelState m = measured_->state(voxel);
-    if (m != VoxelState::kUnknown || kind_ == MapViewKind::kMeasured) {
-      if (m != VoxelState::kUnknown) *source = VoxelSource::kMeasured;
-      return m;
-    }
-  }
-  const VoxelState p = predicted_->state(voxel);
-  if (p == VoxelState::kUnknown) return p;
-  if (kind_ == MapViewKind::kHierarchical2 &&
-      std::abs(predicted_->logOdds(voxel)) < min_abs_log_odds_) {
-    return VoxelState::kUnknown;
-  }
-  *source = VoxelSource::kPredicted;
-  return p;
+  return resolve(
+      measured_->layer().voxel(voxel),
+      [&]() -> const PredictedVoxel* { return predicted_ ? predicted_->layer().voxel(voxel) : nullptr; },
+      source);
 }
 
 double MapView::confidence(const Vec3i& voxel) const {

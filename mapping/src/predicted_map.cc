@@ -117,8 +117,7 @@ int64_t PredictedMap::fuse(const std::vector<VoxelPrediction>& predictions) {
 
 VoxelState PredictedMap::state(const Vec3i& voxel) const {
   const PredictedVoxel* v = layer_.voxel(voxel);
-  if (!v || !v->observed) return VoxelState::kUnknown;
-  return v->log_odds > 0.0f ? VoxelState::kOccupied : VoxelState::kFree;
+  return v ? stateOf(*v) : VoxelState::kUnknown;
 }
 
 uint8_t PredictedMap::label(const Vec3i& voxel) const {

@@ -17,47 +17,18 @@ void TsdfIntegratorConfig::validate(const std::string& prefix) const {
   requireInRange(prefix + ".num_threads", num_threads, 1, 256);
 }
 
-void fuseTsdfVoxel(float sdf, float weight, const Rgb& color, float max_weight, TsdfVoxel* v) {
+void fuseTsdfVoxel(float sdf, float weight, const Rgb* color, float max_weight, TsdfVoxel* v) {
   const float w_sum = v->weight + weight;
   v->distance = (v->distance * v->weight + sdf * weight) / w_sum;
-  const float a = weight / w_sum;
-  // Values stay in [0, 255], so +0.5 and truncation round, cheaper than std::lround.
-  auto mix = [a](uint8_t old, uint8_t now) {
-    return uint8_t(float(old) + a * (float(now) - float(old)) + 0.5f);
-  };
-  v->color = {mix(v->color.r, color.r), mix(v->color.g, color.g), mix(v->color.b, color.b)};
+  if (color) {
+    const float a = weight / w_sum;
+    // Values stay in [0, 255], so +0.5 and truncation round, cheaper than std::lround.
+    auto mix = [a](uint8_t old, uint8_t now) {
+      return uint8_t(float(old) + a * (float(now) - float(old)) + 0.5f);
+    };
+    v->color = {mix(v->color.r, color->r), mix(v->color.g, color->g), mix(v->color.b, color->b)};
+  }
   v->weight = std::min(w_sum, max_weight);
-}
-
-void traverseCells(const Vec3d& start, const Vec3d& end, double s,
-                   const std::function<bool(const Vec3i&)>& visit) {
-  Vec3i cell = voxelIndexOf(start, s);
-  const Vec3i last = voxelIndexOf(end, s);
-  const Vec3d d = end - start;
-  Vec3i step;
-  Vec3d t_max, t_delta;
-  for (int k = 0; k < 3; ++k) {
-    step[k] = d[k] > 0 ? 1 : (d[k] < 0 ? -1 : 0);
-    if (step[k] == 0) {
-      t_max[k] = t_delta[k] = std::numeric_limits<double>::infinity();
-    } else {
-      const double boundary = (cell[k] + (step[k] > 0 ? 1 : 0)) * s;
-      t_max[k] = (boundary - start[k]) / d[k];
-      t_delta[k] = s / std::abs(d[k]);
-    }
-  }
-  // At most one step per crossed plane: the cell count bounds the loop even with rounding.
-  const int max_steps = (last - cell).cwiseAbs().sum() + 1;
-  for (int i = 0; i < max_steps; ++i) {
-    if (!visit(cell)) return;
-    if (cell == last) return;
-    int k = 0;
-    if (t_max[1] < t_max[k]) k = 1;
-    if (t_max[2] < t_max[k]) k = 2;
-    if (t_max[k] > 1.0) return;
-    cell[k] += step[k];
-    t_max[k] += t_delta[k];
-  }
 }
 
 namespace {
@@ -74,15 +45,24 @@ struct UpdateRule {
         inverse_square(c.weighting == TsdfWeighting::kInverseSquare),
         dropoff(c.weight_dropoff) {}
 
-  // `sdf` along the ray, `depth` the measured planar depth. False if the voxel is too far
-  // behind the surface to update.
-  bool apply(float sdf, float depth, const Rgb& color, TsdfVoxel* v) const {
+  // `sdf` along the ray, `depth` the measured planar depth, `color()` the pixel's colour, read
+  // only inside the truncation band: as in Voxblox, a voxel in front of the band (the free space
+  // most of a frame's voxels are) keeps its colour, and the colour image is not read for it
+  // (that read was the integrator's costliest cache miss). False if the voxel is too far behind
+  // the surface to update.
+  template <typename ColorFn>
+  bool apply(float sdf, float depth, const ColorFn& color, TsdfVoxel* v) const {
     if (sdf < -truncation) return false;
     sdf = std::min(sdf, truncation);
     float w = inverse_square ? 1.0f / (depth * depth) : 1.0f;
     if (dropoff && sdf < -dropoff_eps) w *= (truncation + sdf) / (truncation - dropoff_eps);
     if (!(w > 0.0f)) return false;
-    fuseTsdfVoxel(sdf, w, color, max_weight, v);
+    if (sdf < truncation) {
+      const Rgb c = color();
+      fuseTsdfVoxel(sdf, w, &c, max_weight, v);
+    } else {
+      fuseTsdfVoxel(sdf, w, nullptr, max_weight, v);
+    }
     return true;
   }
 };
@@ -265,10 +245,10 @@ void surfacePointPass(const RgbdFrame& frame, const CameraIntrinsics& K,
   parallelFor(threads, [&](int k) {
     for (int list = 0; list < threads; ++list) {
       for (const SurfaceUpdate& u : updates[size_t(list * threads + k)]) {
-        rule.apply(u.sdf, u.depth, u.color, &u.block->voxels[size_t(u.local)]);
+        rule.apply(u.sdf, u.depth, [&] { return u.color; }, &u.block->voxels[size_t(u.local)]);
       }
       for (const auto& [voxel, u] : missing[size_t(list)]) {
-        if (u.owner == k) rule.apply(u.sdf, u.depth, u.color, &u.block->voxels[size_t(u.local)]);
+        if (u.owner == k) rule.apply(u.sdf, u.depth, [&] { return u.color; }, &u.block->voxels[size_t(u.local)]);
       }
     }
   });
@@ -384,7 +364,7 @@ void ProjectiveTsdfIntegrator::integrate(const RgbdFrame& frame, TsdfMap* map) c
         sdf = rule.truncation;
         depth = max_r;
       }
-      rule.apply(sdf, depth, pixelColor(frame, u, v), &block->voxels[size_t(local)]);
+      rule.apply(sdf, depth, [&] { return pixelColor(frame, u, v); }, &block->voxels[size_t(local)]);
     }
   };
   const int workers = std::min<int>(threads, int(targets.size()));
@@ -437,7 +417,7 @@ void RaycastTsdfIntegrator::integrate(const RgbdFrame& frame, TsdfMap* map) cons
         // Voxblox's distance: along the ray, from the voxel centre's projection to the point.
         const double along_v = (voxelCenter(cell, v) - o).dot(unit);
         const float sdf = clearing ? rule.truncation : float((dist_p - along_v) * cos_inc);
-        rule.apply(sdf, depth, color, &map->layer().allocateVoxel(cell));
+        rule.apply(sdf, depth, [&] { return color; }, &map->layer().allocateVoxel(cell));
         return true;
       });
     }

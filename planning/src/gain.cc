@@ -1,7 +1,7 @@
 #include "foresight/planning/gain.h"
 
 #include <cmath>
-#include <unordered_set>
+#include <vector>
 
 #include "foresight/common/check.h"
 #include "foresight/mapping/block_layer.h"
@@ -29,23 +29,48 @@ void GainConfig::validate(const std::string& prefix) const {
 
 namespace {
 
-// The terms of a voxel whose information-view state the caller already has.
-GainTerms voxelGainGiven(const PlanningMaps& maps, const Vec3i& voxel, VoxelState info,
+// The terms of a voxel given its information-view state, whether the measured map knows it,
+// and its predicted-map entry (null: none).
+GainTerms voxelGainGiven(VoxelState info, bool measured_unknown, const PredictedVoxel* predicted,
                          const GainConfig& config) {
   GainTerms g;
   if (info == VoxelState::kUnknown) g.unknown = 1;
-  if (maps.predicted && maps.measured->state(voxel) == VoxelState::kUnknown &&
-      maps.predicted->observed(voxel)) {
-    if (maps.predicted->state(voxel) == VoxelState::kFree) g.unmeasured = 1;
-    g.confidence = std::max(0.0, config.logit_max - std::abs(double(maps.predicted->logOdds(voxel))));
+  if (measured_unknown && predicted && predicted->observed) {
+    if (PredictedMap::stateOf(*predicted) == VoxelState::kFree) g.unmeasured = 1;
+    g.confidence = std::max(0.0, config.logit_max - std::abs(double(predicted->log_odds)));
   }
   return g;
 }
 
+// The cells the ray grid can reach from one viewpoint, one bit each: which were counted.
+class SeenCells {
+ public:
+  SeenCells(const Vec3i& lo, const Vec3i& hi)
+      : lo_(lo), size_(hi - lo + Vec3i::Ones()),
+        bits_((size_t(size_.x()) * size_t(size_.y()) * size_t(size_.z()) + 63) / 64, 0) {}
+  /// Marks the cell; true if it was not marked before.
+  bool insert(const Vec3i& c) {
+    const Vec3i r = c - lo_;
+    FORESIGHT_CHECK((r.array() >= 0).all() && (r.array() < size_.array()).all(),
+                    "gain ray left its bounding box");
+    const size_t i = (size_t(r.z()) * size_t(size_.y()) + size_t(r.y())) * size_t(size_.x()) + size_t(r.x());
+    const uint64_t bit = uint64_t(1) << (i % 64);
+    const bool fresh = !(bits_[i / 64] & bit);
+    bits_[i / 64] |= bit;
+    return fresh;
+  }
+
+ private:
+  Vec3i lo_, size_;
+  std::vector<uint64_t> bits_;
+};
+
 }  // namespace
 
 GainTerms voxelGain(const PlanningMaps& maps, const Vec3i& voxel, const GainConfig& config) {
-  return voxelGainGiven(maps, voxel, maps.information->state(voxel), config);
+  const PredictedVoxel* p = maps.predicted ? maps.predicted->layer().voxel(voxel) : nullptr;
+  return voxelGainGiven(maps.information->state(voxel),
+                        maps.measured->state(voxel) == VoxelState::kUnknown, p, config);
 }
 
 ViewpointGain::ViewpointGain(const PlanningMaps& maps, const Vec3d& camera_W,
@@ -58,7 +83,13 @@ ViewpointGain::ViewpointGain(const PlanningMaps& maps, const Vec3d& camera_W,
   bins_.assign(size_t(bins), GainTerms{});
   const double half_vfov = std::atan(0.5 * K.height / K.fy);
   const double v = maps.measured->config().voxel_size_m;
-  std::unordered_set<Vec3i, BlockIndexHash> seen;
+  // Every ray ends within max range horizontally and max range × sin(half vertical FOV)
+  // vertically of the camera.
+  const Vec3d reach(config.max_range_m, config.max_range_m, config.max_range_m * std::sin(half_vfov));
+  SeenCells seen(voxelIndexOf(camera_W - reach, v), voxelIndexOf(camera_W + reach, v));
+  MapViewReader information(*maps.information);
+  CachedBlockAccess<TsdfVoxel> measured(maps.measured->layer());
+  CachedBlockAccess<PredictedVoxel> predicted(maps.predicted ? &maps.predicted->layer() : nullptr);
   for (int b = 0; b < bins; ++b) {
     const double az = (b + 0.5) * bin_rad_;
     for (int e = 0; e < config.elevation_rays; ++e) {
@@ -66,9 +97,11 @@ ViewpointGain::ViewpointGain(const PlanningMaps& maps, const Vec3d& camera_W,
       const Vec3d dir(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
       GainTerms& bin = bins_[size_t(b)];
       traverseCells(camera_W, camera_W + dir * config.max_range_m, v, [&](const Vec3i& c) {
-        const VoxelState info = maps.information->state(c);
-        if (seen.insert(c).second) {
-          const GainTerms g = voxelGainGiven(maps, c, info, config);
+        const VoxelState info = information.state(c);
+        if (seen.insert(c)) {
+          const TsdfVoxel* m = measured.voxel(c);
+          const bool measured_unknown = !m || maps.measured->stateOf(*m) == VoxelState::kUnknown;
+          const GainTerms g = voxelGainGiven(info, measured_unknown, predicted.voxel(c), config);
           bin.unknown += g.unknown;
           bin.unmeasured += g.unmeasured;
           bin.confidence += g.confidence;

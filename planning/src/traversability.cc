@@ -22,13 +22,14 @@ bool pointTraversable(const MapView& view, const Vec3d& p, const Vec3d& current,
   const double v = view.voxelSizeM();
   const Vec3i lo = voxelIndexOf(p - Vec3d::Constant(r), v), hi = voxelIndexOf(p + Vec3d::Constant(r), v);
   const double clear_sq = config.clearing_radius_m * config.clearing_radius_m;
+  MapViewReader reader(view);
   for (int z = lo.z(); z <= hi.z(); ++z) {
     for (int y = lo.y(); y <= hi.y(); ++y) {
       for (int x = lo.x(); x <= hi.x(); ++x) {
         const Vec3i i(x, y, z);
         const Vec3d c0 = i.cast<double>() * v, c1 = c0 + Vec3d::Constant(v);
         if ((c0 - p).cwiseMax(p - c1).cwiseMax(Vec3d::Zero()).squaredNorm() > r * r) continue;
-        const VoxelState s = view.state(i);
+        const VoxelState s = reader.state(i);
         if (s == VoxelState::kFree) continue;
         if (s == VoxelState::kUnknown) {
           const Vec3d c = 0.5 * (c0 + c1);

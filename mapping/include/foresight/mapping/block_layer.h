@@ -92,14 +92,17 @@ class BlockLayer {
 };
 
 /// Remembers the last block looked up: voxel loops in x-fastest order hit it 15 times in 16.
+/// A null layer (a map that does not exist) has no voxels.
 template <typename VoxelT>
 class CachedBlockAccess {
  public:
-  explicit CachedBlockAccess(const BlockLayer<VoxelT>& layer) : layer_(layer) {}
+  explicit CachedBlockAccess(const BlockLayer<VoxelT>& layer) : layer_(&layer) {}
+  explicit CachedBlockAccess(const BlockLayer<VoxelT>* layer) : layer_(layer) {}
   const VoxelT* voxel(const Vec3i& v) {
+    if (!layer_) return nullptr;
     const Vec3i b = blockIndexOf(v);
     if (!valid_ || b != last_index_) {
-      last_ = layer_.block(b);
+      last_ = layer_->block(b);
       last_index_ = b;
       valid_ = true;
     }
@@ -107,7 +110,7 @@ class CachedBlockAccess {
   }
 
  private:
-  const BlockLayer<VoxelT>& layer_;
+  const BlockLayer<VoxelT>* layer_;
   const Block<VoxelT>* last_ = nullptr;
   Vec3i last_index_ = Vec3i::Zero();
   bool valid_ = false;

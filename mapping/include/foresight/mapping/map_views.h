@@ -1,6 +1,7 @@
 #pragma once
 /// Map views (DESIGN.md §6, thesis Table 3.1): what one planning stage sees of the measured and
 /// predicted maps, and the six approaches that pick a view per stage.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,11 @@ class MapView : public VoxelStateQuery {
   VoxelState state(const Vec3i& voxel) const override;
   /// The state and which map gave it.
   VoxelState state(const Vec3i& voxel, VoxelSource* source) const;
+  /// The view's rule on a voxel's two map entries (null: not allocated); `predicted()` is
+  /// called only when the answer depends on the predicted map.
+  template <typename PredictedFn>
+  VoxelState resolve(const TsdfVoxel* measured, const PredictedFn& predicted,
+                     VoxelSource* source) const;
   /// Probability that the returned state is right: 1 for measured voxels, σ(|L|) for predicted
   /// ones, 0.5 for UNKNOWN.
   double confidence(const Vec3i& voxel) const;
@@ -48,6 +54,50 @@ class MapView : public VoxelStateQuery {
   const PredictedMap* predicted_;
   float min_abs_log_odds_;
 };
+
+/// Reads a view voxel by voxel along rays or through small spheres, looking each map's block up
+/// once per block instead of once per voxel (same answers as MapView::state).
+class MapViewReader {
+ public:
+  explicit MapViewReader(const MapView& view)
+      : view_(view),
+        measured_(view.measured().layer()),
+        predicted_(view.predicted() ? &view.predicted()->layer() : nullptr) {}
+  VoxelState state(const Vec3i& voxel, VoxelSource* source) {
+    return view_.resolve(measured_.voxel(voxel), [&] { return predicted_.voxel(voxel); }, source);
+  }
+  VoxelState state(const Vec3i& voxel) {
+    VoxelSource s;
+    return state(voxel, &s);
+  }
+
+ private:
+  const MapView& view_;
+  CachedBlockAccess<TsdfVoxel> measured_;
+  CachedBlockAccess<PredictedVoxel> predicted_;
+};
+
+template <typename PredictedFn>
+VoxelState MapView::resolve(const TsdfVoxel* measured, const PredictedFn& predicted,
+                            VoxelSource* source) const {
+  *source = VoxelSource::kNone;
+  if (kind_ != MapViewKind::kPredicted) {
+    const VoxelState m = measured ? measured_->stateOf(*measured) : VoxelState::kUnknown;
+    if (m != VoxelState::kUnknown || kind_ == MapViewKind::kMeasured) {
+      if (m != VoxelState::kUnknown) *source = VoxelSource::kMeasured;
+      return m;
+    }
+  }
+  const PredictedVoxel* p = predicted();
+  if (!p) return VoxelState::kUnknown;
+  const VoxelState s = PredictedMap::stateOf(*p);
+  if (s == VoxelState::kUnknown) return s;
+  if (kind_ == MapViewKind::kHierarchical2 && std::abs(p->log_odds) < min_abs_log_odds_) {
+    return VoxelState::kUnknown;
+  }
+  *source = VoxelSource::kPredicted;
+  return s;
+}
 
 /// A planning approach: the view for traversability checks and the view for information gain.
 struct Approach {

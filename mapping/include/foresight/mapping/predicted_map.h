@@ -98,6 +98,10 @@ class PredictedMap : public VoxelStateQuery {
 
   /// UNKNOWN if never fused, OCCUPIED if L > 0, else FREE.
   VoxelState state(const Vec3i& voxel) const override;
+  static VoxelState stateOf(const PredictedVoxel& v) {
+    if (!v.observed) return VoxelState::kUnknown;
+    return v.log_odds > 0.0f ? VoxelState::kOccupied : VoxelState::kFree;
+  }
   /// Majority class of the fused occupied predictions for OCCUPIED voxels, kEmpty for FREE,
   /// kUnknownLabel for UNKNOWN.
   uint8_t label(const Vec3i& voxel) const override;
