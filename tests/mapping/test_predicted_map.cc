@@ -184,16 +184,28 @@ TEST_P(ApproachViews, EveryViewReturnsTheStateOfItsDefinition) {
   int x = 0;
   for (M m : {M::kUnknown, M::kFree, M::kOccupied}) {
     for (P p : {P::kUnknown, P::kFreeWeak, P::kFreeSure, P::kOccWeak, P::kOccSure}) {
-      const Vec3i v(x++, 0, 0);
+      // Spread over several blocks (16 voxels), negative indices included, so the reader's
+      // block cache is exercised across block boundaries.
+      const Vec3i v(7 * x - 40, 17 * (x % 3) - 20, 0);
+      ++x;
       pair.set(v, m, p);
       cases.emplace_back(v, m, p);
     }
   }
   for (MapViewKind k : {a.traversability, a.information}) {
     const MapView view(k, &pair.measured, &pair.predicted);
-    for (const auto& [v, m, p] : cases) {
-      EXPECT_EQ(view.state(v), expected(k, m, p))
-          << a.name << " " << mapViewName(k) << " m=" << int(m) << " p=" << int(p);
+    MapViewReader reader(view);
+    for (int pass = 0; pass < 2; ++pass) {  // forwards, then backwards through the blocks
+      for (size_t i = 0; i < cases.size(); ++i) {
+        const auto& [v, m, p] = cases[pass == 0 ? i : cases.size() - 1 - i];
+        VoxelSource src_view, src_reader;
+        EXPECT_EQ(view.state(v, &src_view), expected(k, m, p))
+            << a.name << " " << mapViewName(k) << " m=" << int(m) << " p=" << int(p);
+        EXPECT_EQ(reader.state(v, &src_reader), expected(k, m, p)) << "reader, " << mapViewName(k);
+        EXPECT_EQ(src_reader, src_view);
+        // A neighbour nobody wrote: UNKNOWN in every view, through both paths.
+        EXPECT_EQ(reader.state(v + Vec3i(0, 0, 1)), VoxelState::kUnknown);
+      }
     }
   }
 }
