@@ -143,22 +143,21 @@ void RgbdCamera::renderInto(const Transform& T_W_C, uint64_t noise_seed, uint64_
 
   const DepthNoiseModel noise(config_.noise);
   const Hash64Prefix frame_hash(noise_seed, frame_index);
-  // Writes the result of the ray through (u, v) with world direction d (camera z = 1).
-  auto shade = [&](int u, int v, float t, unsigned geom, const Vec3f& d, float ngx, float ngy,
-                   float ngz) {
-    auto invalid = [&] {
-      frame.depth.at(u, v) = 0.0f;
-      frame.color.at(u, v) = Rgb{};
-      frame.labels.at(u, v) = kUnknownLabel;
-      frame.object_ids.at(u, v) = -1;
-    };
-    if (geom == RTC_INVALID_GEOMETRY_ID || !(t < tfar)) return invalid();
+  auto invalid = [&](int u, int v) {
+    frame.depth.at(u, v) = 0.0f;
+    frame.color.at(u, v) = Rgb{};
+    frame.labels.at(u, v) = kUnknownLabel;
+    frame.object_ids.at(u, v) = -1;
+  };
+  // |cos| of the incidence angle of a ray with direction d (camera z = 1) on normal n.
+  auto incidence = [](const Vec3f& d, float ngx, float ngy, float ngz) {
     const Vec3f n(ngx, ngy, ngz);
     const float nd = n.squaredNorm() * d.squaredNorm();
-    const float cos_inc = nd > 0.0f ? std::abs(n.dot(d)) / std::sqrt(nd) : 1.0f;
-    const uint64_t pixel = uint64_t(v) * uint64_t(K.width) + uint64_t(u);
-    const float depth = noise.apply(t, cos_inc, frame_hash, pixel);
-    if (depth <= 0.0f || depth >= tfar) return invalid();
+    return nd > 0.0f ? std::abs(n.dot(d)) / std::sqrt(nd) : 1.0f;
+  };
+  // Writes a hit's pixel; `depth` is the noisy depth (0: dropped).
+  auto write = [&](int u, int v, float depth, unsigned geom, float cos_inc) {
+    if (depth <= 0.0f || depth >= tfar) return invalid(u, v);
     frame.depth.at(u, v) = depth;
     const Rgb c = impl.colors[geom];
     const float s = 0.35f + 0.65f * cos_inc;
@@ -166,6 +165,7 @@ void RgbdCamera::renderInto(const Transform& T_W_C, uint64_t noise_seed, uint64_
     frame.labels.at(u, v) = impl.labels[geom];
     frame.object_ids.at(u, v) = int32_t(geom);
   };
+  auto pixelIndex = [&](int u, int v) { return uint64_t(v) * uint64_t(K.width) + uint64_t(u); };
 
   auto traceTile = [&](int tile) {
     // Embree wants flush-to-zero and denormals-are-zero on every tracing thread: denormal
@@ -199,10 +199,26 @@ void RgbdCamera::renderInto(const Transform& T_W_C, uint64_t noise_seed, uint64_
         rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
       }
       rtcIntersect16(valid, impl.scene, &context, &rh);
+      // The packet's hits are noised together (one call, no per-pixel calls), then written.
+      float depth[16], cosine[16];
+      uint64_t pixel[16];
+      int lane[16], hits = 0;
       for (int k = 0; k < 16; ++k) {
         if (!valid[k]) continue;
-        shade(u0 + k % kTile, v0 + k / kTile, rh.ray.tfar[k], rh.hit.geomID[k], dirs[k],
-              rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]);
+        const int u = u0 + k % kTile, v = v0 + k / kTile;
+        if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID || !(rh.ray.tfar[k] < tfar)) {
+          invalid(u, v);
+          continue;
+        }
+        depth[hits] = rh.ray.tfar[k];
+        cosine[hits] = incidence(dirs[k], rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]);
+        pixel[hits] = pixelIndex(u, v);
+        lane[hits++] = k;
+      }
+      noise.apply(hits, depth, cosine, pixel, frame_hash);
+      for (int i = 0; i < hits; ++i) {
+        const int k = lane[i];
+        write(u0 + k % kTile, v0 + k / kTile, depth[i], rh.hit.geomID[k], cosine[i]);
       }
     } else {
       for (int k = 0; k < 16; ++k) {
@@ -224,7 +240,13 @@ void RgbdCamera::renderInto(const Transform& T_W_C, uint64_t noise_seed, uint64_
         rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
         rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
         rtcIntersect1(impl.scene, &context, &rh);
-        shade(u, v, rh.ray.tfar, rh.hit.geomID, d, rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
+        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID || !(rh.ray.tfar < tfar)) {
+          invalid(u, v);
+          continue;
+        }
+        const float cos_inc = incidence(d, rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
+        write(u, v, noise.apply(rh.ray.tfar, cos_inc, frame_hash, pixelIndex(u, v)), rh.hit.geomID,
+              cos_inc);
       }
     }
   };

@@ -7,6 +7,7 @@
 #include "foresight/common/random.h"
 #include "analytic_scenes.h"
 #include "foresight/scenes/primitives.h"
+#include "foresight/sim/depth_noise.h"
 #include "foresight/sim/rgbd_camera.h"
 
 namespace foresight {
@@ -216,6 +217,38 @@ TEST(DepthNoise, HashedNormalsHaveTheGaussiansMomentsAndTails) {
   EXPECT_NEAR(double(beyond1) / kN, 0.317311, 0.002);
   EXPECT_NEAR(double(beyond2) / kN, 0.0455003, 0.0008);
   EXPECT_NEAR(double(beyond3) / kN, 0.0026998, 0.0002);
+}
+
+TEST(DepthNoise, ThePacketCallEqualsThePerPixelCall) {
+  // Depths including invalid ones, incidences across the dropout band, scattered pixel indices.
+  Rng rng(12);
+  constexpr int kN = 4096;
+  std::vector<float> depth(kN), cosine(kN);
+  std::vector<uint64_t> pixel(kN);
+  for (int i = 0; i < kN; ++i) {
+    depth[size_t(i)] = i % 17 == 0 ? 0.0f : float(rng.uniform(0.05, 6.0));
+    cosine[size_t(i)] = float(rng.uniform(0.0, 1.0));
+    pixel[size_t(i)] = uint64_t(rng.uniformInt(0, 640 * 480 - 1));
+  }
+  for (bool enabled : {true, false}) {
+    DepthNoiseConfig c;
+    c.enabled = enabled;
+    const DepthNoiseModel model(c);
+    const Hash64Prefix frame(3, 41);
+    std::vector<float> batch = depth;
+    model.apply(kN, batch.data(), cosine.data(), pixel.data(), frame);
+    int dropped = 0;
+    for (int i = 0; i < kN; ++i) {
+      const float one = model.apply(depth[size_t(i)], double(cosine[size_t(i)]), frame, pixel[size_t(i)]);
+      ASSERT_EQ(batch[size_t(i)], one) << "pixel " << i;  // bit-identical
+      dropped += depth[size_t(i)] > 0 && one == 0.0f;
+    }
+    if (enabled) {
+      EXPECT_GT(dropped, 100) << "the dropout band was exercised";
+    } else {
+      EXPECT_EQ(batch, depth);
+    }
+  }
 }
 
 TEST(RgbdCamera, DropsPixelsAtGrazingIncidence) {

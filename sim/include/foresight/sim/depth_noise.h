@@ -39,8 +39,15 @@ class DepthNoiseModel {
   /// surface normal. Returns 0 for a dropped pixel.
   float apply(float depth_m, double cos_incidence, const Hash64Prefix& frame_hash,
               uint64_t pixel) const;
+  /// The same for n pixels in place (depth ≤ 0 is left alone), pixel i's noisy depth equal to
+  /// apply(depth_m[i], cos_incidence[i], frame_hash, pixel[i]): one loop without calls, so
+  /// the pixels' arithmetic overlaps (the camera noises each 16-ray packet at once).
+  void apply(int n, float* depth_m, const float* cos_incidence, const uint64_t* pixel,
+             const Hash64Prefix& frame_hash) const;
 
  private:
+  float noisy(float depth_m, double cos_incidence, uint64_t h, const float* cosines) const;
+
   DepthNoiseConfig config_;
   double cos_dropout_start_;
 };
