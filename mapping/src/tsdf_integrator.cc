@@ -200,9 +200,11 @@ void surfacePointPass(const RgbdFrame& frame, const CameraIntrinsics& K,
   std::vector<float> xs(size_t(K.width));
   for (int u = 0; u < K.width; ++u) xs[size_t(u)] = float((u + 0.5 - K.cx) / K.fx);
   parallelFor(threads, [&](int k) {
-    for (int j = 0; j < threads; ++j) {
-      updates[size_t(k * threads + j)].reserve(size_t(K.width * K.height / threads / threads / 4));
-    }
+    // Filled locally and moved out at the end: the producers' vector headers side by side in
+    // `updates` shared cache lines, and every push_back bounced them between the cores.
+    std::vector<std::vector<SurfaceUpdate>> mine(static_cast<size_t>(threads));
+    std::vector<std::pair<Vec3i, SurfaceUpdate>> mine_missing;
+    for (auto& list : mine) list.reserve(size_t(K.width * K.height / threads / threads / 4));
     for (int pv = K.height * k / threads; pv < K.height * (k + 1) / threads; ++pv) {
       if (pv % kSurfaceRowStride != 0) continue;
       Vec3i last_voxel(std::numeric_limits<int>::min(), 0, 0);
@@ -232,12 +234,14 @@ void surfacePointPass(const RgbdFrame& frame, const CameraIntrinsics& K,
         const float sdf = n_W.dot(c_W - p_W);
         const SurfaceUpdate u{block, localLinearIndex(voxel), owner, sdf, d, pixelColor(frame, pu, pv)};
         if (block) {
-          updates[size_t(k * threads + owner)].push_back(u);
+          mine[size_t(owner)].push_back(u);
         } else {
-          missing[size_t(k)].emplace_back(voxel, u);
+          mine_missing.emplace_back(voxel, u);
         }
       }
     }
+    for (int j = 0; j < threads; ++j) updates[size_t(k * threads + j)] = std::move(mine[size_t(j)]);
+    missing[size_t(k)] = std::move(mine_missing);
   });
   for (auto& list : missing) {  // rare: points in blocks no ray walk reached
     for (auto& [voxel, u] : list) u.block = map->layer().allocateBlock(blockIndexOf(voxel));
