@@ -135,7 +135,9 @@ planner:                           # RRT*-inspired informative planner (DESIGN.m
   max_height_m: 2.0
   min_value: 1.0                   # gain per second below which the vehicle turns / backtracks
   max_tree_nodes: 400
-  safety_margin_m: 0.15            # checked radius = simulator.vehicle.collision_radius_m + this
+  safety_margin_m: 0.15            # checked radius = simulator.vehicle.collision_radius_m + this;
+                                   #   within this distance of the vehicle the margin ramps in
+                                   #   from 0, so a vehicle found inside it can still leave
   clearing_radius_m: 1.0           # unknown counts as free this close to the vehicle; with the
                                    #   camera 0.3 m ahead of the body, 0.2 m never lets it start
   limits:                          # thesis Table 4.3
