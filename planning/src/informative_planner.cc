@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 
 #include "foresight/common/check.h"
 
@@ -186,6 +187,14 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
                                          const PlanningMaps& maps) {
   FORESIGHT_CHECK(maps.measured && maps.traversability && maps.information,
                   "planning needs the measured map and both views");
+  // The executed child's subtree is re-rooted and re-checked here, on the maps of this
+  // decision: done at the last decision, its gains were those from before the segment was
+  // flown, and the planner kept choosing branches whose space it had just seen.
+  if (executed_child_ >= 0) {
+    const Node c = nodes_[size_t(executed_child_)];
+    keepSubtree(executed_child_, c.position, c.segment.endYaw(), maps);
+    executed_child_ = -1;
+  }
   if (nodes_.empty() || (nodes_.front().position - position).norm() > 1e-3) {
     keepSubtree(-1, position, yaw, maps);
   }
@@ -216,7 +225,7 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
     d.gain = c.gain;
     history_.push_back(position);
     rotations_without_gain_ = 0;
-    keepSubtree(child, c.position, c.segment.endYaw(), maps);
+    executed_child_ = child;  // its subtree is kept, re-checked at the next decision
     return d;
   }
   // Nothing worth flying: turn in place a quarter, four times, then go back one viewpoint.
@@ -227,11 +236,18 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
     keepSubtree(-1, position, d.segment.endYaw(), maps);
     return d;
   }
+  // Back along the flown path: each leg is the reverse of an executed explore segment (the
+  // vehicle stands where that segment ended), so it is checked as flown space: no OCCUPIED voxel
+  // within the collision radius, UNKNOWN allowed (the body swept it), no safety margin. The
+  // full check refused most legs: the clearing radius that let the segment start no longer
+  // covers its far end, and surfaces measured since may sit inside the margin.
+  TraversabilityConfig flown = config_.traversability;
+  flown.safety_margin_m = 0.0;
+  flown.clearing_radius_m = std::numeric_limits<double>::infinity();
   while (!history_.empty()) {
     const Vec3d back = history_.back();
     history_.pop_back();
-    if (traversableFraction(*maps.traversability, position, back, position,
-                            config_.traversability) < 1.0) {
+    if (traversableFraction(*maps.traversability, position, back, position, flown) < 1.0) {
       continue;
     }
     d.kind = PlannerDecision::Kind::kBacktrack;

@@ -26,9 +26,10 @@ ForesightConfig regressionConfig(const std::string& approach, GainSet gain = Gai
   return c;
 }
 
-// Coverage floors: measured at 60 s on this scene (conventional 0.783; with the shipped UNet2d:
-// conservative 0.863, conservative with the SSC gain 0.867; see the issue notes) minus a margin
-// for legitimate changes of the planner or the network. A 60 s episode is sensitive to the
+// Coverage floors: measured at 60 s on this scene (conventional 0.811; with the shipped UNet2d:
+// conservative 0.858, conservative with the SSC gain 0.855; see the issue notes) minus a margin
+// for legitimate changes of the planner or the network. (Before the planner re-valued its kept
+// tree on the current maps: 0.783, 0.863, 0.867.) A 60 s episode is sensitive to the
 // noise draw alone: the new depth-noise generator moved conventional from 0.878 to 0.783 and the
 // SSC gain from 0.814 to 0.867 (same model, another realisation).
 void checkEpisode(const std::string& approach, double coverage_floor,

@@ -253,6 +253,90 @@ TEST(InformativePlanner, LeavesASpotFoundInsideItsMargin) {
   EXPECT_LT(d.segment.end().x(), at.x() - 0.4) << "away from the wall";
 }
 
+// Everything within reach known: free inside 22 x 22 x 2.4 m, closed by floor, ceiling and walls.
+void knownRoom(TsdfMap* m) {
+  setMeasured(m, vox(-11, -11, -0.05), vox(11, 11, 2.35), VoxelState::kFree);
+  setMeasured(m, vox(-11.1, -11.1, -0.2), vox(11.1, 11.1, -0.1), VoxelState::kOccupied);
+  setMeasured(m, vox(-11.1, -11.1, 2.4), vox(11.1, 11.1, 2.5), VoxelState::kOccupied);
+  for (double s : {-11.1, 11.1}) {
+    setMeasured(m, vox(s, -11.1, -0.2), vox(s, 11.1, 2.5), VoxelState::kOccupied);
+    setMeasured(m, vox(-11.1, s, -0.2), vox(11.1, s, 2.5), VoxelState::kOccupied);
+  }
+}
+
+TEST(InformativePlanner, BacktracksAlongTheFlownPathWhereTheFullCheckNoLongerPasses) {
+  // 1. Explore one segment A -> B in the hall (unknown beyond x = 2.5 m).
+  Hall hall(Vec3d(1, 0, 0));
+  const MapView hall_view(MapViewKind::kMeasured, &hall.measured, nullptr);
+  const CameraIntrinsics K = CameraIntrinsics::fromHorizontalFov(640, 480, M_PI / 2);
+  InformativePlanner planner(PlannerConfig{}, K, 7);
+  const Vec3d A(0, 0, 1.2);
+  const PlannerDecision first = planner.plan(A, 0, {&hall.measured, nullptr, &hall_view, &hall_view});
+  ASSERT_EQ(first.kind, PlannerDecision::Kind::kExplore);
+  const Vec3d B = first.segment.end();
+  // 2. Now everything in reach is known (nothing to gain), and a surface measured since sits
+  //    0.15-0.2 m beside the flown leg's middle: inside the 0.25 m check, outside the 0.1 m body.
+  TsdfMap known{TsdfMapConfig{}};
+  knownRoom(&known);
+  const Vec3d mid = 0.5 * (A + B), side = Vec3d(-(B - A).y(), (B - A).x(), 0).normalized();
+  const Vec3i wall = voxelIndexOf(mid + 0.22 * side, kV);
+  setMeasured(&known, wall, wall, VoxelState::kOccupied);
+  const Vec3d lo = wall.cast<double>() * kV, hi = lo + Vec3d::Constant(kV);
+  const double gap = [&] {  // the voxel's distance from the leg, sampled finely
+    double g = 1e9;
+    for (int i = 0; i <= 1000; ++i) {
+      const Vec3d q = A + (B - A) * (i / 1000.0);
+      g = std::min(g, (lo - q).cwiseMax(q - hi).cwiseMax(Vec3d::Zero()).norm());
+    }
+    return g;
+  }();
+  ASSERT_GT(gap, 0.1);
+  ASSERT_LT(gap, 0.25);
+  const MapView view(MapViewKind::kMeasured, &known, nullptr);
+  const PlanningMaps maps{&known, nullptr, &view, &view};
+  ASSERT_LT(traversableFraction(view, B, A, B, TraversabilityConfig{}), 1.0) << "the full check fails";
+  // 3. Nothing worth flying at B: four quarter turns, then back to A along the flown leg. (The
+  //    subtree kept from step 1 is valued on these maps; with its gains from step 1 the first
+  //    decision here flew on into space already known.)
+  double yaw = first.segment.endYaw();
+  for (int k = 0; k < 4; ++k) {
+    const PlannerDecision d = planner.plan(B, yaw, maps);
+    ASSERT_EQ(d.kind, PlannerDecision::Kind::kRotate) << k << ", gain " << d.gain.unknown;
+    yaw = d.segment.endYaw();
+  }
+  const PlannerDecision back = planner.plan(B, yaw, maps);
+  ASSERT_EQ(back.kind, PlannerDecision::Kind::kBacktrack);
+  EXPECT_TRUE(back.segment.end().isApprox(A));
+  // The history is spent: at A, after four more turns, there is nothing left to do.
+  yaw = back.segment.endYaw();
+  for (int k = 0; k < 4; ++k) yaw = planner.plan(A, yaw, maps).segment.endYaw();
+  EXPECT_EQ(planner.plan(A, yaw, maps).kind, PlannerDecision::Kind::kDone);
+}
+
+TEST(InformativePlanner, DoesNotBacktrackThroughAnObstacleOnTheFlownLeg) {
+  // As above, but the surface measured since is on the leg itself (within the body radius).
+  Hall hall(Vec3d(1, 0, 0));
+  const MapView hall_view(MapViewKind::kMeasured, &hall.measured, nullptr);
+  InformativePlanner planner(PlannerConfig{}, CameraIntrinsics::fromHorizontalFov(640, 480, M_PI / 2), 7);
+  const Vec3d A(0, 0, 1.2);
+  const PlannerDecision first = planner.plan(A, 0, {&hall.measured, nullptr, &hall_view, &hall_view});
+  ASSERT_EQ(first.kind, PlannerDecision::Kind::kExplore);
+  const Vec3d B = first.segment.end();
+  TsdfMap known{TsdfMapConfig{}};
+  knownRoom(&known);
+  const Vec3i block = voxelIndexOf(0.5 * (A + B), kV);
+  setMeasured(&known, block, block, VoxelState::kOccupied);
+  const MapView view(MapViewKind::kMeasured, &known, nullptr);
+  const PlanningMaps maps{&known, nullptr, &view, &view};
+  double yaw = first.segment.endYaw();
+  PlannerDecision d;
+  for (int k = 0; k < 5; ++k) {
+    d = planner.plan(B, yaw, maps);
+    yaw = d.segment.endYaw();
+  }
+  EXPECT_EQ(d.kind, PlannerDecision::Kind::kDone);
+}
+
 TEST(InformativePlanner, SameSeedSameDecisions) {
   Hall hall(Vec3d(0, 1, 0));
   const MapView view(MapViewKind::kMeasured, &hall.measured, nullptr);

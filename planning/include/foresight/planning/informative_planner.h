@@ -78,8 +78,11 @@ class InformativePlanner {
   CameraIntrinsics intrinsics_;
   Rng rng_;
   std::vector<Node> nodes_;  ///< nodes_[0] is the root
-  std::vector<Vec3d> history_;  ///< executed viewpoints, for backtracking
+  /// Start points of the executed explore segments: with the current position, the flown
+  /// path, which backtracking retraces leg by leg.
+  std::vector<Vec3d> history_;
   int rotations_without_gain_ = 0;
+  int executed_child_ = -1;  ///< the root's child executed last, until the next decision
 };
 
 }  // namespace foresight
