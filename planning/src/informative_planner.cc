@@ -236,18 +236,23 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
     keepSubtree(-1, position, d.segment.endYaw(), maps);
     return d;
   }
-  // Back along the flown path: each leg is the reverse of an executed explore segment (the
-  // vehicle stands where that segment ended), so it is checked as flown space: no OCCUPIED voxel
-  // within the collision radius, UNKNOWN allowed (the body swept it), no safety margin. The
-  // full check refused most legs: the clearing radius that let the segment start no longer
-  // covers its far end, and surfaces measured since may sit inside the margin.
+  // Back along the flown path. The line to the last history point is the reverse of an
+  // executed explore segment (the vehicle stands where that segment ended, or where a backtrack
+  // to it ended), so it is checked as flown space: no OCCUPIED voxel within the collision
+  // radius, UNKNOWN allowed (the body swept it), no safety margin. The full check refused most
+  // such legs: the clearing radius that let the segment start no longer covers its far end, and
+  // surfaces measured since may sit inside the margin. If that leg is blocked, any line to an
+  // earlier point is a shortcut nobody flew: the full check.
   TraversabilityConfig flown = config_.traversability;
   flown.safety_margin_m = 0.0;
   flown.clearing_radius_m = std::numeric_limits<double>::infinity();
+  bool retrace = true;
   while (!history_.empty()) {
     const Vec3d back = history_.back();
     history_.pop_back();
-    if (traversableFraction(*maps.traversability, position, back, position, flown) < 1.0) {
+    const TraversabilityConfig& check = retrace ? flown : config_.traversability;
+    retrace = false;
+    if (traversableFraction(*maps.traversability, position, back, position, check) < 1.0) {
       continue;
     }
     d.kind = PlannerDecision::Kind::kBacktrack;

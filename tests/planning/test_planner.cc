@@ -2,6 +2,7 @@
 // decisions on analytic maps.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_set>
 
@@ -335,6 +336,46 @@ TEST(InformativePlanner, DoesNotBacktrackThroughAnObstacleOnTheFlownLeg) {
     yaw = d.segment.endYaw();
   }
   EXPECT_EQ(d.kind, PlannerDecision::Kind::kDone);
+}
+
+// Distance from p to the segment a-b.
+double segmentDistance(const Vec3d& p, const Vec3d& a, const Vec3d& b) {
+  const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+  return (a + t * (b - a) - p).norm();
+}
+
+TEST(InformativePlanner, AShortcutPastABlockedLegGetsTheFullCheck) {
+  // Two explore segments A -> B -> C; then the leg C -> B is blocked (an obstacle on it) and the
+  // straight line C -> A, which nobody flew, crosses unknown space: no backtrack at all.
+  Hall hall(Vec3d(1, 0, 0));
+  const MapView hall_view(MapViewKind::kMeasured, &hall.measured, nullptr);
+  const PlanningMaps hall_maps{&hall.measured, nullptr, &hall_view, &hall_view};
+  InformativePlanner planner(PlannerConfig{}, CameraIntrinsics::fromHorizontalFov(640, 480, M_PI / 2), 7);
+  const Vec3d A(0, 0, 1.2);
+  const PlannerDecision ab = planner.plan(A, 0, hall_maps);
+  ASSERT_EQ(ab.kind, PlannerDecision::Kind::kExplore);
+  const Vec3d B = ab.segment.end();
+  const PlannerDecision bc = planner.plan(B, ab.segment.endYaw(), hall_maps);
+  ASSERT_EQ(bc.kind, PlannerDecision::Kind::kExplore);
+  const Vec3d C = bc.segment.end();
+  TsdfMap known{TsdfMapConfig{}};
+  knownRoom(&known);
+  const Vec3i block = voxelIndexOf(B + 0.3 * (C - B), kV);
+  setMeasured(&known, block, block, VoxelState::kOccupied);
+  const Vec3d block_centre = (block.cast<double>() + Vec3d::Constant(0.5)) * kV;
+  ASSERT_GT(segmentDistance(block_centre, C, A), 0.35) << "only the unknown gap blocks the shortcut";
+  const Vec3d gap = 0.5 * (C + A);  // unknown, more than the clearing radius from C
+  ASSERT_GT((gap - C).norm(), 1.2);
+  const_cast<TsdfVoxel*>(known.layer().voxel(voxelIndexOf(gap, kV)))->weight = 0;
+  const MapView view(MapViewKind::kMeasured, &known, nullptr);
+  const PlanningMaps maps{&known, nullptr, &view, &view};
+  double yaw = bc.segment.endYaw();
+  PlannerDecision d;
+  for (int k = 0; k < 5; ++k) {
+    d = planner.plan(C, yaw, maps);
+    yaw = d.segment.endYaw();
+  }
+  EXPECT_EQ(d.kind, PlannerDecision::Kind::kDone) << "ended at " << d.segment.end().transpose();
 }
 
 TEST(InformativePlanner, SameSeedSameDecisions) {
