@@ -265,16 +265,25 @@ void knownRoom(TsdfMap* m) {
   }
 }
 
+// The planner after one explore segment A -> B in the hall (unknown beyond x = 2.5 m).
+struct FlownOnce {
+  Hall hall{Vec3d(1, 0, 0)};
+  MapView view{MapViewKind::kMeasured, &hall.measured, nullptr};
+  InformativePlanner planner{PlannerConfig{}, CameraIntrinsics::fromHorizontalFov(640, 480, M_PI / 2), 7};
+  const Vec3d A{0, 0, 1.2};
+  PlannerDecision first;
+  FlownOnce() { first = planner.plan(A, 0, maps()); }
+  PlanningMaps maps() const { return {&hall.measured, nullptr, &view, &view}; }
+  Vec3d B() const { return first.segment.end(); }
+};
+
 TEST(InformativePlanner, BacktracksAlongTheFlownPathWhereTheFullCheckNoLongerPasses) {
-  // 1. Explore one segment A -> B in the hall (unknown beyond x = 2.5 m).
-  Hall hall(Vec3d(1, 0, 0));
-  const MapView hall_view(MapViewKind::kMeasured, &hall.measured, nullptr);
-  const CameraIntrinsics K = CameraIntrinsics::fromHorizontalFov(640, 480, M_PI / 2);
-  InformativePlanner planner(PlannerConfig{}, K, 7);
-  const Vec3d A(0, 0, 1.2);
-  const PlannerDecision first = planner.plan(A, 0, {&hall.measured, nullptr, &hall_view, &hall_view});
-  ASSERT_EQ(first.kind, PlannerDecision::Kind::kExplore);
-  const Vec3d B = first.segment.end();
+  // 1. Explore one segment A -> B.
+  FlownOnce f;
+  ASSERT_EQ(f.first.kind, PlannerDecision::Kind::kExplore);
+  InformativePlanner& planner = f.planner;
+  const Vec3d A = f.A, B = f.B();
+  const PlannerDecision& first = f.first;
   // 2. Now everything in reach is known (nothing to gain), and a surface measured since sits
   //    0.15-0.2 m beside the flown leg's middle: inside the 0.25 m check, outside the 0.1 m body.
   TsdfMap known{TsdfMapConfig{}};
@@ -316,13 +325,11 @@ TEST(InformativePlanner, BacktracksAlongTheFlownPathWhereTheFullCheckNoLongerPas
 
 TEST(InformativePlanner, DoesNotBacktrackThroughAnObstacleOnTheFlownLeg) {
   // As above, but the surface measured since is on the leg itself (within the body radius).
-  Hall hall(Vec3d(1, 0, 0));
-  const MapView hall_view(MapViewKind::kMeasured, &hall.measured, nullptr);
-  InformativePlanner planner(PlannerConfig{}, CameraIntrinsics::fromHorizontalFov(640, 480, M_PI / 2), 7);
-  const Vec3d A(0, 0, 1.2);
-  const PlannerDecision first = planner.plan(A, 0, {&hall.measured, nullptr, &hall_view, &hall_view});
-  ASSERT_EQ(first.kind, PlannerDecision::Kind::kExplore);
-  const Vec3d B = first.segment.end();
+  FlownOnce f;
+  ASSERT_EQ(f.first.kind, PlannerDecision::Kind::kExplore);
+  InformativePlanner& planner = f.planner;
+  const Vec3d A = f.A, B = f.B();
+  const PlannerDecision& first = f.first;
   TsdfMap known{TsdfMapConfig{}};
   knownRoom(&known);
   const Vec3i block = voxelIndexOf(0.5 * (A + B), kV);
@@ -347,15 +354,11 @@ double segmentDistance(const Vec3d& p, const Vec3d& a, const Vec3d& b) {
 TEST(InformativePlanner, AShortcutPastABlockedLegGetsTheFullCheck) {
   // Two explore segments A -> B -> C; then the leg C -> B is blocked (an obstacle on it) and the
   // straight line C -> A, which nobody flew, crosses unknown space: no backtrack at all.
-  Hall hall(Vec3d(1, 0, 0));
-  const MapView hall_view(MapViewKind::kMeasured, &hall.measured, nullptr);
-  const PlanningMaps hall_maps{&hall.measured, nullptr, &hall_view, &hall_view};
-  InformativePlanner planner(PlannerConfig{}, CameraIntrinsics::fromHorizontalFov(640, 480, M_PI / 2), 7);
-  const Vec3d A(0, 0, 1.2);
-  const PlannerDecision ab = planner.plan(A, 0, hall_maps);
-  ASSERT_EQ(ab.kind, PlannerDecision::Kind::kExplore);
-  const Vec3d B = ab.segment.end();
-  const PlannerDecision bc = planner.plan(B, ab.segment.endYaw(), hall_maps);
+  FlownOnce f;
+  ASSERT_EQ(f.first.kind, PlannerDecision::Kind::kExplore);
+  InformativePlanner& planner = f.planner;
+  const Vec3d A = f.A, B = f.B();
+  const PlannerDecision bc = planner.plan(B, f.first.segment.endYaw(), f.maps());
   ASSERT_EQ(bc.kind, PlannerDecision::Kind::kExplore);
   const Vec3d C = bc.segment.end();
   TsdfMap known{TsdfMapConfig{}};
