@@ -265,32 +265,44 @@ void knownRoom(TsdfMap* m) {
   }
 }
 
-// The planner after one explore segment A -> B in the hall (unknown beyond x = 2.5 m).
+// The planner after one explore segment A -> B in the hall (unknown beyond x = 2.5 m), and a
+// second map for what comes after: everything in reach known (knownRoom), which a test edits.
 struct FlownOnce {
   Hall hall{Vec3d(1, 0, 0)};
   MapView view{MapViewKind::kMeasured, &hall.measured, nullptr};
+  TsdfMap known{TsdfMapConfig{}};
+  MapView known_view{MapViewKind::kMeasured, &known, nullptr};
   InformativePlanner planner{PlannerConfig{}, CameraIntrinsics::fromHorizontalFov(640, 480, M_PI / 2), 7};
   const Vec3d A{0, 0, 1.2};
   PlannerDecision first;
-  FlownOnce() { first = planner.plan(A, 0, maps()); }
-  PlanningMaps maps() const { return {&hall.measured, nullptr, &view, &view}; }
+  FlownOnce() {
+    first = planner.plan(A, 0, hallMaps());
+    knownRoom(&known);
+  }
+  PlanningMaps hallMaps() const { return {&hall.measured, nullptr, &view, &view}; }
+  PlanningMaps knownMaps() const { return {&known, nullptr, &known_view, &known_view}; }
   Vec3d B() const { return first.segment.end(); }
+  /// Plans `n` times from `at` on the known map, each decision starting at the last one's yaw.
+  PlannerDecision planRepeatedly(const Vec3d& at, double yaw, int n) {
+    PlannerDecision d;
+    for (int k = 0; k < n; ++k) {
+      d = planner.plan(at, yaw, knownMaps());
+      yaw = d.segment.endYaw();
+    }
+    return d;
+  }
 };
 
 TEST(InformativePlanner, BacktracksAlongTheFlownPathWhereTheFullCheckNoLongerPasses) {
   // 1. Explore one segment A -> B.
   FlownOnce f;
   ASSERT_EQ(f.first.kind, PlannerDecision::Kind::kExplore);
-  InformativePlanner& planner = f.planner;
   const Vec3d A = f.A, B = f.B();
-  const PlannerDecision& first = f.first;
   // 2. Now everything in reach is known (nothing to gain), and a surface measured since sits
   //    0.15-0.2 m beside the flown leg's middle: inside the 0.25 m check, outside the 0.1 m body.
-  TsdfMap known{TsdfMapConfig{}};
-  knownRoom(&known);
   const Vec3d mid = 0.5 * (A + B), side = Vec3d(-(B - A).y(), (B - A).x(), 0).normalized();
   const Vec3i wall = voxelIndexOf(mid + 0.22 * side, kV);
-  setMeasured(&known, wall, wall, VoxelState::kOccupied);
+  setMeasured(&f.known, wall, wall, VoxelState::kOccupied);
   const Vec3d lo = wall.cast<double>() * kV, hi = lo + Vec3d::Constant(kV);
   const double gap = [&] {  // the voxel's distance from the leg, sampled finely
     double g = 1e9;
@@ -302,47 +314,31 @@ TEST(InformativePlanner, BacktracksAlongTheFlownPathWhereTheFullCheckNoLongerPas
   }();
   ASSERT_GT(gap, 0.1);
   ASSERT_LT(gap, 0.25);
-  const MapView view(MapViewKind::kMeasured, &known, nullptr);
-  const PlanningMaps maps{&known, nullptr, &view, &view};
-  ASSERT_LT(traversableFraction(view, B, A, B, TraversabilityConfig{}), 1.0) << "the full check fails";
+  ASSERT_LT(traversableFraction(f.known_view, B, A, B, TraversabilityConfig{}), 1.0)
+      << "the full check fails";
   // 3. Nothing worth flying at B: four quarter turns, then back to A along the flown leg. (The
   //    subtree kept from step 1 is valued on these maps; with its gains from step 1 the first
   //    decision here flew on into space already known.)
-  double yaw = first.segment.endYaw();
+  double yaw = f.first.segment.endYaw();
   for (int k = 0; k < 4; ++k) {
-    const PlannerDecision d = planner.plan(B, yaw, maps);
+    const PlannerDecision d = f.planner.plan(B, yaw, f.knownMaps());
     ASSERT_EQ(d.kind, PlannerDecision::Kind::kRotate) << k << ", gain " << d.gain.unknown;
     yaw = d.segment.endYaw();
   }
-  const PlannerDecision back = planner.plan(B, yaw, maps);
+  const PlannerDecision back = f.planner.plan(B, yaw, f.knownMaps());
   ASSERT_EQ(back.kind, PlannerDecision::Kind::kBacktrack);
   EXPECT_TRUE(back.segment.end().isApprox(A));
   // The history is spent: at A, after four more turns, there is nothing left to do.
-  yaw = back.segment.endYaw();
-  for (int k = 0; k < 4; ++k) yaw = planner.plan(A, yaw, maps).segment.endYaw();
-  EXPECT_EQ(planner.plan(A, yaw, maps).kind, PlannerDecision::Kind::kDone);
+  EXPECT_EQ(f.planRepeatedly(A, back.segment.endYaw(), 5).kind, PlannerDecision::Kind::kDone);
 }
 
 TEST(InformativePlanner, DoesNotBacktrackThroughAnObstacleOnTheFlownLeg) {
   // As above, but the surface measured since is on the leg itself (within the body radius).
   FlownOnce f;
   ASSERT_EQ(f.first.kind, PlannerDecision::Kind::kExplore);
-  InformativePlanner& planner = f.planner;
-  const Vec3d A = f.A, B = f.B();
-  const PlannerDecision& first = f.first;
-  TsdfMap known{TsdfMapConfig{}};
-  knownRoom(&known);
-  const Vec3i block = voxelIndexOf(0.5 * (A + B), kV);
-  setMeasured(&known, block, block, VoxelState::kOccupied);
-  const MapView view(MapViewKind::kMeasured, &known, nullptr);
-  const PlanningMaps maps{&known, nullptr, &view, &view};
-  double yaw = first.segment.endYaw();
-  PlannerDecision d;
-  for (int k = 0; k < 5; ++k) {
-    d = planner.plan(B, yaw, maps);
-    yaw = d.segment.endYaw();
-  }
-  EXPECT_EQ(d.kind, PlannerDecision::Kind::kDone);
+  const Vec3i block = voxelIndexOf(0.5 * (f.A + f.B()), kV);
+  setMeasured(&f.known, block, block, VoxelState::kOccupied);
+  EXPECT_EQ(f.planRepeatedly(f.B(), f.first.segment.endYaw(), 5).kind, PlannerDecision::Kind::kDone);
 }
 
 // Distance from p to the segment a-b.
@@ -356,28 +352,18 @@ TEST(InformativePlanner, AShortcutPastABlockedLegGetsTheFullCheck) {
   // straight line C -> A, which nobody flew, crosses unknown space: no backtrack at all.
   FlownOnce f;
   ASSERT_EQ(f.first.kind, PlannerDecision::Kind::kExplore);
-  InformativePlanner& planner = f.planner;
   const Vec3d A = f.A, B = f.B();
-  const PlannerDecision bc = planner.plan(B, f.first.segment.endYaw(), f.maps());
+  const PlannerDecision bc = f.planner.plan(B, f.first.segment.endYaw(), f.hallMaps());
   ASSERT_EQ(bc.kind, PlannerDecision::Kind::kExplore);
   const Vec3d C = bc.segment.end();
-  TsdfMap known{TsdfMapConfig{}};
-  knownRoom(&known);
   const Vec3i block = voxelIndexOf(B + 0.3 * (C - B), kV);
-  setMeasured(&known, block, block, VoxelState::kOccupied);
+  setMeasured(&f.known, block, block, VoxelState::kOccupied);
   const Vec3d block_centre = (block.cast<double>() + Vec3d::Constant(0.5)) * kV;
   ASSERT_GT(segmentDistance(block_centre, C, A), 0.35) << "only the unknown gap blocks the shortcut";
   const Vec3d gap = 0.5 * (C + A);  // unknown, more than the clearing radius from C
   ASSERT_GT((gap - C).norm(), 1.2);
-  const_cast<TsdfVoxel*>(known.layer().voxel(voxelIndexOf(gap, kV)))->weight = 0;
-  const MapView view(MapViewKind::kMeasured, &known, nullptr);
-  const PlanningMaps maps{&known, nullptr, &view, &view};
-  double yaw = bc.segment.endYaw();
-  PlannerDecision d;
-  for (int k = 0; k < 5; ++k) {
-    d = planner.plan(C, yaw, maps);
-    yaw = d.segment.endYaw();
-  }
+  const_cast<TsdfVoxel*>(f.known.layer().voxel(voxelIndexOf(gap, kV)))->weight = 0;
+  const PlannerDecision d = f.planRepeatedly(C, bc.segment.endYaw(), 5);
   EXPECT_EQ(d.kind, PlannerDecision::Kind::kDone) << "ended at " << d.segment.end().transpose();
 }
 
