@@ -87,7 +87,7 @@ mapping:                           # the measured map (DESIGN.md §5); voxel = g
     num_threads: 2
 
 ssc:                               # scene completion (DESIGN.md §9)
-  model: none                      # none | palnet; none never loads a network
+  model: none                      # none | palnet | unet2d; none never loads a network
   weights: ""                      # weight file, relative to this file's folder
   num_threads: 2                   # libtorch threads
   rate_hz: 1                       # simulated rate of the network (thesis: ~1 FPS)
@@ -135,10 +135,11 @@ planner:                           # RRT*-inspired informative planner (DESIGN.m
   max_height_m: 2.0
   min_value: 1.0                   # gain per second below which the vehicle turns / backtracks
   max_tree_nodes: 400
-  safety_margin_m: 0.15            # checked radius = simulator.vehicle.collision_radius_m + this;
+  traversability:                  # DESIGN.md §6; the same radius for every approach
+    safety_margin_m: 0.15          # checked radius = simulator.vehicle.collision_radius_m + this;
                                    #   within this distance of the vehicle the margin ramps in
                                    #   from 0, so a vehicle found inside it can still leave
-  clearing_radius_m: 1.0           # unknown counts as free this close to the vehicle; with the
+    clearing_radius_m: 1.0         # unknown counts as free this close to the vehicle; with the
                                    #   camera 0.3 m ahead of the body, 0.2 m never lets it start
   limits:                          # thesis Table 4.3
     max_speed_m_s: 3.0

@@ -1,3 +1,3 @@
 foresight_library(planning
   SOURCES src/trajectory_segment.cc src/traversability.cc src/gain.cc src/informative_planner.cc
-  PUBLIC_DEPS foresight::common foresight::mapping foresight::sim)
+  PUBLIC_DEPS foresight::common foresight::mapping)

@@ -20,25 +20,32 @@ foresight_test(test_scenes SOURCES scenes/test_triangle_box.cc scenes/test_groun
 foresight_test(test_sim SOURCES sim/test_rgbd_camera.cc sim/test_quadrotor.cc DEPS foresight::sim)
 foresight_test(test_render SOURCES render/test_offscreen_renderer.cc
                DEPS foresight::render foresight::sim)
-foresight_test(test_pipeline SOURCES pipeline/test_config.cc pipeline/test_scene_io.cc
-               pipeline/test_cli.cc pipeline/test_map_io.cc pipeline/test_fusion_study.cc
-               pipeline/test_report.cc
+# The tools layer, one executable per target (tests/io, pipeline, experiments, studies, cli).
+foresight_test(test_io SOURCES io/test_scene_io.cc io/test_map_io.cc io/test_yaml_reader.cc
+               DEPS foresight::io)
+foresight_test(test_pipeline SOURCES pipeline/test_config.cc pipeline/test_perception.cc
                DEPS foresight::pipeline)
-target_compile_definitions(test_pipeline PRIVATE
-                           FORESIGHT_CLI_PATH="$<TARGET_FILE:foresight>")
-add_dependencies(test_pipeline foresight)
+foresight_test(test_experiments SOURCES experiments/test_experiment.cc
+               experiments/test_process_pool.cc experiments/test_report.cc
+               DEPS foresight::experiments)
+foresight_test(test_studies SOURCES studies/test_fusion_study.cc studies/test_train_config.cc
+               DEPS foresight::studies)
+# Runs the `foresight` executable as a user does; links no library of its own.
+foresight_test(test_cli SOURCES cli/test_cli.cc cli/test_yaml_errors.cc DEPS foresight::common)
+target_compile_definitions(test_cli PRIVATE FORESIGHT_CLI_PATH="$<TARGET_FILE:foresight>")
+add_dependencies(test_cli foresight)
 foresight_test(test_mapping SOURCES mapping/test_tsdf.cc mapping/test_map_metrics.cc
                mapping/test_predicted_map.cc
                DEPS foresight::mapping foresight::sim)
 foresight_test(test_inference SOURCES inference/test_ssc_encoder.cc inference/test_ssc_evaluation.cc
                inference/test_ssc_dataset.cc
-               DEPS foresight::inference foresight::sim)
+               DEPS foresight::inference foresight::io foresight::sim)
 # PALNet against the reference outputs: seconds per forward pass, so labelled `torch` (Release
 # only) instead of `unit`; allocator_main.cc sets the allocator up as the CLI does.
 find_package(Torch REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(test_palnet inference/test_palnet.cc inference/test_unet2d.cc allocator_main.cc)
-target_link_libraries(test_palnet PRIVATE foresight::inference foresight::pipeline
+target_link_libraries(test_palnet PRIVATE foresight::inference foresight::studies
                       ${TORCH_LIBRARIES} GTest::gtest nlohmann_json::nlohmann_json)
 target_include_directories(test_palnet PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/inference/src)
@@ -50,8 +57,8 @@ gtest_discover_tests(test_palnet PROPERTIES LABELS torch DISCOVERY_TIMEOUT 60
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 foresight_test(test_planning SOURCES planning/test_planner.cc DEPS foresight::planning)
 # Closed-loop regression episodes: a minute of simulated flight each, labelled `episode`.
-add_executable(test_episodes episode/test_episodes.cc episode/test_sweep.cc allocator_main.cc)
-target_link_libraries(test_episodes PRIVATE foresight::pipeline GTest::gtest
+add_executable(test_episodes episode/test_episodes.cc experiments/test_sweep.cc allocator_main.cc)
+target_link_libraries(test_episodes PRIVATE foresight::experiments GTest::gtest
                       nlohmann_json::nlohmann_json)
 target_include_directories(test_episodes PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_episodes PRIVATE FORESIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -8,7 +8,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "foresight/common/atomic_file.h"
 #include "foresight/common/check.h"
 #include "foresight/common/semantic_class.h"
 #include "foresight/inference/scene_completion_model.h"
@@ -195,11 +194,11 @@ std::array<torch::Tensor, 3> inputTensors(const SscInput& in) {
                            {1, int64_t(in.position.size())}, torch::kInt64)};
 }
 
-void saveWeights(Palnet& net, const std::filesystem::path& file) {
+std::string weightBytes(Palnet& net) {
   c10::Dict<std::string, at::Tensor> dict;
   for (const auto& p : net->named_parameters()) dict.insert(p.key(), p.value().detach().clone());
   const std::vector<char> bytes = torch::pickle_save(c10::IValue(dict));
-  writeFileAtomic(file, std::string(bytes.begin(), bytes.end()));
+  return std::string(bytes.begin(), bytes.end());
 }
 
 }  // namespace palnet

@@ -44,9 +44,9 @@ std::array<torch::Tensor, 3> inputTensors(const SscInput& in);
 /// std::invalid_argument naming the file and the tensor.
 void loadWeights(Palnet& net, const std::filesystem::path& file);
 
-/// Writes every parameter as a pickled {name: tensor} dict, the layout of shared/models/ (so
-/// loadWeights and `ssc.model: palnet` read it), atomically.
-void saveWeights(Palnet& net, const std::filesystem::path& file);
+/// Every parameter as a pickled {name: tensor} dict, the layout of shared/models/ (so a file of
+/// these bytes is what loadWeights and `ssc.model: palnet` read).
+std::string weightBytes(Palnet& net);
 
 /// Reads a pickled {name: tensor} dict; throws std::invalid_argument naming the file when it is
 /// missing, unreadable or not such a dict.

@@ -4,12 +4,9 @@
 
 #include <cmath>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "foresight/common/atomic_file.h"
 #include "foresight/common/check.h"
 
 namespace foresight {
@@ -63,12 +60,6 @@ uint32_t crcOf(const std::string& bytes) {
   return uint32_t(::crc32(0L, reinterpret_cast<const Bytef*>(bytes.data()), uInt(bytes.size())));
 }
 
-std::string readAll(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::invalid_argument(file.string() + ": cannot open");
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
 // Depth in steps of kSscDepthQuantumM; 0 for invalid pixels and those beyond the uint16 range.
 uint16_t depthSteps(float d) {
   const double steps = std::isfinite(d) && d > 0 ? std::round(double(d) / kSscDepthQuantumM) : 0;
@@ -111,7 +102,7 @@ int SscDatasetManifest::samples(const std::string& split) const {
   return n;
 }
 
-uint32_t writeSscShard(const std::filesystem::path& file, const std::vector<SscSample>& samples) {
+std::string encodeSscShard(const std::vector<SscSample>& samples) {
   Writer w;
   w.bytes.append(kMagic, 4);
   w.put(uint32_t(kSscDatasetFormatVersion));
@@ -146,9 +137,10 @@ uint32_t writeSscShard(const std::filesystem::path& file, const std::vector<SscS
     for (size_t k = 0; k < depth.size(); ++k) depth[k] = depthSteps(s.depth.data[k]);
     putCompressed(w, depth.data(), depth.size() * sizeof(uint16_t));
   }
-  writeFileAtomic(file, w.bytes);
-  return crcOf(w.bytes);
+  return w.bytes;
 }
+
+uint32_t sscShardCrc(const std::string& bytes) { return crcOf(bytes); }
 
 namespace {
 
@@ -216,11 +208,11 @@ std::vector<SscSample> parseShard(const std::string& bytes, const std::string& f
 
 }  // namespace
 
-std::vector<SscSample> readSscShard(const std::filesystem::path& path) {
-  return parseShard(readAll(path), path.string());
+std::vector<SscSample> decodeSscShard(const std::string& bytes, const std::string& name) {
+  return parseShard(bytes, name);
 }
 
-void writeSscManifest(const std::filesystem::path& dir, const SscDatasetManifest& m) {
+std::string sscManifestJson(const SscDatasetManifest& m) {
   nlohmann::ordered_json j;
   j["format_version"] = m.format_version;
   j["grid_encoding_version"] = m.grid_encoding_version;
@@ -249,14 +241,13 @@ void writeSscManifest(const std::filesystem::path& dir, const SscDatasetManifest
   }
   j["scenes"] = scenes;
   j["config"] = m.config_yaml;
-  writeFileAtomic(dir / "manifest.json", j.dump(2) + "\n");
+  return j.dump(2) + "\n";
 }
 
-SscDatasetManifest readSscManifest(const std::filesystem::path& dir) {
-  const std::string file = (dir / "manifest.json").string();
+SscDatasetManifest parseSscManifest(const std::string& text, const std::string& file) {
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(readAll(dir / "manifest.json"));
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(file + ": not valid JSON: " + e.what());
   }
@@ -337,40 +328,35 @@ SscDatasetManifest readSscManifest(const std::filesystem::path& dir) {
   return m;
 }
 
-SscDataset loadSscDataset(const std::filesystem::path& dir, const std::string& split) {
-  SscDataset d{readSscManifest(dir), {}};
-  for (const SscDatasetScene& s : d.manifest.scenes) {
-    if (s.split != split) continue;
-    const std::filesystem::path shard = dir / s.file;
-    const std::string bytes = readAll(shard);  // read once: checked, then parsed
-    const uint32_t crc = crcOf(bytes);
-    if (crc != s.crc32) {
-      throw std::invalid_argument(shard.string() + ": CRC-32 " + std::to_string(crc) +
-                                  " differs from the manifest's " + std::to_string(s.crc32) +
-                                  " (file changed or damaged)");
-    }
-    std::vector<SscSample> samples = parseShard(bytes, shard.string());
-    if (int(samples.size()) != s.samples) {
-      throw std::invalid_argument(shard.string() + ": holds " + std::to_string(samples.size()) +
-                                  " samples, the manifest says " + std::to_string(s.samples));
-    }
-    for (SscSample& x : samples) {
-      const bool has = x.depth.size() > 0;
-      if (has != d.manifest.with_depth ||
-          (has && (x.depth.width != d.manifest.intrinsics.width ||
-                   x.depth.height != d.manifest.intrinsics.height))) {
-        throw std::invalid_argument(
-            shard.string() + ": sample " + std::to_string(x.frame) + " has a " +
-            std::to_string(x.depth.width) + "x" + std::to_string(x.depth.height) +
-            " depth image, the manifest says " +
-            (d.manifest.with_depth ? std::to_string(d.manifest.intrinsics.width) + "x" +
-                                         std::to_string(d.manifest.intrinsics.height)
-                                   : std::string("none (with_depth false)")));
-      }
-      d.samples.push_back(std::move(x));
+std::vector<SscSample> checkedShardSamples(const SscDatasetManifest& manifest,
+                                           const SscDatasetScene& entry, const std::string& bytes,
+                                           const std::string& name) {
+  const uint32_t crc = crcOf(bytes);
+  if (crc != entry.crc32) {
+    throw std::invalid_argument(name + ": CRC-32 " + std::to_string(crc) +
+                                " differs from the manifest's " + std::to_string(entry.crc32) +
+                                " (file changed or damaged)");
+  }
+  std::vector<SscSample> samples = parseShard(bytes, name);
+  if (int(samples.size()) != entry.samples) {
+    throw std::invalid_argument(name + ": holds " + std::to_string(samples.size()) +
+                                " samples, the manifest says " + std::to_string(entry.samples));
+  }
+  for (const SscSample& x : samples) {
+    const bool has = x.depth.size() > 0;
+    if (has != manifest.with_depth ||
+        (has && (x.depth.width != manifest.intrinsics.width ||
+                 x.depth.height != manifest.intrinsics.height))) {
+      throw std::invalid_argument(
+          name + ": sample " + std::to_string(x.frame) + " has a " +
+          std::to_string(x.depth.width) + "x" + std::to_string(x.depth.height) +
+          " depth image, the manifest says " +
+          (manifest.with_depth ? std::to_string(manifest.intrinsics.width) + "x" +
+                                     std::to_string(manifest.intrinsics.height)
+                               : std::string("none (with_depth false)")));
     }
   }
-  return d;
+  return samples;
 }
 
 }  // namespace foresight

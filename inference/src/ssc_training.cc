@@ -5,11 +5,10 @@
 #include <chrono>
 #include <limits>
 #include <cmath>
-#include <fstream>
+#include <optional>
 #include <numeric>
 #include <sstream>
 
-#include "foresight/common/atomic_file.h"
 #include "foresight/common/check.h"
 #include "foresight/common/random.h"
 #include "foresight/inference/ssc_evaluation.h"
@@ -156,7 +155,8 @@ class TrainableNet {
   /// mirror[i].
   virtual torch::Tensor forward(const SscDataset& data, const std::vector<int64_t>& idx,
                                 const std::vector<bool>& mirror) = 0;
-  virtual void saveWeights(const std::filesystem::path& file) = 0;
+  /// The bytes of the network's weight file (the format `ssc.weights` loads).
+  virtual std::string weightBytes() = 0;
 };
 
 class Unet2dTrainable final : public TrainableNet {
@@ -180,7 +180,7 @@ class Unet2dTrainable final : public TrainableNet {
     }
     return unet2d::logitsToVolume(net_->forward(unet2d::gridFeatures(torch::stack(codes))));
   }
-  void saveWeights(const std::filesystem::path& file) override { unet2d::saveWeights(net_, file); }
+  std::string weightBytes() override { return unet2d::weightBytes(net_); }
 
  private:
   unet2d::Unet2d net_;
@@ -204,7 +204,7 @@ class PalnetTrainable final : public TrainableNet {
     const auto [depth, tsdf, position] = palnet::inputTensors(in);
     return net_->forward(depth.clone(), tsdf.clone(), position.clone());
   }
-  void saveWeights(const std::filesystem::path& file) override { palnet::saveWeights(net_, file); }
+  std::string weightBytes() override { return palnet::weightBytes(net_); }
 
  private:
   palnet::Palnet net_;
@@ -254,13 +254,11 @@ std::string formatLog(const std::vector<SscTrainEpoch>& epochs) {
 }  // namespace
 
 SscTrainResult trainSceneCompletion(const SscTrainConfig& config, const SscDataset& train,
-                                    const SscDataset& val, const std::filesystem::path& out_dir,
-                                    bool resume,
+                                    const SscDataset& val, TrainingRunStore& store, bool resume,
                                     const std::function<void(const std::string&)>& progress) {
   config.validate("train");
   if (train.samples.empty()) throw std::invalid_argument("train: the training split is empty");
   if (val.samples.empty()) throw std::invalid_argument("train: the validation split is empty");
-  std::filesystem::create_directories(out_dir);
   auto say = [&](const std::string& line) {
     if (progress) progress(line);
   };
@@ -294,25 +292,25 @@ SscTrainResult trainSceneCompletion(const SscTrainConfig& config, const SscDatas
   }
 
   const std::string print = fingerprint(config, train.samples.size(), val.samples.size());
-  const std::filesystem::path checkpoint = out_dir / "checkpoint.pt";
+  const std::string checkpoint = store.describe("checkpoint.pt");
   std::vector<std::vector<int64_t>> confusions;
   int start_epoch = 1;
   if (resume) {
-    if (!std::filesystem::exists(checkpoint)) {
-      throw std::invalid_argument(checkpoint.string() + ": no checkpoint to resume from");
-    }
+    const std::optional<std::string> stored_bytes = store.readCheckpoint();
+    if (!stored_bytes) throw std::invalid_argument(checkpoint + ": no checkpoint to resume from");
     torch::serialize::InputArchive in;
     try {
-      in.load_from(checkpoint.string());
+      std::istringstream bytes(*stored_bytes);
+      in.load_from(bytes);
     } catch (const std::exception& e) {
       std::string what = e.what();
-      throw std::invalid_argument(checkpoint.string() + ": not a readable checkpoint (" +
+      throw std::invalid_argument(checkpoint + ": not a readable checkpoint (" +
                                   what.substr(0, what.find('\n')) + ")");
     }
     c10::IValue stored;
     in.read("fingerprint", stored);
     if (!stored.isString() || stored.toStringRef() != print) {
-      throw std::invalid_argument(checkpoint.string() +
+      throw std::invalid_argument(checkpoint +
                                   ": written with another training config or dataset; resume "
                                   "needs the same ones (or start a new --out folder)");
     }
@@ -342,7 +340,7 @@ SscTrainResult trainSceneCompletion(const SscTrainConfig& config, const SscDatas
       result.best_validation = result.epochs[size_t(result.best_epoch - 1)].validation;
     }
     start_epoch = int(done) + 1;
-    say("resumed from " + checkpoint.string() + " after epoch " + std::to_string(done));
+    say("resumed from " + checkpoint + " after epoch " + std::to_string(done));
   }
 
   const int64_t n = labels.size(0);
@@ -425,9 +423,9 @@ SscTrainResult trainSceneCompletion(const SscTrainConfig& config, const SscDatas
     if (best) {
       result.best_epoch = epoch;
       result.best_validation = ep.validation;
-      net.saveWeights(out_dir / "best.pt");
+      store.writeWeights("best.pt", net.weightBytes());
     }
-    net.saveWeights(out_dir / "last.pt");
+    store.writeWeights("last.pt", net.weightBytes());
 
     // Checkpoint: written beside the target and renamed, so an interruption leaves the last one.
     torch::serialize::OutputArchive out, model_archive, opt_archive;
@@ -448,10 +446,10 @@ SscTrainResult trainSceneCompletion(const SscTrainConfig& config, const SscDatas
     out.write("epochs", epochs_t);
     out.write("confusions", confusion_t);
     out.write("best_epoch", torch::tensor(int64_t(result.best_epoch)));
-    const std::filesystem::path tmp = checkpoint.string() + ".tmp";
-    out.save_to(tmp.string());
-    std::filesystem::rename(tmp, checkpoint);
-    writeFileAtomic(out_dir / "log.csv", formatLog(result.epochs));
+    std::ostringstream checkpoint_bytes;
+    out.save_to(checkpoint_bytes);
+    store.writeCheckpoint(checkpoint_bytes.str());
+    store.writeLog(formatLog(result.epochs));
 
     std::ostringstream line;
     line.precision(1);
@@ -461,7 +459,6 @@ SscTrainResult trainSceneCompletion(const SscTrainConfig& config, const SscDatas
          << ep.wall_s << " s)" << (best ? " best" : "");
     say(line.str());
   }
-  result.best_weights = out_dir / "best.pt";
   return result;
 }
 

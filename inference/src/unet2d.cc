@@ -2,7 +2,6 @@
 // layers, its weight files and the SceneCompletionModel that wraps it.
 #include <map>
 
-#include "foresight/common/atomic_file.h"
 #include "foresight/common/check.h"
 #include "foresight/common/semantic_class.h"
 #include "foresight/inference/ssc_grid_encoder.h"
@@ -95,7 +94,7 @@ torch::Tensor codesTensor(const std::vector<uint8_t>& grid) {
                           torch::kUInt8);
 }
 
-void saveWeights(Unet2d& net, const std::filesystem::path& file) {
+std::string weightBytes(Unet2d& net) {
   c10::Dict<std::string, at::Tensor> dict;
   for (const auto& p : net->named_parameters()) dict.insert(p.key(), p.value().detach().clone());
   for (const auto& b : net->named_buffers()) {
@@ -106,7 +105,7 @@ void saveWeights(Unet2d& net, const std::filesystem::path& file) {
               torch::tensor({kArchitectureVersion, int64_t(kSscGridEncodingVersion), net->width()},
                             torch::kInt64));
   const std::vector<char> bytes = torch::pickle_save(c10::IValue(dict));
-  writeFileAtomic(file, std::string(bytes.begin(), bytes.end()));
+  return std::string(bytes.begin(), bytes.end());
 }
 
 Unet2d loadWeights(const std::filesystem::path& file) {

@@ -46,8 +46,8 @@ torch::Tensor logitsToVolume(const torch::Tensor& output);
 
 /// Weight file: a pickled {name: tensor} dict of every parameter and batch-norm running
 /// statistic, plus "foresight.meta" = int64 [architecture version, grid-encoding version,
-/// width]. Written atomically.
-void saveWeights(Unet2d& net, const std::filesystem::path& file);
+/// width]: the bytes of a weight file.
+std::string weightBytes(Unet2d& net);
 /// Builds the network a weight file describes and loads it strictly: a missing, extra,
 /// mis-shaped or non-float32 tensor, or another architecture or encoding version, throws
 /// std::invalid_argument naming the file and the tensor.

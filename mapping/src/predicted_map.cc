@@ -8,26 +8,19 @@
 namespace foresight {
 
 std::string fusionStrategyName(FusionStrategyKind k) {
-  switch (k) {
-    case FusionStrategyKind::kLogOdds: return "log_odds";
-    case FusionStrategyKind::kNaive: return "naive";
-    case FusionStrategyKind::kScFusion: return "scfusion";
-    case FusionStrategyKind::kWeighted: return "weighted";
-    case FusionStrategyKind::kCounting: return "counting";
-  }
-  return "?";
+  return std::string(enumName(kFusionStrategyNames, k));
 }
 
 std::vector<FusionStrategyKind> allFusionStrategies() {
-  return {FusionStrategyKind::kLogOdds, FusionStrategyKind::kNaive, FusionStrategyKind::kScFusion,
-          FusionStrategyKind::kWeighted, FusionStrategyKind::kCounting};
+  std::vector<FusionStrategyKind> out;
+  for (const auto& e : kFusionStrategyNames) out.push_back(e.value);
+  return out;
 }
 
 FusionStrategyKind parseFusionStrategy(const std::string& name, const std::string& field) {
-  for (FusionStrategyKind k : allFusionStrategies()) {
-    if (fusionStrategyName(k) == name) return k;
-  }
-  throwInvalid(field, "got '" + name + "', allowed: log_odds, naive, scfusion, weighted, counting");
+  const auto k = parseEnumName(kFusionStrategyNames, name);
+  if (!k) throwInvalid(field, "got '" + name + "', allowed: " + enumNameList(kFusionStrategyNames));
+  return *k;
 }
 
 void FusionConfig::validate(const std::string& prefix) const {

@@ -6,6 +6,7 @@
 
 #include "foresight/common/check.h"
 #include "foresight/common/parallel.h"
+#include "foresight/mapping/voxel_ray.h"
 
 namespace foresight {
 

@@ -5,16 +5,16 @@
 
 #include "foresight/common/check.h"
 #include "foresight/mapping/block_layer.h"
-#include "foresight/mapping/tsdf_integrator.h"
+#include "foresight/mapping/voxel_ray.h"
 
 namespace foresight {
 
-std::string gainSetName(GainSet g) { return g == GainSet::kConventional ? "conventional" : "ssc"; }
+std::string gainSetName(GainSet g) { return std::string(enumName(kGainSetNames, g)); }
 
 GainSet parseGainSet(const std::string& name, const std::string& field) {
-  if (name == "conventional") return GainSet::kConventional;
-  if (name == "ssc") return GainSet::kSsc;
-  throwInvalid(field, "got '" + name + "', allowed: conventional, ssc");
+  const auto g = parseEnumName(kGainSetNames, name);
+  if (!g) throwInvalid(field, "got '" + name + "', allowed: " + enumNameList(kGainSetNames));
+  return *g;
 }
 
 void GainConfig::validate(const std::string& prefix) const {

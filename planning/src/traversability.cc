@@ -1,4 +1,4 @@
-#include "foresight/planning/planning_maps.h"
+#include "foresight/planning/traversability.h"
 
 #include <algorithm>
 #include <cmath>

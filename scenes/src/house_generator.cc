@@ -10,20 +10,10 @@
 
 namespace foresight {
 
-std::string_view housePresetName(HousePreset p) {
-  switch (p) {
-    case HousePreset::kApartment: return "apartment";
-    case HousePreset::kHouse: return "house";
-    case HousePreset::kOffice: return "office";
-  }
-  return "unknown";
-}
+std::string_view housePresetName(HousePreset p) { return enumName(kHousePresetNames, p); }
 
 std::optional<HousePreset> parseHousePreset(std::string_view name) {
-  for (HousePreset p : {HousePreset::kApartment, HousePreset::kHouse, HousePreset::kOffice}) {
-    if (housePresetName(p) == name) return p;
-  }
-  return std::nullopt;
+  return parseEnumName(kHousePresetNames, name);
 }
 
 void HouseGeneratorConfig::validate(const std::string& prefix) const {

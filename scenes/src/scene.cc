@@ -20,17 +20,7 @@ Aabb TriangleMesh::bounds() const {
   return b;
 }
 
-std::string_view roomTypeName(RoomType t) {
-  switch (t) {
-    case RoomType::kLivingRoom: return "living_room";
-    case RoomType::kKitchen: return "kitchen";
-    case RoomType::kBedroom: return "bedroom";
-    case RoomType::kBathroom: return "bathroom";
-    case RoomType::kHallway: return "hallway";
-    case RoomType::kOffice: return "office";
-  }
-  return "unknown";
-}
+std::string_view roomTypeName(RoomType t) { return enumName(kRoomTypeNames, t); }
 
 size_t Scene::triangleCount() const {
   size_t n = 0;

@@ -1,10 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <set>
 
+#include "foresight/common/atomic_file.h"
 #include "foresight/common/random.h"
 #include "foresight/common/semantic_class.h"
 #include "foresight/common/voxel_grid.h"
+#include "test_paths.h"
 
 namespace foresight {
 namespace {
@@ -94,6 +97,19 @@ TEST(SemanticClass, ParsesEveryNameCaseInsensitively) {
   }
   EXPECT_FALSE(parseSemanticClass("lamp").has_value());
 }
+
+TEST(AtomicFile, ReplacesWholeFileAndLeavesNoTemporaries) {
+  test::TempDir tmp;
+  const std::filesystem::path p = tmp.path() / "f.txt";
+  writeFileAtomic(p, "first");
+  writeFileAtomic(p, "second");
+  EXPECT_EQ(readFile(p), "second");
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(tmp.path())) files += e.is_regular_file();
+  EXPECT_EQ(files, 1);
+  EXPECT_THROW(writeFileAtomic(tmp.path() / "no_dir" / "f.txt", "x"), std::runtime_error);
+}
+
 
 }  // namespace
 }  // namespace foresight

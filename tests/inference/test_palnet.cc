@@ -7,7 +7,7 @@
 
 #include "foresight/inference/scene_completion_model.h"
 #include "foresight/inference/ssc_evaluation.h"
-#include "foresight/pipeline/image_io.h"
+#include "foresight/io/image_io.h"
 #include "palnet_module.h"
 #include "test_paths.h"
 

@@ -10,6 +10,7 @@
 #include "foresight/common/semantic_class.h"
 #include "foresight/inference/ssc_dataset.h"
 #include "foresight/inference/ssc_grid_encoder.h"
+#include "foresight/io/ssc_dataset_io.h"
 #include "inference/ssc_test_frames.h"
 #include "test_paths.h"
 

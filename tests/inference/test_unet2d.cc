@@ -10,7 +10,9 @@
 #include "foresight/inference/scene_completion_model.h"
 #include "foresight/inference/ssc_evaluation.h"
 #include "foresight/inference/ssc_training.h"
-#include "foresight/pipeline/ssc_dataset_gen.h"
+#include "foresight/studies/ssc_dataset_gen.h"
+#include "foresight/io/ssc_dataset_io.h"
+#include "foresight/io/training_run_folder.h"
 #include "palnet_module.h"
 #include "test_paths.h"
 #include "unet2d_module.h"
@@ -98,7 +100,7 @@ TEST(Unet2d, WeightFilesRoundTripExactlyAndBadFilesAreClearErrors) {
   net->forward(torch::randn({2, 108, 60, 60}));
   net->eval();
   const auto file = dir.path() / "w.pt";
-  unet2d::saveWeights(net, file);
+  writeFileAtomic(file, unet2d::weightBytes(net));
   unet2d::Unet2d back = unet2d::loadWeights(file);
   back->eval();
   const torch::Tensor x = torch::randn({1, 108, 60, 60});

@@ -11,6 +11,7 @@
 #include "foresight/mapping/map_serialization.h"
 #include "foresight/mapping/mesh_extraction.h"
 #include "foresight/mapping/tsdf_integrator.h"
+#include "foresight/mapping/voxel_ray.h"
 #include "foresight/sim/rgbd_camera.h"
 
 namespace foresight {

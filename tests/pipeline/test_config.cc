@@ -4,7 +4,6 @@
 
 #include "foresight/pipeline/config.h"
 #include "foresight/pipeline/ssc_setup.h"
-#include "foresight/pipeline/train_config.h"
 #include "test_paths.h"
 
 namespace foresight {
@@ -40,7 +39,8 @@ TEST(Config, EffectiveYamlRoundTrips) {
 
 TEST(Config, UnknownKeysAreErrorsNamingFileAndField) {
   EXPECT_EQ(errorOf("camera:\n  widht: 320\n"),
-            "cfg.yaml: camera.widht: unknown key (check the spelling against config/default.yaml)");
+            "cfg.yaml: camera.widht: unknown key; allowed here: width, height, hfov_deg, rate_hz, "
+            "max_depth_m, num_threads, mount_position_m, mount_rpy_deg, noise");
   EXPECT_NE(errorOf("bogus: 1\n").find("cfg.yaml: bogus: unknown key"), std::string::npos);
   EXPECT_NE(errorOf("camera:\n  noise:\n    sigma: 1\n").find("camera.noise.sigma"),
             std::string::npos);
@@ -147,46 +147,6 @@ TEST(Config, MissingFileIsAnError) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/foresight.yaml"), std::string::npos);
   }
-}
-
-}  // namespace
-}  // namespace foresight
-
-namespace foresight {
-namespace {
-
-TEST(TrainConfig, TheShippedTrainingConfigsLoadAndRoundTrip) {
-  const auto files = test::yamlFilesIn(test::sourceDir() / "config" / "train");
-  for (const auto& file : files) {
-    const SscTrainConfig c = loadTrainConfig(file);
-    const SscTrainConfig again = parseTrainConfig(trainConfigToYaml(c), "again");
-    EXPECT_EQ(trainConfigToYaml(again), trainConfigToYaml(c)) << file;
-  }
-  EXPECT_GE(files.size(), 2u);
-  const SscTrainConfig palnet =
-      loadTrainConfig(test::sourceDir() / "config" / "train" / "palnet_finetune.yaml");
-  EXPECT_EQ(palnet.model, "palnet");
-  // Its start is the thesis's weights, next to the repository, resolved against the file.
-  EXPECT_EQ(std::filesystem::path(palnet.init_weights).filename(), "palnet_nyu.pt");
-  EXPECT_TRUE(std::filesystem::path(palnet.init_weights).is_absolute());
-}
-
-TEST(TrainConfig, AnUnknownNetworkOrMirroredPalnetIsRefusedNamingFileAndField) {
-  auto error = [](const std::string& yaml) {
-    try {
-      parseTrainConfig(yaml, "t.yaml");
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  const std::string unknown = error("train:\n  model: resnet\n");
-  EXPECT_NE(unknown.find("t.yaml"), std::string::npos) << unknown;
-  EXPECT_NE(unknown.find("train.model"), std::string::npos) << unknown;
-  EXPECT_NE(unknown.find("unet2d, palnet"), std::string::npos) << unknown;
-  const std::string mirrored = error("train:\n  model: palnet\n  mirror_augmentation: true\n");
-  EXPECT_NE(mirrored.find("train.mirror_augmentation"), std::string::npos) << mirrored;
-  EXPECT_EQ(error("train:\n  model: palnet\n  mirror_augmentation: false\n"), "no error");
 }
 
 }  // namespace

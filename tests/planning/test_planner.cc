@@ -8,6 +8,7 @@
 
 #include "foresight/common/random.h"
 #include "foresight/mapping/tsdf_integrator.h"
+#include "foresight/mapping/voxel_ray.h"
 #include "foresight/planning/informative_planner.h"
 
 namespace foresight {

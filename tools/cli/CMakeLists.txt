@@ -7,7 +7,7 @@ add_executable(foresight main.cc scene_commands.cc render_command.cc bench_comma
                model_options.cc explore_command.cc learn_commands.cc
                sweep_commands.cc)
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(foresight PRIVATE foresight::pipeline CLI11::CLI11 spdlog::spdlog
+target_link_libraries(foresight PRIVATE foresight::experiments foresight::studies CLI11::CLI11 spdlog::spdlog
                                         nlohmann_json::nlohmann_json)
 # The reference implementations of `bench mapping` only; no other file sees them.
 target_link_libraries(foresight PRIVATE Open3D::Open3D ${OCTOMAP_LIBRARIES})

@@ -9,7 +9,7 @@
 #include "commands.h"
 #include "common_options.h"
 #include "foresight/common/random.h"
-#include "foresight/pipeline/scene_io.h"
+#include "foresight/io/scene_io.h"
 #include "foresight/sim/rgbd_camera.h"
 #include "foresight/sim/simulator.h"
 

@@ -16,8 +16,8 @@
 #include "bench_mapping.h"
 #include "foresight/mapping/map_metrics.h"
 #include "foresight/mapping/tsdf_integrator.h"
-#include "foresight/pipeline/camera_paths.h"
-#include "foresight/pipeline/scene_io.h"
+#include "foresight/studies/camera_paths.h"
+#include "foresight/io/scene_io.h"
 #include "foresight/sim/rgbd_camera.h"
 
 namespace foresight::cli {

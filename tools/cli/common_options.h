@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "foresight/pipeline/config.h"
-#include "foresight/pipeline/ssc_eval.h"
+#include "foresight/studies/ssc_eval.h"
 
 namespace foresight::cli {
 

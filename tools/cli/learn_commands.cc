@@ -5,8 +5,8 @@
 #include "commands.h"
 #include "common_options.h"
 #include "foresight/common/atomic_file.h"
-#include "foresight/pipeline/ssc_dataset_gen.h"
-#include "foresight/pipeline/train_config.h"
+#include "foresight/studies/ssc_dataset_gen.h"
+#include "foresight/studies/train_config.h"
 
 namespace foresight::cli {
 void registerLearnCommands(CLI::App& app, Action* run) {
@@ -42,7 +42,7 @@ void registerLearnCommands(CLI::App& app, Action* run) {
             const auto preset = parseHousePreset(p);
             if (!preset) {
               throw std::invalid_argument("--presets: '" + p +
-                                          "' is not a preset; allowed: apartment, house, office");
+                                          "' is not a preset; allowed: " + enumNameList(kHousePresetNames));
             }
             s.presets.push_back(*preset);
           }

@@ -9,9 +9,9 @@
 #include "foresight/mapping/map_serialization.h"
 #include "foresight/mapping/mesh_extraction.h"
 #include "foresight/common/atomic_file.h"
-#include "foresight/pipeline/camera_paths.h"
-#include "foresight/pipeline/map_io.h"
-#include "foresight/pipeline/scene_io.h"
+#include "foresight/studies/camera_paths.h"
+#include "foresight/io/map_io.h"
+#include "foresight/io/scene_io.h"
 #include "foresight/sim/rgbd_camera.h"
 
 namespace foresight::cli {

@@ -4,9 +4,9 @@
 #include "commands.h"
 #include "common_options.h"
 #include "foresight/common/atomic_file.h"
-#include "foresight/pipeline/image_io.h"
-#include "foresight/pipeline/scene_io.h"
-#include "foresight/pipeline/scene_report.h"
+#include "foresight/io/image_io.h"
+#include "foresight/io/scene_io.h"
+#include "foresight/io/scene_report.h"
 #include "foresight/render/scene_snapshot.h"
 #include "foresight/sim/rgbd_camera.h"
 

@@ -6,9 +6,9 @@
 #include "commands.h"
 #include "common_options.h"
 #include "foresight/common/atomic_file.h"
-#include "foresight/pipeline/image_io.h"
-#include "foresight/pipeline/scene_io.h"
-#include "foresight/pipeline/scene_report.h"
+#include "foresight/io/image_io.h"
+#include "foresight/io/scene_io.h"
+#include "foresight/io/scene_report.h"
 #include "foresight/render/scene_snapshot.h"
 
 namespace foresight::cli {
@@ -33,7 +33,7 @@ ForesightConfig resolveConfig(const ConfigOptions& o) {
     const auto p = parseHousePreset(*o.preset);
     if (!p) {
       throw std::invalid_argument("--preset: got '" + *o.preset +
-                                  "', allowed: apartment, house, office");
+                                  "', allowed: " + enumNameList(kHousePresetNames));
     }
     c.scene.generator.preset = *p;
   }

@@ -10,9 +10,9 @@
 #include "foresight/inference/ssc_grid_encoder.h"
 #include "common_options.h"
 #include "foresight/common/atomic_file.h"
-#include "foresight/pipeline/fusion_study.h"
-#include "foresight/pipeline/scene_io.h"
-#include "foresight/pipeline/ssc_eval.h"
+#include "foresight/studies/fusion_study.h"
+#include "foresight/io/scene_io.h"
+#include "foresight/studies/ssc_eval.h"
 #include "foresight/sim/rgbd_camera.h"
 
 namespace foresight::cli {

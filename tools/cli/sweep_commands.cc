@@ -5,8 +5,8 @@
 #include <cstdio>
 
 #include "commands.h"
-#include "foresight/pipeline/report.h"
-#include "foresight/pipeline/sweep.h"
+#include "foresight/experiments/report.h"
+#include "foresight/experiments/sweep.h"
 
 namespace foresight::cli {
 

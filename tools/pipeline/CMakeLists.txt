@@ -1,29 +1,8 @@
-find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(assimp REQUIRED)
-# Debian's light OpenCV packages (core, imgproc, imgcodecs) ship no CMake config; the full
-# libopencv-dev would pull ~50 more packages. Find the three libraries directly.
-find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
-foreach(component core imgproc imgcodecs)
-  find_library(OPENCV_${component}_LIBRARY opencv_${component} REQUIRED)
-  list(APPEND FORESIGHT_OPENCV_LIBRARIES ${OPENCV_${component}_LIBRARY})
-endforeach()
+# The composition root: config, scene-completion set-up, the perception step, the episode and
+# its record.
 foresight_library(pipeline
-  SOURCES src/config.cc src/yaml_reader.cc src/scene_io.cc src/image_io.cc
-          src/scene_report.cc src/map_io.cc
-          src/camera_paths.cc src/ssc_eval.cc src/ssc_setup.cc src/plot.cc
-          src/map_snapshot.cc src/scripted_tour.cc src/fusion_study.cc
-          src/episode.cc src/ssc_dataset_gen.cc src/train_config.cc src/sweep.cc src/report.cc
-  PUBLIC_DEPS foresight::common foresight::scenes foresight::sim foresight::render foresight::mapping
-              foresight::inference foresight::planning
-  PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json assimp::assimp ${FORESIGHT_OPENCV_LIBRARIES})
-target_include_directories(foresight_pipeline SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR})
-# The revision records and model manifests name, refreshed at every build.
-set(FORESIGHT_REVISION_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/foresight_git_revision.h)
-add_custom_target(foresight_git_revision
-  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${FORESIGHT_REVISION_HEADER}
-          -P ${PROJECT_SOURCE_DIR}/cmake/GitRevision.cmake
-  BYPRODUCTS ${FORESIGHT_REVISION_HEADER}
-  COMMENT "git revision")
-add_dependencies(foresight_pipeline foresight_git_revision)
-target_include_directories(foresight_pipeline PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  SOURCES src/config.cc src/ssc_setup.cc src/perception.cc src/episode.cc
+  PUBLIC_DEPS foresight::io foresight::common foresight::scenes foresight::sim foresight::render
+              foresight::mapping foresight::inference foresight::planning
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)

@@ -9,25 +9,23 @@
 
 #include "foresight/mapping/map_views.h"
 #include "foresight/mapping/mesh_extraction.h"
-#include "foresight/mapping/tsdf_integrator.h"
 #include "foresight/common/atomic_file.h"
-#include "foresight/pipeline/image_io.h"
-#include "foresight/pipeline/map_io.h"
-#include "foresight/pipeline/map_snapshot.h"
-#include "foresight/pipeline/scene_io.h"
+#include "foresight/io/git_revision.h"
+#include "foresight/io/image_io.h"
+#include "foresight/io/map_io.h"
+#include "foresight/io/map_snapshot.h"
+#include "foresight/io/scene_io.h"
+#include "foresight/pipeline/perception.h"
+#include "foresight/pipeline/rate_schedule.h"
 #include "foresight/pipeline/ssc_setup.h"
 #include "foresight/render/scene_snapshot.h"
-#include "foresight/sim/rgbd_camera.h"
-#include "foresight_git_revision.h"  // generated at build time (cmake/GitRevision.cmake)
-#include "record_text.h"
+#include "foresight/io/record_text.h"
 
 namespace foresight {
 
-std::string gitRevision() { return FORESIGHT_GIT_REVISION; }
-
 namespace {
 
-using internal::fixed;
+using io::fixed;
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -47,14 +45,13 @@ double yawOf(const Transform& T_W_B) {
 struct Episode::State {
   Scene scene;
   GroundTruth gt;
-  std::unique_ptr<RgbdCamera> camera;
   std::unique_ptr<TsdfMap> measured;
-  std::unique_ptr<ProjectiveTsdfIntegrator> integrator;
   std::unique_ptr<SscPredictor> predictor;
   std::unique_ptr<PredictedMap> predicted;
   std::unique_ptr<MapView> traversability, information;
   std::unique_ptr<InformativePlanner> planner;
   std::unique_ptr<Simulator> sim;
+  std::unique_ptr<Perception> perception;
   Approach approach;
 };
 
@@ -65,10 +62,7 @@ Episode::Episode(const ForesightConfig& config) : config_(config), s_(std::make_
   s.scene = resolveScene(config_.scene);
   s.gt = computeGroundTruth(s.scene, config_.ground_truth);
   const double v = config_.ground_truth.voxel_size_m;
-  s.camera = std::make_unique<RgbdCamera>(s.scene, config_.camera);
   s.measured = std::make_unique<TsdfMap>(config_.mapping.mapConfig(v));
-  s.integrator = std::make_unique<ProjectiveTsdfIntegrator>(config_.mapping.integrator,
-                                                            config_.camera.intrinsics);
   const bool needs_ssc = s.approach.usesPrediction() || config_.planner.gain.set == GainSet::kSsc;
   if (needs_ssc) {
     s.predictor = makeSscPredictor(config_);
@@ -81,6 +75,10 @@ Episode::Episode(const ForesightConfig& config) : config_(config), s_(std::make_
   s.planner = std::make_unique<InformativePlanner>(config_.effectivePlanner(),
                                                    config_.camera.intrinsics, config_.seed);
   s.sim = std::make_unique<Simulator>(s.scene, config_.simulator, s.scene.T_W_start);
+  std::vector<PredictedMap*> predicted;
+  if (s.predicted) predicted.push_back(s.predicted.get());
+  s.perception = std::make_unique<Perception>(s.scene, config_, s.measured.get(),
+                                              s.predictor.get(), std::move(predicted));
 }
 
 Episode::~Episode() = default;
@@ -91,8 +89,7 @@ EpisodeResult Episode::run(const std::function<void(const std::string&)>& progre
   const auto wall0 = Clock::now();
   const double duration = config_.episode.duration_s;
   const double camera_dt = 1.0 / config_.camera.rate_hz;
-  const double ssc_dt = 1.0 / config_.ssc.rate_hz;
-  const double eval_dt = config_.episode.eval_period_s;
+  RateSchedule eval_schedule(config_.episode.eval_period_s);
   const PlanningMaps maps{s.measured.get(), s.predicted.get(), s.traversability.get(),
                           s.information.get()};
 
@@ -111,8 +108,6 @@ EpisodeResult Episode::run(const std::function<void(const std::string&)>& progre
     }
     return segment.at(t - segment_t0);
   });
-  double next_ssc = 0.0, next_eval = 0.0;
-  RgbdFrame frame;
   auto evaluate = [&](double t) {
     const auto t0 = Clock::now();
     // Each distinct map view is scored once; the approach's views reuse the scores of the
@@ -152,28 +147,8 @@ EpisodeResult Episode::run(const std::function<void(const std::string&)>& progre
     const VehicleState vs = s.sim->state();
     if (!r.trajectory.empty()) r.path_length_m += (vs.position_W - r.trajectory.back().position_W).norm();
     r.trajectory.push_back({t, vs.position_W, vs.velocity_W, yawOf(T_W_B)});
-    // Sense and map.
-    t0 = Clock::now();
-    s.camera->renderInto(T_W_B * config_.camera.T_B_C, config_.seed, uint64_t(k), &frame);
-    frame.time_s = t;
-    r.timing.render += since(t0);
-    t0 = Clock::now();
-    s.integrator->integrate(frame, s.measured.get());
-    r.timing.tsdf += since(t0);
-    if (s.predictor && t + 1e-9 >= next_ssc) {
-      t0 = Clock::now();
-      const SscPrediction p = s.predictor->predict(frame);
-      r.timing.ssc += since(t0);
-      t0 = Clock::now();
-      s.predicted->fuse(fusionInputs(p, frame.T_W_C.translation()));
-      r.timing.fusion += since(t0);
-      ++r.ssc_runs;
-      next_ssc += ssc_dt;
-    }
-    if (t + 1e-9 >= next_eval) {
-      evaluate(t);
-      next_eval += eval_dt;
-    }
+    s.perception->step(T_W_B, t, k);
+    if (eval_schedule.due(t)) evaluate(t);
     // Decide when the current segment has been flown.
     if (!have_segment || t + 1e-9 >= segment_t0 + segment.duration()) {
       if (have_segment) {
@@ -194,6 +169,13 @@ EpisodeResult Episode::run(const std::function<void(const std::string&)>& progre
   }
   r.sim_time_s = s.sim->time();
   r.collisions = s.sim->collisions();
+  r.numerical_warnings = s.sim->numericalWarnings();
+  r.ssc_runs = s.perception->sscRuns();
+  const PerceptionTiming& pt = s.perception->timing();
+  r.timing.render = pt.render;
+  r.timing.tsdf = pt.tsdf;
+  r.timing.ssc = pt.ssc;
+  r.timing.fusion = pt.fusion;
   r.outcome = s.sim->stopped() ? "collision" : "completed";
   if (r.samples.empty() || r.samples.back().time_s < r.sim_time_s - 1e-9) evaluate(r.sim_time_s);
   r.timing.total = since(wall0);
@@ -215,6 +197,7 @@ std::string episodeSummaryJson(const ForesightConfig& c, const EpisodeResult& r,
   j["decisions"] = {{"total", r.decisions}, {"explore", r.explore_decisions},
                     {"rotate", r.rotations}, {"backtrack", r.backtracks}};
   j["ssc_runs"] = r.ssc_runs;
+  j["numerical_warnings"] = r.numerical_warnings;
   nlohmann::ordered_json cov = nlohmann::ordered_json::array();
   for (const auto& [t, v] : r.coverage) cov.push_back({{"time_s", t}, {"coverage", num(v)}});
   j["coverage_over_time"] = cov;
@@ -235,9 +218,9 @@ void Episode::writeRecord(const std::filesystem::path& dir, const EpisodeResult&
   ensureDirectory(dir);
   writeFileAtomic(dir / "config.yaml", configToYaml(config_));
   std::ostringstream m;
-  m << "time_s,map," << internal::metricsCsvColumns() << '\n';
+  m << "time_s,map," << io::metricsCsvColumns() << '\n';
   for (const EpisodeSample& e : r.samples) {
-    m << fixed(e.time_s, 3) << ',' << e.map << ',' << internal::metricsCsvFields(e.metrics) << '\n';
+    m << fixed(e.time_s, 3) << ',' << e.map << ',' << io::metricsCsvFields(e.metrics) << '\n';
   }
   writeFileAtomic(dir / "metrics.csv", m.str());
   std::ostringstream tr;

@@ -73,25 +73,30 @@ struct SscDatasetManifest {
   int samples(const std::string& split) const;
 };
 
-/// Writes one shard atomically and returns its CRC-32.
-uint32_t writeSscShard(const std::filesystem::path& file, const std::vector<SscSample>& samples);
-/// Reads a shard; throws std::invalid_argument naming the file (missing, truncated, bad magic
-/// or version, corrupt compressed block, wrong sizes).
-std::vector<SscSample> readSscShard(const std::filesystem::path& file);
+// The format as bytes (core libraries do no file I/O: tools/io writes and reads the files).
 
-/// `dir`/manifest.json, written atomically.
-void writeSscManifest(const std::filesystem::path& dir, const SscDatasetManifest& manifest);
-/// Reads and checks `dir`/manifest.json: a format or grid-encoding version other than this
-/// build's, a missing field or an unknown split throws std::invalid_argument naming the file and
+/// One shard's bytes.
+std::string encodeSscShard(const std::vector<SscSample>& samples);
+/// The CRC-32 a manifest records for a shard's bytes.
+uint32_t sscShardCrc(const std::string& bytes);
+/// Parses a shard; throws std::invalid_argument naming `name` (truncated, bad magic or version,
+/// corrupt compressed block, wrong sizes).
+std::vector<SscSample> decodeSscShard(const std::string& bytes, const std::string& name);
+/// Parses a shard listed in `manifest` as `entry` after checking its CRC-32, its sample count and
+/// each sample's depth image against the manifest.
+std::vector<SscSample> checkedShardSamples(const SscDatasetManifest& manifest,
+                                           const SscDatasetScene& entry, const std::string& bytes,
+                                           const std::string& name);
+
+/// manifest.json's text.
+std::string sscManifestJson(const SscDatasetManifest& manifest);
+/// Parses and checks manifest.json's text: a format or grid-encoding version other than this
+/// build's, a missing field or an unknown split throws std::invalid_argument naming `name` and
 /// the field.
-SscDatasetManifest readSscManifest(const std::filesystem::path& dir);
+SscDatasetManifest parseSscManifest(const std::string& text, const std::string& name);
 
 struct SscDataset {
   SscDatasetManifest manifest;
   std::vector<SscSample> samples;
 };
-/// The samples of one split (all shards of that split, in manifest order). Each shard's CRC-32
-/// and sample count are checked against the manifest.
-SscDataset loadSscDataset(const std::filesystem::path& dir, const std::string& split);
-
 }  // namespace foresight

@@ -4,8 +4,8 @@
 /// checkpoint after every epoch, resume, validation IoU/mIoU per epoch and the best epoch's
 /// weights by validation mIoU. One loop for both networks.
 #include <array>
-#include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,18 +59,33 @@ struct SscTrainResult {
   int best_epoch = 0;
   SscScores best_validation;
   std::array<double, kNumSemanticClasses> class_weights{};
-  std::filesystem::path best_weights;  ///< out_dir/best.pt
 };
 
-/// Trains on `train`, validates on `val` after every epoch and writes into `out_dir`:
+/// Where a training run keeps its files. Core libraries do no file I/O: tools/io implements this
+/// over a run folder (TrainingRunFolder).
+class TrainingRunStore {
+ public:
+  virtual ~TrainingRunStore() = default;
+  /// The last checkpoint's bytes, or nothing when the run has none.
+  virtual std::optional<std::string> readCheckpoint() const = 0;
+  /// Replaces the checkpoint so that an interruption leaves the previous one whole.
+  virtual void writeCheckpoint(const std::string& bytes) = 0;
+  /// A weight file of the network ("best.pt", "last.pt").
+  virtual void writeWeights(const std::string& name, const std::string& bytes) = 0;
+  /// log.csv's text.
+  virtual void writeLog(const std::string& csv) = 0;
+  /// How messages name the run's file `name` (its path).
+  virtual std::string describe(const std::string& name) const = 0;
+};
+
+/// Trains on `train`, validates on `val` after every epoch and writes into `store`:
 /// checkpoint.pt (model, optimizer, epoch and history, after every epoch, atomically),
 /// best.pt (the network's weights of the best validation mIoU, a file `ssc.weights` loads), last.pt and log.csv. With `resume`,
-/// continues from out_dir/checkpoint.pt (same config and data required, the epoch count may
+/// continues from the store's checkpoint.pt (same config and data required, the epoch count may
 /// grow); the result equals an uninterrupted run's. Throws std::invalid_argument for an empty split, a config that differs
 /// from the checkpoint's, or an unreadable init or checkpoint file.
 SscTrainResult trainSceneCompletion(const SscTrainConfig& config, const SscDataset& train,
-                                    const SscDataset& val, const std::filesystem::path& out_dir,
-                                    bool resume,
+                                    const SscDataset& val, TrainingRunStore& store, bool resume,
                                     const std::function<void(const std::string&)>& progress);
 
 }  // namespace foresight

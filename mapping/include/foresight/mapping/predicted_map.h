@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "foresight/common/enum_names.h"
 #include "foresight/common/semantic_class.h"
 #include "foresight/common/voxel_grid.h"
 #include "foresight/mapping/block_layer.h"
@@ -42,6 +43,12 @@ struct VoxelPrediction {
 };
 
 enum class FusionStrategyKind { kLogOdds, kNaive, kScFusion, kWeighted, kCounting };
+inline constexpr EnumNameTable<FusionStrategyKind, 5> kFusionStrategyNames = {
+    {{FusionStrategyKind::kLogOdds, "log_odds"},
+     {FusionStrategyKind::kNaive, "naive"},
+     {FusionStrategyKind::kScFusion, "scfusion"},
+     {FusionStrategyKind::kWeighted, "weighted"},
+     {FusionStrategyKind::kCounting, "counting"}}};
 
 /// Names in config and records: log_odds, naive, scfusion, weighted, counting.
 std::string fusionStrategyName(FusionStrategyKind k);

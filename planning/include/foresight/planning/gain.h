@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "foresight/common/camera_intrinsics.h"
+#include "foresight/common/enum_names.h"
 #include "foresight/planning/planning_maps.h"
 
 namespace foresight {
@@ -13,6 +14,8 @@ enum class GainSet {
   kConventional,  ///< α·G_unknown only
   kSsc,           ///< α·G_unknown + β·G_unmeasured + γ·G_confidence
 };
+inline constexpr EnumNameTable<GainSet, 2> kGainSetNames = {
+    {{GainSet::kConventional, "conventional"}, {GainSet::kSsc, "ssc"}}};
 std::string gainSetName(GainSet g);
 GainSet parseGainSet(const std::string& name, const std::string& field);
 

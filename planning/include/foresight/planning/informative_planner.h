@@ -10,6 +10,7 @@
 #include "foresight/common/random.h"
 #include "foresight/planning/gain.h"
 #include "foresight/planning/trajectory_segment.h"
+#include "foresight/planning/traversability.h"
 
 namespace foresight {
 

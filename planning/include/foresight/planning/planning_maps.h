@@ -12,28 +12,4 @@ struct PlanningMaps {
   const MapView* information = nullptr;
 };
 
-struct TraversabilityConfig {
-  double vehicle_radius_m = 0.1;  ///< the collision radius (the same for every approach)
-  double safety_margin_m = 0.15;  ///< added to the radius: 0.25 m checked by default
-  /// Within this distance of the current position UNKNOWN counts as FREE, so the vehicle can
-  /// start and turn in place before it has seen its surroundings.
-  double clearing_radius_m = 1.0;
-
-  double checkRadiusM() const { return vehicle_radius_m + safety_margin_m; }
-  void validate(const std::string& prefix) const;
-};
-
-/// True if every voxel whose cube comes within the check radius of `p_W` (a full sphere, not a
-/// shell) is FREE in `view` — or UNKNOWN within the clearing radius of `current_W`. The check
-/// radius is the vehicle radius plus min(safety margin, |p_W − current_W|): the full margin
-/// everywhere except within one margin's length of the vehicle, so that a vehicle later found
-/// inside its margin can move away (never nearer than its radius).
-bool pointTraversable(const MapView& view, const Vec3d& p_W, const Vec3d& current_W,
-                      const TraversabilityConfig& config);
-
-/// Checks points every half voxel along the segment a → b. Returns the fraction of the segment
-/// (0..1) that is traversable from a before the first blocked point (1 = all of it).
-double traversableFraction(const MapView& view, const Vec3d& a_W, const Vec3d& b_W,
-                           const Vec3d& current_W, const TraversabilityConfig& config);
-
 }  // namespace foresight

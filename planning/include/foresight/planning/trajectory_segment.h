@@ -5,7 +5,7 @@
 #include <string>
 
 #include "foresight/common/types.h"
-#include "foresight/sim/se3_controller.h"
+#include "foresight/common/trajectory_point.h"
 
 namespace foresight {
 

@@ -6,11 +6,14 @@
 #include <optional>
 #include <string>
 
+#include "foresight/common/enum_names.h"
 #include "foresight/scenes/scene.h"
 
 namespace foresight {
 
 enum class HousePreset { kApartment, kHouse, kOffice };
+inline constexpr EnumNameTable<HousePreset, 3> kHousePresetNames = {
+    {{HousePreset::kApartment, "apartment"}, {HousePreset::kHouse, "house"}, {HousePreset::kOffice, "office"}}};
 std::string_view housePresetName(HousePreset p);
 std::optional<HousePreset> parseHousePreset(std::string_view name);
 

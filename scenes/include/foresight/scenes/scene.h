@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "foresight/common/enum_names.h"
 #include "foresight/common/semantic_class.h"
 #include "foresight/common/types.h"
 
@@ -29,6 +30,12 @@ struct SceneObject {
 };
 
 enum class RoomType { kLivingRoom, kKitchen, kBedroom, kBathroom, kHallway, kOffice };
+inline constexpr EnumNameTable<RoomType, 6> kRoomTypeNames = {{{RoomType::kLivingRoom, "living_room"},
+                                                               {RoomType::kKitchen, "kitchen"},
+                                                               {RoomType::kBedroom, "bedroom"},
+                                                               {RoomType::kBathroom, "bathroom"},
+                                                               {RoomType::kHallway, "hallway"},
+                                                               {RoomType::kOffice, "office"}}};
 std::string_view roomTypeName(RoomType t);
 
 /// Free interior of a room, between wall faces, floor to ceiling. Known for generated scenes;

@@ -4,19 +4,10 @@
 /// 2011) and a feed-forward of the rotor drag the vehicle model predicts.
 #include <string>
 
+#include "foresight/common/trajectory_point.h"
 #include "foresight/sim/quadrotor.h"
 
 namespace foresight {
-
-/// A sample of a time-parametrised reference (world frame).
-struct TrajectoryPoint {
-  Vec3d position_W = Vec3d::Zero();
-  Vec3d velocity_W = Vec3d::Zero();
-  Vec3d acceleration_W = Vec3d::Zero();
-  Vec3d jerk_W = Vec3d::Zero();
-  double yaw_rad = 0.0;
-  double yaw_rate_rad_s = 0.0;
-};
 
 struct VehicleState {
   Vec3d position_W = Vec3d::Zero();

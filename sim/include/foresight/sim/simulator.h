@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "foresight/common/enum_names.h"
 #include "foresight/scenes/scene.h"
 #include "foresight/sim/se3_controller.h"
 
@@ -16,6 +17,8 @@ enum class CollisionPolicy {
   kStop,      ///< the simulation stops at the first collision (the thesis)
   kContinue,  ///< collisions are counted; the body bounces off
 };
+inline constexpr EnumNameTable<CollisionPolicy, 2> kCollisionPolicyNames = {
+    {{CollisionPolicy::kStop, "stop"}, {CollisionPolicy::kContinue, "continue"}}};
 
 struct SimulatorConfig {
   double physics_dt_s = 0.002;

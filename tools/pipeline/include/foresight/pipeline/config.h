@@ -1,6 +1,7 @@
 #pragma once
 /// The effective configuration of a Foresight run: one struct per module, read from YAML in one
-/// place (this file's .cc), written back into every record.
+/// place (this file's .cc, through one field list per struct that both reads and writes), and
+/// written back into every record. The YAML nesting is the struct nesting.
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -20,6 +21,8 @@ namespace foresight {
 struct SceneSourceConfig {
   /// A scene folder's scene.yaml (or any scene.yaml path); empty = generate one.
   std::string file;
+  /// The generator's fields sit directly in the `scene` mapping (scene.preset, scene.size_scale)
+  /// and validate with the prefix "scene".
   HouseGeneratorConfig generator;
   uint64_t seed = 1;
 };
@@ -43,11 +46,13 @@ struct MappingConfig {
 
 /// Scene completion (DESIGN.md §9): the network, how often it runs, and its input encoding.
 struct SscConfig {
-  /// model "none" (default: the conventional approach, no network is ever loaded) or "palnet".
-  /// A relative weight path is resolved against the config file's folder by loadConfig.
+  /// model none | palnet | unet2d ("none", the default: the conventional approach, no network
+  /// is ever loaded). A relative weight path is resolved against the config file's folder by
+  /// loadConfig. Its fields sit directly in the `ssc` mapping (ssc.model, ssc.weights).
   SceneCompletionModelConfig network;
   /// Simulated rate of the SSC model (the thesis's ~1 FPS network).
   double rate_hz = 1.0;
+  /// Also directly in the `ssc` mapping (ssc.view_max_range_m, ssc.placement, ...).
   SscPredictorConfig predictor;
 
   void validate(const std::string& prefix) const;
@@ -102,5 +107,8 @@ ForesightConfig parseConfig(const std::string& yaml_text, const std::string& sou
 ForesightConfig loadConfig(const std::filesystem::path& path);
 /// The effective config as YAML that parseConfig reads back to the same values.
 std::string configToYaml(const ForesightConfig& config);
+
+/// The scene a config names: its file if set, else the house generated from preset and seed.
+Scene resolveScene(const SceneSourceConfig& source);
 
 }  // namespace foresight

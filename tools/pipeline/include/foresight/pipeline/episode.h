@@ -36,6 +36,8 @@ struct EpisodeResult {
   std::string outcome;  ///< completed | collision
   double sim_time_s = 0, path_length_m = 0;
   int decisions = 0, explore_decisions = 0, rotations = 0, backtracks = 0, ssc_runs = 0;
+  /// Non-finite states the simulator met and handled (STYLE.md habit 19).
+  int numerical_warnings = 0;
   std::vector<EpisodeSample> samples;
   std::vector<TrajectorySample> trajectory;
   std::vector<CollisionEvent> collisions;
@@ -70,8 +72,5 @@ class Episode {
 /// summary.json's content (deterministic: no wall-clock figures).
 std::string episodeSummaryJson(const ForesightConfig& config, const EpisodeResult& r,
                                const std::string& scene_name);
-
-/// The build's git revision (or "unknown").
-std::string gitRevision();
 
 }  // namespace foresight

@@ -1,0 +1,155 @@
+// The foresight executable as a user runs it: exit codes, messages, and results that a failing
+// command leaves intact.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "foresight/common/atomic_file.h"
+#include "cli/cli_runner.h"
+#include "test_paths.h"
+
+namespace foresight {
+namespace {
+
+using Result = test::CliResult;
+Result run(const std::string& args) { return test::runCli(args); }
+
+TEST(Cli, SceneGenerateWritesTheSceneFolder) {
+  test::TempDir tmp;
+  const auto r = run("scene generate --preset apartment --seed 5 --out " + tmp.path().string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"scene.yaml", "scene.obj", "labels.json", "scene.ply", "ground_truth.json",
+                        "top_down.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(tmp.path() / f)) << f;
+  }
+  const auto info = run("scene info " + tmp.path().string());
+  ASSERT_EQ(info.code, 0) << info.output;
+  EXPECT_EQ(info.output, readFile(tmp.path() / "ground_truth.json")) << "same stats both ways";
+}
+
+TEST(Cli, BadInputExitsNonZeroNamingTheProblemAndKeepsResults) {
+  test::TempDir tmp;
+  const auto out = tmp.path() / "out";
+  ASSERT_EQ(run("scene generate --seed 1 --out " + out.string()).code, 0);
+  const std::string before = readFile(out / "scene.yaml");
+
+  std::ofstream(tmp.path() / "bad.yaml") << "scene:\n  size_scale: 9\n";
+  auto r = run("scene generate --config " + (tmp.path() / "bad.yaml").string() + " --out " +
+               out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("bad.yaml: scene.size_scale: got 9, allowed [0.7, 1.6]"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(readFile(out / "scene.yaml"), before) << "a failed run must not touch results";
+
+  r = run("scene generate --preset castle --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--preset: got 'castle', allowed: apartment, house, office"),
+            std::string::npos)
+      << r.output;
+
+  r = run("scene info " + (tmp.path() / "nothing").string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("nothing"), std::string::npos) << r.output;
+
+  r = run("scene generate");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("--out"), std::string::npos) << r.output;
+
+  r = run("no-such-command");
+  EXPECT_NE(r.code, 0);
+  for (const auto& e : std::filesystem::directory_iterator(out)) {
+    EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos);
+  }
+}
+
+TEST(Cli, EvalSscNeedsAModelAndReadableWeights) {
+  test::TempDir tmp;
+  const auto out = tmp.path() / "eval";
+  auto r = run("eval-ssc --scenes 1 --frames-per-scene 1 --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("no scene-completion model: pass --model palnet --weights FILE"),
+            std::string::npos)
+      << r.output;
+  r = run("eval-ssc --model palnet --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--weights: give one weight file per --model"), std::string::npos)
+      << r.output;
+  const auto missing = tmp.path() / "missing.pt";
+  r = run("eval-ssc --model palnet --weights " + missing.string() + " --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find(missing.string() + ": cannot open the weight file"), std::string::npos)
+      << r.output;
+  r = run("eval-ssc --model sscnet --weights x.pt --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("'sscnet' is not a model; allowed: none, palnet"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out)) << "nothing is written before the inputs are valid";
+}
+
+TEST(Cli, ExploreRejectsBadApproachesAndMissingModelsBeforeWriting) {
+  test::TempDir tmp;
+  const auto out = tmp.path() / "ep";
+  auto r = run("explore --approach reckless --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("approach: got 'reckless', allowed: conventional, conservative"),
+            std::string::npos)
+      << r.output;
+  r = run("explore --approach conservative --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("ssc.model: approach 'conservative' with gain set 'conventional' needs "
+                          "a scene-completion model"),
+            std::string::npos)
+      << r.output;
+  r = run("explore --gain curious --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--gain: got 'curious', allowed: conventional, ssc"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(Cli, ExploreWritesTheRecord) {
+  test::TempDir tmp;
+  const auto out = tmp.path() / "ep";
+  const auto r = run("explore --preset apartment --duration 3 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("real-time factor"), std::string::npos) << "a progress line";
+  for (const char* f : {"config.yaml", "summary.json", "metrics.csv", "trajectory.csv",
+                        "collisions.csv", "timing.json", "measured_map.fsmap",
+                        "measured_surface.ply", "snapshot_scene.png", "snapshot_measured.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  }
+  EXPECT_NE(readFile(out / "summary.json").find("\"outcome\": \"completed\""), std::string::npos);
+}
+
+TEST(Cli, RenderWritesFrameAndSnapshots) {
+  test::TempDir tmp;
+  const auto r = run("render --config " + (test::sourceDir() / "config/default.yaml").string() +
+                     " --preset apartment --out " + tmp.path().string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"config.yaml", "frame_color.png", "frame_depth.png", "frame_depth_mm.png",
+                        "frame_labels.png", "snapshot_camera.png", "snapshot_top_down.png"}) {
+    EXPECT_GT(std::filesystem::file_size(tmp.path() / f), 100u) << f;
+  }
+}
+
+TEST(Cli, MapBuildWritesTheMapAndMapInfoRejectsACorruptFile) {
+  test::TempDir tmp;
+  Result r = run("map build --preset apartment --frames 3 --out " + tmp.path().string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"config.yaml", "measured_map.fsmap", "measured_surface.ply", "map_metrics.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(tmp.path() / f)) << f;
+  }
+  const auto map = tmp.path() / "measured_map.fsmap";
+  r = run("map info " + map.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("checksum ok"), std::string::npos);
+  const std::string bytes = readFile(map);
+  writeFileAtomic(map, bytes.substr(0, bytes.size() / 2));
+  r = run("map info " + map.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find(map.string()), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace foresight

@@ -1,0 +1,90 @@
+// Experiment files: their checks (each error names the file and the key path) and their
+// expansion into the cross product of episodes; every shipped experiment file loads.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "foresight/common/atomic_file.h"
+#include "foresight/experiments/experiment.h"
+#include "test_paths.h"
+
+namespace foresight {
+namespace {
+
+TEST(Experiment, FilesAreCheckedAndExpandToTheCrossProduct) {
+  test::TempDir tmp;
+  auto error = [&](const std::string& yaml) {
+    writeFileAtomic(tmp.path() / "e.yaml", yaml);
+    try {
+      loadExperiment(tmp.path() / "e.yaml");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string ok =
+      "approaches: [conventional, optimistic]\ngain_sets: [conventional, ssc]\n"
+      "config:\n  ssc: {model: unet2d, weights: w.pt}\n"
+      "scenes:\n  - {preset: apartment, seed: 4}\n  - {preset: house, seed: 5, size_scale: 0.9}\n"
+      "seeds: [1, 2, 3]\nduration_s: 30\n";
+  writeFileAtomic(tmp.path() / "e.yaml", ok);
+  const ExperimentSpec spec = loadExperiment(tmp.path() / "e.yaml");
+  const auto eps = expandExperiment(spec);
+  ASSERT_EQ(eps.size(), 2u * 2u * 2u * 3u);
+  EXPECT_EQ(eps[0].id, "conventional-conventional-apartment_4-s1");
+  EXPECT_EQ(eps.back().id, "optimistic-ssc-house_5_x0.90-s3");
+  EXPECT_EQ(eps.back().config.approach, "optimistic");
+  EXPECT_EQ(eps.back().config.scene.seed, 5u);
+  EXPECT_EQ(eps.back().config.seed, 3u);
+  EXPECT_EQ(eps.back().config.episode.duration_s, 30.0);
+  // Weights relative to the experiment file.
+  EXPECT_EQ(eps[0].config.ssc.network.weights, (tmp.path() / "w.pt").lexically_normal().string());
+
+  EXPECT_NE(error(ok + "bogus: 1\n").find("e.yaml: bogus: unknown key"), std::string::npos);
+  // Explicit groups instead of the cross product.
+  writeFileAtomic(tmp.path() / "g.yaml",
+                  "groups:\n  - {approach: conventional, gain_set: conventional}\n"
+                  "  - {approach: conservative, gain_set: ssc}\n"
+                  "config:\n  ssc: {model: unet2d, weights: w.pt}\n"
+                  "scenes: [{preset: house, seed: 2}]\nseeds: [7]\n");
+  const auto grouped = expandExperiment(loadExperiment(tmp.path() / "g.yaml"));
+  ASSERT_EQ(grouped.size(), 2u);
+  EXPECT_EQ(grouped[1].id, "conservative-ssc-house_2-s7");
+  EXPECT_NE(error("groups: [{approach: conventional, gain_set: conventional}]\n"
+                  "approaches: [conventional]\nscenes: [{preset: house}]\nseeds: [1]\n")
+                .find("not both"),
+            std::string::npos);
+  EXPECT_NE(error("approaches: [sideways]\ngain_sets: [ssc]\nscenes: [{preset: house}]\nseeds: [1]\n")
+                .find("sideways"),
+            std::string::npos);
+  EXPECT_NE(error("approaches: [conventional]\ngain_sets: [ssc]\nscenes: [{preset: castle}]\nseeds: [1]\n")
+                .find("scenes[0].preset"),
+            std::string::npos);
+  EXPECT_NE(error("approaches: [conventional]\ngain_sets: [conventional]\nscenes: []\nseeds: [1]\n")
+                .find("scenes"),
+            std::string::npos);
+  // An episode config that does not validate is refused at load time, naming the episode.
+  EXPECT_NE(error("approaches: [optimistic]\ngain_sets: [conventional]\n"
+                  "scenes: [{preset: house}]\nseeds: [1]\n")
+                .find("episode optimistic-conventional-house_1-s1"),
+            std::string::npos);
+}
+
+TEST(Experiment, TheShippedExperimentFilesLoadAndNameExistingWeights) {
+  const auto files = test::yamlFilesIn(test::sourceDir() / "config" / "experiments");
+  for (const auto& file : files) {
+    const ExperimentSpec spec = loadExperiment(file);
+    const auto episodes = expandExperiment(spec);
+    EXPECT_FALSE(episodes.empty()) << file;
+    for (const auto& ep : episodes) {
+      if (ep.config.ssc.network.enabled()) {
+        EXPECT_TRUE(std::filesystem::exists(ep.config.ssc.network.weights))
+            << file << ": " << ep.config.ssc.network.weights;
+      }
+    }
+  }
+  EXPECT_GE(files.size(), 4u);
+}
+
+}  // namespace
+}  // namespace foresight

@@ -1,0 +1,131 @@
+// `foresight report`'s statistics on a hand-made sweep folder: means, Student-t confidence
+// intervals, improvement over the conventional planner, times to coverage, median runs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "foresight/common/atomic_file.h"
+#include "foresight/experiments/report.h"
+#include "test_paths.h"
+
+namespace foresight {
+namespace {
+
+TEST(ReportStatistics, StudentQuantilesAndConfidenceIntervals) {
+  EXPECT_NEAR(studentT975(1), 12.7062, 1e-4);
+  EXPECT_NEAR(studentT975(2), 4.3027, 1e-4);
+  EXPECT_NEAR(studentT975(10), 2.2281, 1e-4);
+  EXPECT_NEAR(studentT975(30), 2.0423, 1e-4);
+  EXPECT_NEAR(studentT975(40), 2.021075, 1e-4);
+  EXPECT_NEAR(studentT975(100), 1.983972, 1e-4);
+  const MeanCi m = meanConfidence95({0.5, 0.6, 0.7, std::nan("")});
+  EXPECT_EQ(m.n, 3);
+  EXPECT_NEAR(m.mean, 0.6, 1e-12);
+  EXPECT_NEAR(m.half_width, 4.3027 * 0.1 / std::sqrt(3.0), 1e-5);
+  const MeanCi one = meanConfidence95({0.4});
+  EXPECT_EQ(one.n, 1);
+  EXPECT_TRUE(std::isnan(one.half_width));
+  EXPECT_TRUE(std::isnan(meanConfidence95({}).mean));
+}
+
+// One finished episode: coverage samples every 30 s and a metrics.csv for two maps.
+void writeRun(const std::filesystem::path& dir, const std::vector<double>& coverage,
+              int collisions, double path) {
+  ensureDirectory(dir);
+  std::string cov = "[";
+  std::string metrics =
+      "time_s,map,coverage,precision_free,recall_occupied,recall_occupied_all,iou_occupied,miou,"
+      "observed_fraction,tp_free,fp_free,tp_occupied,fp_occupied,unknown,explorable\n";
+  for (size_t i = 0; i < coverage.size(); ++i) {
+    const double t = 30.0 * double(i);
+    cov += std::string(i ? "," : "") + "{\"time_s\": " + std::to_string(t) +
+           ", \"coverage\": " + std::to_string(coverage[i]) + "}";
+    metrics += std::to_string(t) + ",measured," + std::to_string(coverage[i]) + ",0.99," +
+               std::to_string(coverage[i] / 2) + ",0,0.4,nan,0,0,0,0,0,0,0\n";
+    metrics += std::to_string(t) + ",predicted,0.9,0.95,0.7,0,0.3,nan,0,0,0,0,0,0,0\n";
+  }
+  cov += "]";
+  writeFileAtomic(dir / "summary.json",
+                  "{\"outcome\": \"completed\", \"sim_time_s\": " +
+                      std::to_string(30.0 * double(coverage.size() - 1)) +
+                      ", \"path_length_m\": " + std::to_string(path) +
+                      ", \"collisions\": " + std::to_string(collisions) +
+                      ", \"coverage_over_time\": " + cov + "}\n");
+  writeFileAtomic(dir / "metrics.csv", metrics);
+}
+
+TEST(ReportStatistics, SyntheticSweepGivesTheHandComputedTables) {
+  test::TempDir tmp;
+  const auto& d = tmp.path();
+  // conventional: final 0.5, 0.6, 0.7; conservative: 0.6, 0.8 (one collision); one failed run.
+  writeRun(d / "episodes/a1", {0.1, 0.4, 0.5}, 0, 10);
+  writeRun(d / "episodes/a2", {0.2, 0.5, 0.6}, 0, 20);
+  writeRun(d / "episodes/a3", {0.3, 0.6, 0.7}, 0, 30);
+  writeRun(d / "episodes/b1", {0.3, 0.5, 0.6}, 1, 12);
+  writeRun(d / "episodes/b2", {0.4, 0.7, 0.8}, 0, 14);
+  auto entry = [](const std::string& id, const std::string& approach, int seed,
+                  const std::string& status) {
+    return "{\"id\": \"" + id + "\", \"approach\": \"" + approach +
+           "\", \"gain_set\": \"conventional\", \"variant\": \"default\", \"scene\": \"house_1\", "
+           "\"seed\": " + std::to_string(seed) + ", \"status\": \"" + status +
+           "\", \"folder\": \"episodes/" + id + "\"}";
+  };
+  writeFileAtomic(d / "sweep.json",
+                  "{\"episodes\": [" + entry("a1", "conventional", 1, "done") + "," +
+                      entry("a2", "conventional", 2, "done") + "," +
+                      entry("a3", "conventional", 3, "done") + "," +
+                      entry("b1", "conservative", 1, "done") + "," +
+                      entry("b2", "conservative", 2, "done") + "," +
+                      entry("b3", "conservative", 3, "failed") + "]}\n");
+  const std::vector<ReportRun> runs = loadSweepRuns(d);
+  ASSERT_EQ(runs.size(), 5u);
+  EXPECT_EQ(timeToCoverage(runs[0], 0.5), 60.0);
+  EXPECT_EQ(coverageAt(runs[0], 45.0), 0.4);
+  EXPECT_TRUE(std::isnan(coverageAt(runs[0], -1.0)));
+  EXPECT_TRUE(std::isnan(timeToCoverage(runs[0], 0.9)));
+  const std::vector<GroupStats> g = groupStatistics(runs);
+  ASSERT_EQ(g.size(), 2u);
+  EXPECT_EQ(g[0].group, "conventional+conventional");
+  EXPECT_EQ(g[0].runs, 3);
+  EXPECT_NEAR(g[0].final_coverage.mean, 0.6, 1e-9);
+  EXPECT_NEAR(g[0].final_coverage.half_width, 4.3027 * 0.1 / std::sqrt(3.0), 1e-5);
+  EXPECT_NEAR(g[0].improvement_pct, 0.0, 1e-9);
+  EXPECT_EQ(g[0].median_run, "a2");
+  // Times to 50 %: 60, 30, 30 s; to 90 %: never.
+  EXPECT_NEAR(g[0].time_to_50.mean, 40.0, 1e-9);
+  EXPECT_EQ(g[0].time_to_50.n, 3);
+  EXPECT_EQ(g[0].time_to_90.n, 0);
+  EXPECT_NEAR(g[0].path_length_m.mean, 20.0, 1e-9);
+  EXPECT_EQ(g[1].group, "conservative+conventional");
+  EXPECT_NEAR(g[1].final_coverage.mean, 0.7, 1e-9);
+  EXPECT_NEAR(g[1].final_coverage.half_width, 12.7062 * std::sqrt(0.02) / std::sqrt(2.0), 1e-4);
+  EXPECT_NEAR(g[1].improvement_pct, 100.0 * (0.7 / 0.6 - 1.0), 1e-9);
+  EXPECT_NEAR(g[1].half_coverage.mean, 0.6, 1e-9);
+  EXPECT_NEAR(g[1].half_improvement_pct, 20.0, 1e-9);
+  EXPECT_EQ(g[1].collisions_total, 1);
+  EXPECT_EQ(g[1].runs_with_collision, 1);
+  EXPECT_EQ(g[1].median_run, "b1");  // the lower median of two
+  // Final map quality: measured recall = coverage / 2 per run; predicted constant.
+  EXPECT_NEAR(g[0].final_metrics.at("measured").at("recall_occupied").mean, 0.3, 1e-9);
+  EXPECT_NEAR(g[1].final_metrics.at("predicted").at("iou_occupied").mean, 0.3, 1e-9);
+  EXPECT_NEAR(g[1].final_metrics.at("predicted").at("iou_occupied").half_width, 0.0, 1e-12);
+
+  const std::string md = writeReport(d, d / "report");
+  // Coverage at a quarter (15 s: the 0 s sample) and half (30 s) of the longest run.
+  EXPECT_NE(md.find("| conventional+conventional | 3 | 20.0 ± 24.8 % | 50.0 ± 24.8 % | +0.0 % | "
+                    "60.0 ± 24.8 % | +0.0 % | 0 / 0 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| conservative+conventional | 2 | 35.0 ± 63.5 % | 60.0 ± 127.1 % | +20.0 % | "
+                    "70.0 ± 127.1 % | +16.7 % | 1 / 1 |"),
+            std::string::npos)
+      << md;
+  for (const char* f : {"report.md", "groups.csv", "coverage_over_time.csv", "coverage.png",
+                        "map_quality.png", "collisions.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(d / "report" / f)) << f;
+  }
+  const std::string cot = readFile(d / "report" / "coverage_over_time.csv");
+  EXPECT_NE(cot.find("conventional+conventional,30.000,3,0.500000,"), std::string::npos) << cot;
+}
+}  // namespace
+}  // namespace foresight

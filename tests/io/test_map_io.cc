@@ -1,0 +1,95 @@
+// Map files: the binary map, the surface PLY and the predicted-map PLY on disk.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <fstream>
+
+#include "foresight/mapping/map_serialization.h"
+#include "foresight/common/atomic_file.h"
+#include "foresight/io/map_io.h"
+#include "foresight/io/scene_io.h"
+#include "test_paths.h"
+
+namespace foresight {
+namespace {
+
+// A map with a few hand-set voxels in two blocks, and a two-triangle surface.
+TsdfMap handMap() {
+  TsdfMap m{TsdfMapConfig{}};
+  for (int i = 0; i < 40; ++i) {
+    TsdfVoxel& v = m.layer().allocateVoxel(Vec3i(i, -i, 2 * i));
+    v.distance = 0.01f * float(i);
+    v.weight = 1.0f + float(i);
+    v.color = {uint8_t(i), 2, 3};
+  }
+  return m;
+}
+
+std::string errorOf(const std::function<void()>& f) { return test::invalidArgumentMessage(f); }
+
+TEST(MapIo, MapFileRoundTripsAndDamageIsNamed) {
+  test::TempDir tmp;
+  const auto path = tmp.path() / "m.fsmap";
+  const TsdfMap m = handMap();
+  writeTsdfMapFile(path, m);
+  EXPECT_EQ(serializeTsdfMap(readTsdfMapFile(path)), serializeTsdfMap(m));
+  std::string bytes = readFile(path);
+  bytes[bytes.size() / 3] ^= 0x01;
+  writeFileAtomic(path, bytes);
+  const std::string e = errorOf([&] { readTsdfMapFile(path); });
+  EXPECT_NE(e.find(path.string() + ": checksum mismatch"), std::string::npos) << e;
+  EXPECT_NE(errorOf([&] { readTsdfMapFile(tmp.path() / "none.fsmap"); }).find("none.fsmap"),
+            std::string::npos);
+}
+
+TEST(MapIo, SurfacePlyIsReadableByAssimp) {
+  test::TempDir tmp;
+  ColoredTriangleMesh mesh;
+  mesh.vertices = {Vec3f(0, 0, 0), Vec3f(1, 0, 0), Vec3f(0, 1, 0), Vec3f(1, 1, 0.5f)};
+  mesh.colors = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}, {9, 9, 9}};
+  mesh.triangles = {Eigen::Vector3i(0, 1, 2), Eigen::Vector3i(1, 3, 2)};
+  writeColoredMeshPly(tmp.path() / "s.ply", mesh);
+  std::ofstream(tmp.path() / "l.json") << R"({"objects": {"surface": "wall"}})";
+  MeshImportOptions o;
+  o.labels = tmp.path() / "l.json";
+  const Scene s = importMesh(tmp.path() / "s.ply", o);
+  ASSERT_EQ(s.objects.size(), 1u);
+  EXPECT_EQ(s.objects[0].mesh.triangles.size(), 2u);
+  const Aabb b = s.objects[0].mesh.bounds();
+  EXPECT_FLOAT_EQ(float(b.max.z()), 0.5f);
+  EXPECT_FLOAT_EQ(float(b.max.x()), 1.0f);
+}
+
+}  // namespace
+}  // namespace foresight
+
+namespace foresight {
+namespace {
+
+TEST(PredictedMapPly, HoldsEveryObservedVoxelWithItsClassAndLogOdds) {
+  PredictedMap map(0.08, FusionConfig{});
+  map.fuse({{Vec3i(1, 2, 3), 0.9f, uint8_t(SemanticClass::kBed), 1.0f},
+            {Vec3i(-4, 0, 7), 0.2f, uint8_t(SemanticClass::kBed), 1.0f}});
+  test::TempDir dir;
+  writePredictedMapPly(dir.path() / "p.ply", map);
+  const std::string data = readFile(dir.path() / "p.ply");
+  const size_t end = data.find("end_header\n");
+  ASSERT_NE(end, std::string::npos);
+  EXPECT_NE(data.find("element vertex 2\n"), std::string::npos);
+  const size_t record = 3 * 4 + 3 + 4 + 1;
+  ASSERT_EQ(data.size(), end + 11 + 2 * record);
+  // Block order sorts by (z, y, x) of the block: (-4,0,7) is in block (-1,0,0), (1,2,3) in (0,0,0).
+  for (int k = 0; k < 2; ++k) {
+    const char* r = data.data() + end + 11 + k * record;
+    float xyz[3], lo;
+    std::memcpy(xyz, r, 12);
+    std::memcpy(&lo, r + 15, 4);
+    const uint8_t label = uint8_t(r[19]);
+    const Vec3i v = voxelIndexOf(Vec3d(xyz[0], xyz[1], xyz[2]), 0.08);
+    EXPECT_EQ(lo, map.logOdds(v));
+    EXPECT_EQ(label, map.label(v));
+  }
+}
+
+}  // namespace
+}  // namespace foresight

@@ -1,0 +1,167 @@
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <fstream>
+
+#include "foresight/common/atomic_file.h"
+#include "foresight/io/scene_io.h"
+#include "foresight/scenes/house_generator.h"
+#include "test_paths.h"
+
+namespace foresight {
+namespace {
+
+namespace fs = std::filesystem;
+
+void write(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
+
+std::string errorOf(const std::function<void()>& f) { return test::invalidArgumentMessage(f); }
+
+TEST(SceneIo, SaveLoadRoundTripsExactly) {
+  test::TempDir tmp;
+  const Scene a = generateHouse(HouseGeneratorConfig{HousePreset::kApartment}, 3);
+  saveScene(a, tmp.path() / "s");
+  const Scene b = loadScene(tmp.path() / "s");
+  ASSERT_EQ(a.objects.size(), b.objects.size());
+  for (size_t i = 0; i < a.objects.size(); ++i) {
+    const auto& x = a.objects[i];
+    const auto& y = b.objects[i];
+    ASSERT_EQ(x.name, y.name);
+    ASSERT_EQ(x.semantic_class, y.semantic_class);
+    ASSERT_TRUE(x.color == y.color);
+    ASSERT_EQ(x.closed, y.closed);
+    // The importer may reorder vertices; compare the triangles' corner positions.
+    ASSERT_EQ(x.mesh.triangles.size(), y.mesh.triangles.size()) << x.name;
+    for (size_t t = 0; t < x.mesh.triangles.size(); ++t) {
+      for (int k = 0; k < 3; ++k) {
+        ASSERT_EQ(x.mesh.vertices[x.mesh.triangles[t][k]], y.mesh.vertices[y.mesh.triangles[t][k]])
+            << x.name << " triangle " << t;
+      }
+    }
+  }
+  EXPECT_TRUE(a.T_W_start.isApprox(b.T_W_start, 1e-12));
+  EXPECT_EQ(a.bounds.min, b.bounds.min);
+  EXPECT_EQ(a.rooms.size(), b.rooms.size());
+  EXPECT_EQ(a.doors.size(), b.doors.size());
+  for (const auto& entry : fs::directory_iterator(tmp.path() / "s")) {
+    EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos) << "temp file left behind";
+  }
+}
+
+const char* kTwoCubesObj = R"(o table_top
+v 0 0 0
+v 1 0 0
+v 1 1 0
+v 0 1 0
+f 1 2 3
+f 1 3 4
+o lamp
+v 0 0 1
+v 1 0 1
+v 0 1 1
+f 5 6 7
+)";
+
+TEST(SceneIo, ImportsObjObjectsWithLabels) {
+  test::TempDir tmp;
+  write(tmp.path() / "m.obj", kTwoCubesObj);
+  write(tmp.path() / "l.json",
+        R"({"objects": {"table_top": "table", "lamp": {"class": "objects", "color": [1, 2, 3], "closed": false}}})");
+  MeshImportOptions o;
+  o.labels = tmp.path() / "l.json";
+  o.start_position_m = Vec3d(0.5, 0.5, 0.5);
+  const Scene s = importMesh(tmp.path() / "m.obj", o);
+  ASSERT_EQ(s.objects.size(), 2u);
+  EXPECT_EQ(s.objects[0].name, "table_top");
+  EXPECT_EQ(s.objects[0].semantic_class, SemanticClass::kTable);
+  EXPECT_EQ(s.objects[0].mesh.triangles.size(), 2u);
+  EXPECT_EQ(s.objects[1].semantic_class, SemanticClass::kObjects);
+  EXPECT_TRUE(s.objects[1].color == (Rgb{1, 2, 3}));
+  EXPECT_FALSE(s.objects[1].closed);
+  EXPECT_NEAR(s.bounds.min.x(), -0.1, 1e-9);
+}
+
+TEST(SceneIo, ImportsPlyAsOneObject) {
+  test::TempDir tmp;
+  write(tmp.path() / "chair.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                  "property float y\nproperty float z\nelement face 1\n"
+                                  "property list uchar int vertex_indices\nend_header\n"
+                                  "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  write(tmp.path() / "l.json", R"({"objects": {"my_chair": "chair"}})");
+  MeshImportOptions o;
+  o.labels = tmp.path() / "l.json";
+  const Scene s = importMesh(tmp.path() / "chair.ply", o);
+  ASSERT_EQ(s.objects.size(), 1u);
+  EXPECT_EQ(s.objects[0].name, "my_chair");
+  EXPECT_EQ(s.objects[0].semantic_class, SemanticClass::kChair);
+}
+
+TEST(SceneIo, BadMeshesAndLabelsAreReportedByName) {
+  test::TempDir tmp;
+  const fs::path obj = tmp.path() / "m.obj", labels = tmp.path() / "l.json";
+  write(obj, kTwoCubesObj);
+  MeshImportOptions o;
+  o.labels = labels;
+  auto import = [&] { importMesh(obj, o); };
+
+  write(labels, R"({"objects": {"table_top": "table", "lamp": "lampshade"}})");
+  std::string e = errorOf(import);
+  EXPECT_NE(e.find("objects.lamp: unknown class 'lampshade', allowed: ceiling, floor"),
+            std::string::npos) << e;
+
+  write(labels, R"({"objects": {"table_top": "table"}})");
+  e = errorOf(import);
+  EXPECT_NE(e.find("object 'lamp' has no entry in"), std::string::npos) << e;
+
+  write(labels, R"({"objects": {"table_top": "table", "lamp": "objects", "sofa": "sofa"}})");
+  e = errorOf(import);
+  EXPECT_NE(e.find("objects.sofa: no object of that name"), std::string::npos) << e;
+
+  write(labels, R"({"objects": )");
+  e = errorOf(import);
+  EXPECT_NE(e.find("l.json: not valid JSON"), std::string::npos) << e;
+
+  write(labels, R"({"objects": {"table_top": "table", "lamp": "objects"}})");
+  write(obj, "o bad\nv 0 0 0\nv 1 0 0\nv 1e400 1 0\nf 1 2 3\n");
+  write(labels, R"({"objects": {"bad": "table"}})");
+  e = errorOf(import);
+  EXPECT_NE(e.find("m.obj: object 'bad': vertex 2 is not finite"), std::string::npos) << e;
+
+  // assimp reads "nan" as 0: the triangle collapses, which validation reports.
+  write(obj, "o bad\nv 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n");
+  e = errorOf(import);
+  EXPECT_NE(e.find("m.obj: object 'bad': has no triangle with non-zero area"), std::string::npos)
+      << e;
+
+  write(obj, "# nothing here\n");
+  e = errorOf(import);
+  EXPECT_NE(e.find("m.obj"), std::string::npos) << e;
+
+  e = errorOf([&] { importMesh(tmp.path() / "missing.obj", o); });
+  EXPECT_NE(e.find("missing.obj: file does not exist"), std::string::npos) << e;
+
+  e = errorOf([&] { importMesh(tmp.path() / "m.stl", o); });
+  EXPECT_NE(e.find("unsupported mesh format '.stl', allowed: .obj, .ply"), std::string::npos) << e;
+}
+
+TEST(SceneIo, SceneYamlErrorsNameTheField) {
+  test::TempDir tmp;
+  const Scene a = generateHouse(HouseGeneratorConfig{HousePreset::kApartment}, 3);
+  saveScene(a, tmp.path());
+  std::string yaml = readFile(tmp.path() / "scene.yaml");
+  write(tmp.path() / "scene.yaml", yaml + "colour: red\n");
+  EXPECT_NE(errorOf([&] { loadScene(tmp.path()); }).find("scene.yaml: colour: unknown key"),
+            std::string::npos);
+  const auto pos = yaml.find("version: 1");
+  ASSERT_NE(pos, std::string::npos);
+  std::string v2 = yaml;
+  v2.replace(pos, 10, "version: 2");
+  write(tmp.path() / "scene.yaml", v2);
+  EXPECT_NE(errorOf([&] { loadScene(tmp.path()); }).find("version: got 2, this build reads version 1"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace foresight

@@ -1,0 +1,59 @@
+#pragma once
+/// Experiment files (config/experiments/*.yaml, thesis chapter 5 as files): approaches × gain
+/// sets (or explicit groups) × config variants × scenes × seeds, and their expansion into the
+/// episodes a sweep runs. Read with the same strict YAML reader as every other file.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "foresight/pipeline/config.h"
+
+namespace foresight {
+
+struct ExperimentScene {
+  std::string preset;  ///< generator preset, or empty when `file` is set
+  uint64_t seed = 1;
+  double size_scale = 1.0;
+  std::string file;    ///< a scene folder (absolute after loading)
+  std::string name() const;
+};
+
+struct ExperimentVariant {
+  std::string name = "default";
+  std::string overrides_yaml;  ///< a partial config (YAML mapping), merged over the base
+};
+
+struct ExperimentSpec {
+  std::string name;
+  std::filesystem::path file;  ///< where it was read from (relative paths resolve against it)
+  /// The base config: the merged YAML of `base_config` (a file) and `config` (a mapping).
+  std::string base_yaml;
+  /// (approach, gain set) pairs: the cross product of `approaches` × `gain_sets`, or the
+  /// experiment's explicit `groups` list.
+  std::vector<std::pair<std::string, std::string>> groups;
+  std::vector<ExperimentScene> scenes;
+  std::vector<uint64_t> seeds;
+  std::vector<ExperimentVariant> variants;
+  double duration_s = 900;
+  /// Wall-clock limit of one episode; a hung episode is killed and recorded as failed.
+  double timeout_s = 3600;
+};
+
+/// Reads an experiment file (config/experiments/*.yaml). Unknown keys, empty lists, unknown
+/// approaches, gain sets or presets, and configs that do not validate throw
+/// std::invalid_argument naming the file and the field.
+ExperimentSpec loadExperiment(const std::filesystem::path& file);
+
+struct SweepEpisode {
+  std::string id;  ///< folder name under episodes/
+  std::string approach, gain_set, scene, variant;
+  uint64_t seed = 0;
+  ForesightConfig config;
+};
+
+/// The cross product, in a fixed order (group, variant, scene, seed).
+std::vector<SweepEpisode> expandExperiment(const ExperimentSpec& spec);
+
+}  // namespace foresight

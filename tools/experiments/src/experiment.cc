@@ -1,0 +1,212 @@
+#include "foresight/experiments/experiment.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <sstream>
+
+#include "foresight/io/record_text.h"
+#include "foresight/io/yaml_reader.h"
+#include "foresight/mapping/map_views.h"
+#include "foresight/planning/gain.h"
+#include "foresight/scenes/house_generator.h"
+
+namespace foresight {
+namespace {
+
+using io::YamlReader;
+
+// Deep merge of mapping `src` over `dst` (both owned copies).
+void merge(YAML::Node dst, const YAML::Node& src) {
+  for (const auto& kv : src) {
+    const std::string key = kv.first.as<std::string>();
+    if (kv.second.IsMap() && dst[key] && dst[key].IsMap()) {
+      merge(dst[key], kv.second);
+    } else {
+      dst[key] = YAML::Clone(kv.second);
+    }
+  }
+}
+
+// A relative ssc.weights or scene.file in a partial config is relative to the file it came from.
+void absolutize(YAML::Node node, const std::filesystem::path& dir) {
+  auto fix = [&](YAML::Node parent, const char* key) {
+    if (!parent || !parent.IsMap() || !parent[key] || !parent[key].IsScalar()) return;
+    parent[key] = io::resolveAgainst(std::filesystem::absolute(dir), parent[key].as<std::string>());
+  };
+  if (!node.IsMap()) return;
+  fix(node["ssc"], "weights");
+  fix(node["scene"], "file");
+}
+
+// A partial config (a mapping, possibly absent) with its relative paths made absolute.
+YAML::Node partialConfig(YamlReader& r, const std::string& key, const std::filesystem::path& dir) {
+  const YAML::Node n = r.raw(key);
+  if (!n || n.IsNull()) return YAML::Node(YAML::NodeType::Map);
+  if (!n.IsMap()) r.fail(key, "expected a mapping (a partial config)");
+  YAML::Node c = YAML::Clone(n);
+  absolutize(c, dir);
+  return c;
+}
+
+std::vector<std::string> names(YamlReader& r, const std::string& key) {
+  std::vector<std::string> out(r.listSize(key, true));
+  for (size_t i = 0; i < out.size(); ++i) r.readElement(key, i, &out[i]);
+  return out;
+}
+
+std::string indexed(const YamlReader& r, const std::string& key, size_t i) {
+  return r.file() + ": " + r.field(key) + "[" + std::to_string(i) + "]";
+}
+
+std::string episodeId(const SweepEpisode& e, bool with_variant) {
+  std::string id = e.approach + "-" + e.gain_set + "-";
+  if (with_variant) id += e.variant + "-";
+  return id + e.scene + "-s" + std::to_string(e.seed);
+}
+
+}  // namespace
+
+std::string ExperimentScene::name() const {
+  if (!file.empty()) return std::filesystem::path(file).filename().string();
+  std::ostringstream s;
+  s << preset << "_" << seed;
+  if (size_scale != 1.0) s << "_x" << io::fixed(size_scale, 2);
+  return s.str();
+}
+
+ExperimentSpec loadExperiment(const std::filesystem::path& file) {
+  YamlReader r(io::parseYaml(io::readConfigText(file), file.string()), file.string(), "");
+  ExperimentSpec spec;
+  spec.file = std::filesystem::absolute(file);
+  const std::filesystem::path dir = spec.file.parent_path();
+  spec.name = file.stem().string();
+  r.read("name", &spec.name);
+
+  YAML::Node base(YAML::NodeType::Map);
+  std::string base_config;
+  r.read("base_config", &base_config);
+  if (!base_config.empty()) {
+    const std::filesystem::path b = dir / base_config;
+    base = io::parseYaml(io::readConfigText(b), b.string());
+    if (!base.IsMap()) throw std::invalid_argument(b.string() + ": <top level>: expected a mapping");
+    absolutize(base, b.parent_path());
+  }
+  merge(base, partialConfig(r, "config", dir));
+  spec.base_yaml = YAML::Dump(base);
+
+  const size_t num_groups = r.listSize("groups", false);
+  const size_t num_approaches = r.listSize("approaches", false);
+  const size_t num_gain_sets = r.listSize("gain_sets", false);
+  if (r.has("groups")) {
+    if (num_approaches > 0 || num_gain_sets > 0) {
+      r.fail("groups", "give either groups or approaches and gain_sets, not both");
+    }
+    if (num_groups == 0) r.fail("groups", "expected a non-empty list of {approach, gain_set}");
+    for (size_t i = 0; i < num_groups; ++i) {
+      YamlReader g = r.element("groups", i);
+      std::string approach, gain;
+      g.read("approach", &approach);
+      g.read("gain_set", &gain);
+      g.finish();
+      if (approach.empty() || gain.empty()) {
+        throw std::invalid_argument(indexed(r, "groups", i) + ": expected {approach, gain_set}");
+      }
+      approachByName(approach, r.file() + ": " + g.field("approach"));
+      parseGainSet(gain, r.file() + ": " + g.field("gain_set"));
+      spec.groups.emplace_back(approach, gain);
+    }
+  } else {
+    const auto approaches = names(r, "approaches");
+    const auto gains = names(r, "gain_sets");
+    for (size_t i = 0; i < approaches.size(); ++i) {
+      approachByName(approaches[i], indexed(r, "approaches", i));
+    }
+    for (size_t i = 0; i < gains.size(); ++i) parseGainSet(gains[i], indexed(r, "gain_sets", i));
+    for (const std::string& a : approaches) {
+      for (const std::string& g : gains) spec.groups.emplace_back(a, g);
+    }
+  }
+
+  const size_t num_scenes = r.listSize("scenes", true);
+  for (size_t i = 0; i < num_scenes; ++i) {
+    YamlReader s = r.element("scenes", i);
+    ExperimentScene e;
+    HousePreset preset = HousePreset::kHouse;
+    const bool has_preset = s.has("preset");
+    s.read("preset", &preset, kHousePresetNames);
+    s.read("seed", &e.seed);
+    s.read("size_scale", &e.size_scale);
+    s.read("file", &e.file);
+    s.finish();
+    if (has_preset) e.preset = std::string(housePresetName(preset));
+    if (!e.file.empty()) e.file = io::resolveAgainst(dir, e.file);
+    if (e.file.empty() && e.preset.empty()) {
+      throw std::invalid_argument(indexed(r, "scenes", i) + ": needs a preset or a file");
+    }
+    spec.scenes.push_back(e);
+  }
+  spec.seeds.resize(r.listSize("seeds", true));
+  for (size_t i = 0; i < spec.seeds.size(); ++i) r.readElement("seeds", i, &spec.seeds[i]);
+
+  const size_t num_variants = r.listSize("variants", false);
+  for (size_t i = 0; i < num_variants; ++i) {
+    YamlReader v = r.element("variants", i);
+    ExperimentVariant x;
+    x.name.clear();
+    v.read("name", &x.name);
+    if (x.name.empty() || x.name.find_first_of("/ ") != std::string::npos) {
+      v.fail("name", "a non-empty name without '/' or spaces");
+    }
+    if (v.has("config")) x.overrides_yaml = YAML::Dump(partialConfig(v, "config", dir));
+    v.finish();
+    spec.variants.push_back(x);
+  }
+  if (spec.variants.empty()) spec.variants.push_back(ExperimentVariant{});
+  r.read("duration_s", &spec.duration_s);
+  r.read("timeout_s", &spec.timeout_s);
+  r.finish();
+  if (!(spec.duration_s > 0)) r.fail("duration_s", "must be > 0");
+  if (!(spec.timeout_s > 0)) r.fail("timeout_s", "must be > 0");
+  expandExperiment(spec);  // every episode's config must validate now, not mid-sweep
+  return spec;
+}
+
+std::vector<SweepEpisode> expandExperiment(const ExperimentSpec& spec) {
+  std::vector<SweepEpisode> out;
+  const bool with_variant = spec.variants.size() > 1;
+  for (const auto& [approach, gain] : spec.groups) {
+    for (const ExperimentVariant& variant : spec.variants) {
+      for (const ExperimentScene& scene : spec.scenes) {
+        for (uint64_t seed : spec.seeds) {
+          YAML::Node n = YAML::Load(spec.base_yaml);
+          if (!n.IsMap()) n = YAML::Node(YAML::NodeType::Map);
+          if (!variant.overrides_yaml.empty()) merge(n, YAML::Load(variant.overrides_yaml));
+          n["approach"] = approach;
+          n["planner"]["gain"]["set"] = gain;
+          n["seed"] = seed;
+          n["episode"]["duration_s"] = spec.duration_s;
+          if (scene.file.empty()) {
+            n["scene"]["file"] = "";
+            n["scene"]["preset"] = scene.preset;
+            n["scene"]["seed"] = scene.seed;
+            n["scene"]["size_scale"] = scene.size_scale;
+          } else {
+            n["scene"]["file"] = scene.file;
+          }
+          SweepEpisode e;
+          e.approach = approach;
+          e.gain_set = gain;
+          e.variant = variant.name;
+          e.scene = scene.name();
+          e.seed = seed;
+          e.id = episodeId(e, with_variant);
+          e.config = parseConfig(YAML::Dump(n), spec.file.string() + " (episode " + e.id + ")");
+          out.push_back(std::move(e));
+        }
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace foresight

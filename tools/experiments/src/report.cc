@@ -1,0 +1,418 @@
+#include "foresight/experiments/report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "foresight/common/atomic_file.h"
+#include "foresight/io/plot.h"
+#include "foresight/io/record_text.h"
+
+namespace foresight {
+namespace {
+
+using io::fixed;
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+nlohmann::json readJson(const std::filesystem::path& file) {
+  try {
+    return nlohmann::json::parse(readFile(file));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(file.string() + ": not valid JSON: " + e.what());
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument(e.what());
+  }
+}
+
+double number(const nlohmann::json& v) { return v.is_number() ? v.get<double>() : kNaN; }
+
+// metrics.csv: time_s,map,<metric columns>.
+void readMetrics(const std::filesystem::path& file, ReportRun* run) {
+  std::istringstream in(readFile(file));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> columns;
+  {
+    std::istringstream h(line);
+    std::string c;
+    while (std::getline(h, c, ',')) columns.push_back(c);
+  }
+  if (columns.size() < 3 || columns[0] != "time_s" || columns[1] != "map") {
+    throw std::invalid_argument(file.string() + ": not an episode metrics.csv (header '" + line + "')");
+  }
+  int row = 1;
+  while (std::getline(in, line)) {
+    ++row;
+    if (line.empty()) continue;
+    std::istringstream r(line);
+    std::vector<std::string> cells;
+    std::string c;
+    while (std::getline(r, c, ',')) cells.push_back(c);
+    if (cells.size() != columns.size()) {
+      throw std::invalid_argument(file.string() + ": row " + std::to_string(row) + " has " +
+                                  std::to_string(cells.size()) + " fields, the header " +
+                                  std::to_string(columns.size()));
+    }
+    const double t = std::stod(cells[0]);
+    for (size_t k = 2; k < cells.size(); ++k) {
+      const double v = cells[k] == "nan" ? kNaN : std::stod(cells[k]);
+      run->series[cells[1]][columns[k]].emplace_back(t, v);
+    }
+  }
+}
+
+double finalValue(const std::vector<std::pair<double, double>>& s) {
+  return s.empty() ? kNaN : s.back().second;
+}
+
+std::string meanCi(const MeanCi& m, int digits, double scale = 1.0) {
+  if (m.n == 0 || std::isnan(m.mean)) return "–";
+  std::string s = fixed(scale * m.mean, digits);
+  if (m.n >= 2) s += " ± " + fixed(scale * m.half_width, digits);
+  return s;
+}
+
+// Per time: mean and band of `value(run)` over the runs that have a sample at that time.
+struct TimeSeriesStats {
+  std::vector<double> t, mean, low, high;
+};
+TimeSeriesStats overTime(const std::vector<const ReportRun*>& runs,
+                         const std::function<const std::vector<std::pair<double, double>>*(
+                             const ReportRun&)>& series) {
+  std::map<long, std::vector<double>> at;
+  for (const ReportRun* r : runs) {
+    const auto* s = series(*r);
+    if (!s) continue;
+    for (const auto& [t, v] : *s) at[std::lround(t * 1000.0)].push_back(v);
+  }
+  TimeSeriesStats out;
+  for (const auto& [ms, values] : at) {
+    const MeanCi m = meanConfidence95(values);
+    out.t.push_back(ms / 1000.0);
+    out.mean.push_back(m.mean);
+    const double h = std::isnan(m.half_width) ? 0.0 : m.half_width;
+    out.low.push_back(m.mean - h);
+    out.high.push_back(m.mean + h);
+  }
+  return out;
+}
+
+}  // namespace
+
+double studentT975(int dof) {
+  static const double table[] = {12.7062, 4.3027, 3.1824, 2.7764, 2.5706, 2.4469, 2.3646,
+                                 2.3060,  2.2622, 2.2281, 2.2010, 2.1788, 2.1604, 2.1448,
+                                 2.1314,  2.1199, 2.1098, 2.1009, 2.0930, 2.0860, 2.0796,
+                                 2.0739,  2.0687, 2.0639, 2.0595, 2.0555, 2.0518, 2.0484,
+                                 2.0452,  2.0423};
+  if (dof < 1) return kNaN;
+  if (dof <= 30) return table[dof - 1];
+  // Cornish–Fisher expansion about the normal quantile; < 1e-4 off for dof > 30.
+  const double z = 1.959964, g = 1.0 / dof;
+  return z + (z * z * z + z) / 4.0 * g + (5 * std::pow(z, 5) + 16 * z * z * z + 3 * z) / 96.0 * g * g;
+}
+
+MeanCi meanConfidence95(const std::vector<double>& v) {
+  MeanCi m;
+  double sum = 0;
+  for (double x : v) {
+    if (std::isfinite(x)) sum += x, ++m.n;
+  }
+  if (m.n == 0) {
+    m.mean = m.half_width = kNaN;
+    return m;
+  }
+  m.mean = sum / m.n;
+  if (m.n < 2) {
+    m.half_width = kNaN;
+    return m;
+  }
+  double ss = 0;
+  for (double x : v) {
+    if (std::isfinite(x)) ss += (x - m.mean) * (x - m.mean);
+  }
+  m.half_width = studentT975(m.n - 1) * std::sqrt(ss / (m.n - 1)) / std::sqrt(double(m.n));
+  return m;
+}
+
+std::vector<ReportRun> loadSweepRuns(const std::filesystem::path& dir) {
+  const nlohmann::json sweep = readJson(dir / "sweep.json");
+  const std::string file = (dir / "sweep.json").string();
+  if (!sweep.contains("episodes") || !sweep["episodes"].is_array()) {
+    throw std::invalid_argument(file + ": no 'episodes' list (not a sweep folder)");
+  }
+  std::set<std::string> variants;
+  for (const auto& e : sweep["episodes"]) variants.insert(e.value("variant", "default"));
+  std::vector<ReportRun> runs;
+  for (const auto& e : sweep["episodes"]) {
+    if (e.value("status", "") != "done") continue;
+    ReportRun r;
+    r.id = e.at("id");
+    r.approach = e.at("approach");
+    r.gain_set = e.at("gain_set");
+    r.variant = e.value("variant", "default");
+    r.scene = e.at("scene");
+    r.seed = e.at("seed");
+    r.dir = dir / e.at("folder").get<std::string>();
+    r.group = r.approach + "+" + r.gain_set + (variants.size() > 1 ? "/" + r.variant : "");
+    const nlohmann::json s = readJson(r.dir / "summary.json");
+    r.collisions = s.at("collisions");
+    r.path_length_m = number(s.at("path_length_m"));
+    r.sim_time_s = number(s.at("sim_time_s"));
+    for (const auto& c : s.at("coverage_over_time")) {
+      r.coverage.emplace_back(number(c.at("time_s")), number(c.at("coverage")));
+    }
+    readMetrics(r.dir / "metrics.csv", &r);
+    runs.push_back(std::move(r));
+  }
+  return runs;
+}
+
+double timeToCoverage(const ReportRun& run, double fraction) {
+  for (const auto& [t, c] : run.coverage) {
+    if (c >= fraction) return t;
+  }
+  return kNaN;
+}
+
+double longestRun(const std::vector<ReportRun>& runs) {
+  double longest = 0;
+  for (const ReportRun& r : runs) longest = std::max(longest, r.sim_time_s);
+  return longest;
+}
+
+double coverageAt(const ReportRun& run, double time_s) {
+  double c = kNaN;
+  for (const auto& [t, v] : run.coverage) {
+    if (t <= time_s + 1e-9) c = v;
+  }
+  return c;
+}
+
+std::vector<GroupStats> groupStatistics(const std::vector<ReportRun>& runs) {
+  const double longest = longestRun(runs);
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<const ReportRun*>> by;
+  for (const ReportRun& r : runs) {
+    if (!by.count(r.group)) order.push_back(r.group);
+    by[r.group].push_back(&r);
+  }
+  std::vector<GroupStats> out;
+  for (const std::string& g : order) {
+    const auto& rs = by[g];
+    GroupStats s;
+    s.group = g;
+    s.runs = int(rs.size());
+    std::vector<double> cov, quarter, half, t50, t90, path;
+    for (const ReportRun* r : rs) {
+      cov.push_back(r->coverage.empty() ? kNaN : r->coverage.back().second);
+      quarter.push_back(coverageAt(*r, longest / 4));
+      half.push_back(coverageAt(*r, longest / 2));
+      t50.push_back(timeToCoverage(*r, 0.5));
+      t90.push_back(timeToCoverage(*r, 0.9));
+      path.push_back(r->path_length_m);
+      s.collisions_total += r->collisions;
+      s.runs_with_collision += r->collisions > 0;
+    }
+    s.final_coverage = meanConfidence95(cov);
+    s.quarter_coverage = meanConfidence95(quarter);
+    s.half_coverage = meanConfidence95(half);
+    s.time_to_50 = meanConfidence95(t50);
+    s.time_to_90 = meanConfidence95(t90);
+    s.path_length_m = meanConfidence95(path);
+    std::set<std::string> maps;
+    for (const ReportRun* r : rs) {
+      for (const auto& kv : r->series) maps.insert(kv.first);
+    }
+    for (const std::string& map : maps) {
+      for (const char* metric : {"precision_free", "recall_occupied", "iou_occupied"}) {
+        std::vector<double> v;
+        for (const ReportRun* r : rs) {
+          const auto m = r->series.find(map);
+          if (m == r->series.end()) continue;
+          const auto x = m->second.find(metric);
+          if (x != m->second.end()) v.push_back(finalValue(x->second));
+        }
+        s.final_metrics[map][metric] = meanConfidence95(v);
+      }
+    }
+    // The median run by final coverage (lower median for an even count).
+    std::vector<std::pair<double, std::string>> ranked;
+    for (const ReportRun* r : rs) {
+      ranked.emplace_back(r->coverage.empty() ? -1.0 : r->coverage.back().second, r->id);
+    }
+    std::sort(ranked.begin(), ranked.end());
+    s.median_run = ranked[(ranked.size() - 1) / 2].second;
+    out.push_back(std::move(s));
+  }
+  // Improvement over the conventional planner (same variant, if any).
+  for (GroupStats& s : out) {
+    const size_t slash = s.group.find('/');
+    const std::string ref = "conventional+conventional" +
+                            (slash == std::string::npos ? std::string() : s.group.substr(slash));
+    s.improvement_pct = s.half_improvement_pct = kNaN;
+    for (const GroupStats& r : out) {
+      if (r.group == ref && r.final_coverage.mean > 0) {
+        s.improvement_pct = 100.0 * (s.final_coverage.mean / r.final_coverage.mean - 1.0);
+      }
+      if (r.group == ref && r.half_coverage.mean > 0) {
+        s.half_improvement_pct = 100.0 * (s.half_coverage.mean / r.half_coverage.mean - 1.0);
+      }
+    }
+  }
+  return out;
+}
+
+std::string writeReport(const std::filesystem::path& sweep_dir, const std::filesystem::path& out_dir) {
+  const std::vector<ReportRun> runs = loadSweepRuns(sweep_dir);
+  if (runs.empty()) {
+    throw std::invalid_argument((sweep_dir / "sweep.json").string() +
+                                ": no finished episode to report on");
+  }
+  ensureDirectory(out_dir);
+  const std::vector<GroupStats> groups = groupStatistics(runs);
+  const double longest = longestRun(runs);
+  std::map<std::string, std::vector<const ReportRun*>> by;
+  for (const ReportRun& r : runs) by[r.group].push_back(&r);
+
+  std::ostringstream md;
+  md << "# Sweep report: " << sweep_dir.filename().string() << "\n\n" << runs.size()
+     << " finished episodes; mean ± 95 % confidence half-width (Student t) over runs (scenes × "
+        "seeds).\n\n";
+  md << "## Exploration (measured map)\n\n| group | runs | coverage at " << fixed(longest / 4, 0)
+     << " s | coverage at " << fixed(longest / 2, 0) << " s | vs conventional | coverage at end | "
+        "vs conventional | collisions (total / runs with any) | time to 50 % (s) | time to 90 % "
+        "(s) | path length (m) |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::ostringstream csv;
+  csv << "group,runs,coverage_quarter_mean,coverage_quarter_ci95,coverage_half_mean,"
+         "coverage_half_ci95,half_improvement_pct,coverage_mean,coverage_ci95,improvement_pct,"
+         "collisions_total,runs_with_collision,time_to_50_mean,time_to_50_runs,time_to_90_mean,"
+         "time_to_90_runs,path_length_mean,path_length_ci95,median_run\n";
+  auto pct = [](double v) {
+    return std::isnan(v) ? std::string("–") : (v >= 0 ? "+" : "") + fixed(v, 1) + " %";
+  };
+  for (const GroupStats& g : groups) {
+    md << "| " << g.group << " | " << g.runs << " | " << meanCi(g.quarter_coverage, 1, 100)
+       << " % | " << meanCi(g.half_coverage, 1, 100) << " % | " << pct(g.half_improvement_pct)
+       << " | " << meanCi(g.final_coverage, 1, 100) << " % | " << pct(g.improvement_pct) << " | "
+       << g.collisions_total << " / " << g.runs_with_collision << " | "
+       << meanCi(g.time_to_50, 0) << " (" << g.time_to_50.n << ") | " << meanCi(g.time_to_90, 0)
+       << " (" << g.time_to_90.n << ") | " << meanCi(g.path_length_m, 1) << " |\n";
+    csv << g.group << ',' << g.runs << ',' << fixed(g.quarter_coverage.mean, 6) << ','
+        << fixed(g.quarter_coverage.half_width, 6) << ',' << fixed(g.half_coverage.mean, 6) << ','
+        << fixed(g.half_coverage.half_width, 6) << ',' << fixed(g.half_improvement_pct, 3) << ','
+        << fixed(g.final_coverage.mean, 6) << ',' << fixed(g.final_coverage.half_width, 6) << ','
+        << fixed(g.improvement_pct, 3) << ',' << g.collisions_total << ',' << g.runs_with_collision << ',' << fixed(g.time_to_50.mean, 3)
+        << ',' << g.time_to_50.n << ',' << fixed(g.time_to_90.mean, 3) << ',' << g.time_to_90.n
+        << ',' << fixed(g.path_length_m.mean, 3) << ',' << fixed(g.path_length_m.half_width, 3)
+        << ',' << g.median_run << '\n';
+  }
+  md << "\nCoverage of the explorable space by the measured map; \"vs conventional\" is the "
+        "relative difference of the mean to the conventional planner's. Times to 50/90 % are "
+        "over the runs that reached them (count in brackets), at the resolution of the "
+        "episodes' evaluation period.\n\n## Map quality at the end (%)\n\n| group | map | precision of free | "
+        "recall of occupied | IoU of occupied |\n|---|---|---|---|---|\n";
+  for (const GroupStats& g : groups) {
+    for (const auto& [map, metrics] : g.final_metrics) {
+      md << "| " << g.group << " | " << map << " | " << meanCi(metrics.at("precision_free"), 1, 100)
+         << " | " << meanCi(metrics.at("recall_occupied"), 1, 100) << " | "
+         << meanCi(metrics.at("iou_occupied"), 1, 100) << " |\n";
+    }
+  }
+  writeFileAtomic(out_dir / "groups.csv", csv.str());
+
+  // Coverage over time with bands; map quality over time; collisions per group.
+  std::ostringstream cot;
+  cot << "group,time_s,runs,coverage_mean,coverage_low,coverage_high\n";
+  PlotPanel coverage{"Coverage of the measured map (mean, 95 % CI)", "time [s]", "coverage", {}, 0.0, 1.0, {}};
+  for (const GroupStats& g : groups) {
+    const TimeSeriesStats s = overTime(by[g.group], [](const ReportRun& r) { return &r.coverage; });
+    coverage.series.push_back({g.group, s.t, s.mean, s.low, s.high, false});
+    for (size_t i = 0; i < s.t.size(); ++i) {
+      cot << g.group << ',' << fixed(s.t[i], 3) << ',' << by[g.group].size() << ','
+          << fixed(s.mean[i], 6) << ',' << fixed(s.low[i], 6) << ',' << fixed(s.high[i], 6) << '\n';
+    }
+  }
+  writeFileAtomic(out_dir / "coverage_over_time.csv", cot.str());
+  writePlotPng(out_dir / "coverage.png", {coverage}, 1, 1000, 650);
+
+  std::vector<PlotPanel> quality;
+  for (const char* map : {"measured", "predicted", "traversability"}) {
+    for (const auto& [metric, title] : std::vector<std::pair<std::string, std::string>>{
+             {"precision_free", "precision of free"},
+             {"recall_occupied", "recall of occupied"},
+             {"iou_occupied", "IoU of occupied"}}) {
+      PlotPanel p{std::string(map) + " map: " + title, "time [s]", title, {}, 0.0, 1.0, {}};
+      for (const GroupStats& g : groups) {
+        if (!g.final_metrics.count(map)) continue;
+        const std::string m = metric;
+        const std::string mapname = map;
+        const TimeSeriesStats s =
+            overTime(by[g.group], [&](const ReportRun& r) -> const std::vector<std::pair<double, double>>* {
+              const auto a = r.series.find(mapname);
+              if (a == r.series.end()) return nullptr;
+              const auto b = a->second.find(m);
+              return b == a->second.end() ? nullptr : &b->second;
+            });
+        p.series.push_back({g.group, s.t, s.mean, s.low, s.high, false});
+      }
+      if (!p.series.empty()) quality.push_back(p);
+    }
+  }
+  if (!quality.empty()) writePlotPng(out_dir / "map_quality.png", quality, 3, 1500, 420 * int((quality.size() + 2) / 3));
+  PlotPanel col{"Collisions per group (total over runs)", "", "collisions", {}, 0.0, 0.0, {}};
+  PlotSeries bars{"collisions", {}, {}, {}, {}, true};
+  for (size_t i = 0; i < groups.size(); ++i) {
+    col.x_labels.push_back(groups[i].group);
+    bars.x.push_back(double(i));
+    bars.y.push_back(groups[i].collisions_total);
+  }
+  col.series.push_back(bars);
+  col.y_min = 0.0;
+  col.y_max = std::max(1.0, double(*std::max_element(bars.y.begin(), bars.y.end())) * 1.2);
+  writePlotPng(out_dir / "collisions.png", {col}, 1, 900, 500);
+
+  // Snapshots: every group's median run, every scene once.
+  ensureDirectory(out_dir / "snapshots");
+  md << "\n## Snapshots (median run of each group by final coverage)\n\n";
+  auto copy = [&](const std::filesystem::path& from, const std::string& name) {
+    if (!std::filesystem::exists(from)) return false;
+    writeFileAtomic(out_dir / "snapshots" / name, readFile(from));
+    return true;
+  };
+  std::set<std::string> scenes;
+  for (const GroupStats& g : groups) {
+    const auto r = std::find_if(runs.begin(), runs.end(),
+                                [&](const ReportRun& x) { return x.id == g.median_run; });
+    std::string safe = g.group;
+    std::replace(safe.begin(), safe.end(), '/', '_');
+    std::replace(safe.begin(), safe.end(), '+', '_');
+    md << "- " << g.group << ": run `" << g.median_run << "`";
+    if (copy(r->dir / "snapshot_measured.png", safe + "_measured.png")) {
+      md << ", [measured](snapshots/" << safe << "_measured.png)";
+    }
+    if (copy(r->dir / "snapshot_predicted.png", safe + "_predicted.png")) {
+      md << ", [predicted](snapshots/" << safe << "_predicted.png)";
+    }
+    md << "\n";
+  }
+  for (const ReportRun& r : runs) {
+    if (scenes.insert(r.scene).second) {
+      copy(r.dir / "snapshot_explorable.png", "scene_" + r.scene + ".png");
+    }
+  }
+  for (const std::string& scene : scenes) {
+    md << "- scene " << scene << " with its explorable space: [snapshots/scene_" << scene
+       << ".png](snapshots/scene_" << scene << ".png)\n";
+  }
+  md << "\nPlots: [coverage](coverage.png), [map quality](map_quality.png), "
+        "[collisions](collisions.png); tables: groups.csv, coverage_over_time.csv.\n";
+  writeFileAtomic(out_dir / "report.md", md.str());
+  return md.str();
+}
+
+}  // namespace foresight

@@ -1,0 +1,168 @@
+#include "foresight/experiments/sweep.h"
+
+#include <chrono>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "foresight/common/atomic_file.h"
+#include "foresight/experiments/process_pool.h"
+
+namespace foresight {
+namespace {
+
+std::string lastLine(const std::filesystem::path& log) {
+  std::string text;
+  try {
+    text = readFile(log);
+  } catch (const std::runtime_error&) {
+    return "";
+  }
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  const size_t nl = text.find_last_of('\n');
+  std::string line = nl == std::string::npos ? text : text.substr(nl + 1);
+  return line.substr(0, 300);
+}
+
+}  // namespace
+
+bool validEpisodeRecord(const std::filesystem::path& dir, const std::string& config_yaml) {
+  try {
+    if (readFile(dir / "config.yaml") != config_yaml) return false;
+    const auto j = nlohmann::json::parse(readFile(dir / "summary.json"));
+    return j.contains("outcome") && j["outcome"].is_string() && j.contains("coverage_over_time");
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+SweepSummary runSweep(const ExperimentSpec& spec, const std::filesystem::path& out_dir, int jobs,
+                      const std::filesystem::path& foresight_exe,
+                      const std::function<void(const std::string&)>& progress) {
+  if (jobs < 1) throw std::invalid_argument("--jobs: must be at least 1");
+  const std::vector<SweepEpisode> episodes = expandExperiment(spec);
+  ensureDirectory(out_dir / "episodes");
+  writeFileAtomic(out_dir / "experiment.yaml", readFile(spec.file));
+
+  // Runs counted by earlier invocations on this folder.
+  std::map<std::string, int> previous_runs;
+  try {
+    const auto j = nlohmann::json::parse(readFile(out_dir / "sweep.json"));
+    for (const auto& e : j.at("episodes")) previous_runs[e.at("id")] = e.at("runs").get<int>();
+  } catch (const std::exception&) {
+  }
+
+  SweepSummary summary;
+  summary.total = int(episodes.size());
+  std::vector<std::string> yaml(episodes.size());
+  std::vector<size_t> pending;
+  for (size_t i = 0; i < episodes.size(); ++i) {
+    const SweepEpisode& e = episodes[i];
+    yaml[i] = configToYaml(e.config);
+    SweepEpisodeStatus st{e.id, "pending", "", 0.0, previous_runs[e.id]};
+    const std::filesystem::path dir = out_dir / "episodes" / e.id;
+    if (validEpisodeRecord(dir, yaml[i])) {
+      st.status = "done";
+      ++summary.done;
+      ++summary.skipped;
+    } else {
+      pending.push_back(i);
+    }
+    summary.episodes.push_back(st);
+  }
+
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  ProcessPool pool(jobs);
+  int finished_now = 0;
+
+  auto writeManifest = [&] {
+    nlohmann::ordered_json j;
+    j["experiment"] = spec.name;
+    j["experiment_file"] = spec.file.string();
+    j["jobs"] = jobs;
+    j["total"] = summary.total;
+    j["done"] = summary.done;
+    j["failed"] = summary.failed;
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (size_t i = 0; i < episodes.size(); ++i) {
+      const SweepEpisode& e = episodes[i];
+      const SweepEpisodeStatus& s = summary.episodes[i];
+      list.push_back({{"id", e.id},          {"approach", e.approach}, {"gain_set", e.gain_set},
+                      {"variant", e.variant}, {"scene", e.scene},       {"seed", e.seed},
+                      {"status", s.status},  {"reason", s.reason},     {"wall_s", s.wall_s},
+                      {"runs", s.runs},      {"folder", "episodes/" + e.id},
+                      {"log", "episodes/" + e.id + "/log.txt"}});
+    }
+    j["episodes"] = list;
+    writeFileAtomic(out_dir / "sweep.json", j.dump(2) + "\n");
+  };
+  auto report = [&] {
+    if (!progress) return;
+    const int total = summary.total;
+    const int finished = summary.done + summary.failed;
+    const int width = 30;
+    const int filled = total ? width * finished / total : width;
+    std::ostringstream line;
+    line << "[" << std::string(size_t(filled), '#') << std::string(size_t(width - filled), '-')
+         << "] " << finished << "/" << total << " (" << summary.failed << " failed, "
+         << pool.running() << " running), " << formatDuration(elapsed()) << " elapsed";
+    const int left = total - finished;
+    if (finished_now > 0 && left > 0) {
+      line << ", ETA " << formatDuration(elapsed() / finished_now * left);
+    }
+    progress(line.str());
+  };
+  writeManifest();
+  if (summary.skipped > 0 && progress) {
+    progress(std::to_string(summary.skipped) + " of " + std::to_string(summary.total) +
+             " episodes already have valid records; " + std::to_string(pending.size()) +
+             " to run");
+  }
+  report();
+
+  size_t next = 0;
+  while (next < pending.size() || pool.running() > 0) {
+    bool spawned = false;
+    while (next < pending.size() && !pool.full()) {
+      const size_t i = pending[next++];
+      const std::filesystem::path dir = out_dir / "episodes" / episodes[i].id;
+      std::filesystem::remove_all(dir);  // a broken or stale record is rerun from scratch
+      ensureDirectory(dir);
+      writeFileAtomic(dir / "episode.yaml", yaml[i]);
+      pool.start(i,
+                 {foresight_exe.string(), "explore", "--config", (dir / "episode.yaml").string(),
+                  "--out", dir.string()},
+                 dir / "log.txt", spec.timeout_s);
+      ++summary.episodes[i].runs;
+      summary.episodes[i].status = "running";
+      spawned = true;
+    }
+    if (spawned) writeManifest();
+    const ProcessExit exit = pool.waitAny();
+    const size_t i = exit.tag;
+    SweepEpisodeStatus& st = summary.episodes[i];
+    st.wall_s = exit.wall_s;
+    const std::filesystem::path dir = out_dir / "episodes" / episodes[i].id;
+    if (exit.ok && validEpisodeRecord(dir, yaml[i])) {
+      st.status = "done";
+      st.reason.clear();
+      ++summary.done;
+    } else {
+      st.status = "failed";
+      st.reason = exit.ok ? "exited 0 without a valid record" : exit.reason();
+      const std::string last = lastLine(dir / "log.txt");
+      if (!last.empty()) st.reason += ": " + last;
+      ++summary.failed;
+      if (progress) progress("episode " + episodes[i].id + " failed (" + st.reason + ")");
+    }
+    ++finished_now;
+    writeManifest();
+    report();
+  }
+  return summary;
+}
+
+}  // namespace foresight

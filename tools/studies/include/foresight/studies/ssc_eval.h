@@ -1,0 +1,74 @@
+#pragma once
+/// `foresight eval-ssc`: scene-completion networks scored against ground truth on frames from
+/// seeded viewpoints in generated houses (thesis §4.4.1, DESIGN.md §7).
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "foresight/inference/ssc_evaluation.h"
+#include "foresight/studies/camera_paths.h"
+#include "foresight/pipeline/config.h"
+
+namespace foresight {
+
+struct SscEvalSpec {
+  /// Scene generator, camera (with its noise), grid and SSC encoder settings; config.seed seeds
+  /// the depth noise.
+  ForesightConfig config;
+  /// One generated house per seed (config.scene.generator's preset).
+  std::vector<uint64_t> scene_seeds;
+  int frames_per_scene = 4;
+  uint64_t pose_seed = 1;
+  ViewpointSamplerConfig viewpoints;
+  /// Volume placements to compare (ssc.placement.forward_offset_m values); empty = the config's.
+  std::vector<double> forward_offsets;
+};
+
+struct SscEvalModel {
+  std::string label;  ///< column name, e.g. "palnet"
+  SceneCompletionModelConfig config;
+};
+
+/// One (model, placement, frame) evaluation on the thesis's voxels: occluded or surface voxels
+/// in view (SscCoarseMasks::nonempty) with a known label.
+struct SscFrameResult {
+  std::string model;
+  double forward_offset_m = 0;
+  uint64_t scene_seed = 0;
+  int frame = 0;
+  SscConfusion confusion;
+  SscScores scores;
+  double encode_ms = 0, forward_ms = 0;
+};
+
+/// Confusions summed over all frames of one (model, placement), plus per-frame means.
+struct SscEvalTotal {
+  std::string model;
+  double forward_offset_m = 0;
+  int frames = 0;
+  SscConfusion confusion;
+  SscScores scores;                 ///< of the summed confusion
+  double mean_frame_sc_iou = 0;     ///< mean over frames (frames with a NaN are skipped)
+  double mean_frame_miou = 0;
+  double mean_encode_ms = 0, mean_forward_ms = 0;
+};
+
+struct SscEvalResult {
+  std::vector<SscFrameResult> frames;
+  std::vector<SscEvalTotal> totals;
+};
+
+/// Runs every model on every frame and placement. `progress` receives one line per frame.
+/// Throws std::invalid_argument for a bad spec or model file.
+SscEvalResult runSscEvaluation(const SscEvalSpec& spec, const std::vector<SscEvalModel>& models,
+                               const std::function<void(const std::string&)>& progress);
+
+/// Writes `frames.csv` (one row per frame result) and `summary.csv` (one row per total, with
+/// per-class IoU) into `dir`, atomically.
+void writeSscEvalCsv(const std::filesystem::path& dir, const SscEvalResult& result);
+
+/// A Markdown table of the totals (SC P/R/IoU, mIoU, per-frame means, ms per frame).
+std::string formatSscEvalTable(const SscEvalResult& result);
+
+}  // namespace foresight
