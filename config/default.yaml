@@ -73,7 +73,9 @@ simulator:                         # DESIGN.md §4; vehicle after RotorS' Firefl
 mapping:                           # the measured map (DESIGN.md §5); voxel = ground_truth.voxel_size_m
   truncation_m: 0.32               # 4 voxels (thesis Table 4.2)
   min_weight: 0.0001               # below: unobserved
-  occupied_distance_m: 0           # <= 0: one voxel
+  occupied_distance_m: 0           # <= 0: one voxel; the planner's rule (the safe side)
+  scoring_occupied_distance_m: 0   # <= 0: 3/8 voxel; the rule maps are scored with, as the
+                                   #   ground truth marks only cubes a surface passes through
   integrator:
     min_range_m: 0.1
     max_range_m: 5.0               # planar depth used for mapping
@@ -159,6 +161,7 @@ planner:                           # RRT*-inspired informative planner (DESIGN.m
 episode:
   duration_s: 900                  # simulated (the thesis's 15 minutes)
   eval_period_s: 30                # metrics against ground truth every this often
+  early_window_s: 300              # the coverage curve's area also over the first this long
 
 snapshot:
   top_down_width_px: 1200

@@ -24,6 +24,7 @@ foresight_test(test_render SOURCES render/test_offscreen_renderer.cc
 foresight_test(test_io SOURCES io/test_scene_io.cc io/test_map_io.cc io/test_yaml_reader.cc
                DEPS foresight::io)
 foresight_test(test_pipeline SOURCES pipeline/test_config.cc pipeline/test_perception.cc
+               pipeline/test_coverage_curve.cc
                DEPS foresight::pipeline)
 foresight_test(test_experiments SOURCES experiments/test_experiment.cc
                experiments/test_process_pool.cc experiments/test_report.cc
@@ -57,8 +58,9 @@ gtest_discover_tests(test_palnet PROPERTIES LABELS torch DISCOVERY_TIMEOUT 60
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 foresight_test(test_planning SOURCES planning/test_planner.cc DEPS foresight::planning)
 # Closed-loop regression episodes: a minute of simulated flight each, labelled `episode`.
-add_executable(test_episodes episode/test_episodes.cc experiments/test_sweep.cc allocator_main.cc)
-target_link_libraries(test_episodes PRIVATE foresight::experiments GTest::gtest
+add_executable(test_episodes episode/test_episodes.cc experiments/test_sweep.cc
+               studies/test_tour_coverage.cc allocator_main.cc)
+target_link_libraries(test_episodes PRIVATE foresight::experiments foresight::studies GTest::gtest
                       nlohmann_json::nlohmann_json)
 target_include_directories(test_episodes PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_episodes PRIVATE FORESIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

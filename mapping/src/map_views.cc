@@ -25,12 +25,14 @@ MapViewKind parseMapView(const std::string& name, const std::string& field) {
 }
 
 MapView::MapView(MapViewKind kind, const TsdfMap* measured, const PredictedMap* predicted,
-                 double confidence_threshold)
+                 double confidence_threshold, MeasuredRule rule)
     : kind_(kind),
       measured_(measured),
       predicted_(predicted),
       min_abs_log_odds_(float(logit(confidence_threshold))) {
   FORESIGHT_CHECK(measured_ != nullptr, "a map view needs the measured map");
+  measured_occupied_distance_ = rule == MeasuredRule::kScoring ? measured_->scoringOccupiedDistance()
+                                                               : measured_->occupiedDistance();
   FORESIGHT_CHECK(kind == MapViewKind::kMeasured || predicted_ != nullptr,
                   "this map view needs the predicted map");
 }

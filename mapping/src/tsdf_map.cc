@@ -9,12 +9,15 @@ void TsdfMapConfig::validate(const std::string& prefix) const {
   requireInRange(prefix + ".truncation_m", truncation_m, voxel_size_m, 20 * voxel_size_m);
   requireInRange(prefix + ".min_weight", min_weight, 0.0, 1e3);
   requireInRange(prefix + ".occupied_distance_m", occupied_distance_m, 0.0, truncation_m);
+  requireInRange(prefix + ".scoring_occupied_distance_m", scoring_occupied_distance_m, 0.0,
+                 truncation_m);
 }
 
 TsdfMap::TsdfMap(const TsdfMapConfig& config)
     : config_(config),
       min_weight_(float(config.min_weight)),
       occupied_distance_(float(config.occupiedDistanceM())),
+      scoring_occupied_distance_(float(config.scoringOccupiedDistanceM())),
       layer_(config.voxel_size_m) {
   config_.validate("mapping");
 }

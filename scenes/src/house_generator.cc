@@ -1,7 +1,9 @@
 #include "foresight/scenes/house_generator.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 
 #include "foresight/common/check.h"
 #include "foresight/common/random.h"
@@ -79,6 +81,7 @@ struct RoomPlan {
   std::vector<Rect> window_zones;   // nothing tall stands there
   std::vector<Rect> placed;         // footprints of placed furniture
   std::vector<int> wall_of_side{-1, -1, -1, -1};
+  bool dining = false;              // furnished as a dining area (large_flat's open plan)
 };
 
 class HouseBuilder {
@@ -87,7 +90,11 @@ class HouseBuilder {
       : cfg_(config), rng_(seed), seed_(seed) {}
 
   Scene build() {
-    layout();
+    if (cfg_.preset == HousePreset::kLargeFlat) {
+      layoutLargeFlat();
+    } else {
+      layout();
+    }
     addWindows();
     addStructure();
     for (size_t i = 0; i < rooms_.size(); ++i) furnish(int(i));
@@ -127,6 +134,7 @@ class HouseBuilder {
                       RoomType::kBedroom, RoomType::kOffice, RoomType::kBedroom};
         break;
       case HousePreset::kOffice:
+      case HousePreset::kLargeFlat:  // laid out by layoutLargeFlat
         dims = {14.0, 18.0, 9.0, 10.5, 5.0, 6.5, 3.1};
         side_types = {RoomType::kKitchen, RoomType::kBathroom, RoomType::kOffice,
                       RoomType::kOffice, RoomType::kOffice, RoomType::kOffice, RoomType::kOffice};
@@ -253,6 +261,248 @@ class HouseBuilder {
       }
     }
     for (auto& rp : rooms_) addAisles(rp);
+  }
+
+  // --- large_flat layout ----------------------------------------------------------------------
+  // The plan is a set of rooms tiling the footprint exactly; every pair of rooms that share an
+  // edge gets a wall over the shared part (open-plan pairs excepted), and doors are openings in
+  // those walls. West: the open-plan living room (north) with kitchen and dining (south) behind a
+  // partition that leaves part of the boundary open. East: corridor A runs east from the open
+  // plan; the seed picks the rest of the topology:
+  //   T     corridor C runs north from A; rooms south of A, and west and east of C.
+  //   L     A stops at C, which runs north; an east wing spans the whole depth, its rooms south
+  //         of C's start reached only through their northern neighbour.
+  //   loop  a second corridor B runs parallel to A in the north, joined to it by C and opening
+  //         into the living room at its west end: a loop through the flat.
+  // Some deep rooms are split into a room and an en-suite reached only through it; a few
+  // neighbours get connecting doors.
+  void layoutLargeFlat() {
+    const double s = cfg_.size_scale;
+    height_ = rng_.uniform(cfg_.min_ceiling_height_m, cfg_.max_ceiling_height_m);
+    W_ = rng_.uniform(29.0, 32.0) * s;
+    D_ = rng_.uniform(19.0, 21.0) * s;
+    const double cw = rng_.uniform(1.4, 1.7);
+    const double lw = rng_.uniform(8.5, 10.0) * s;           // open-plan block width
+    const double yd = rng_.uniform(0.45, 0.55) * D_;         // living room north of this
+    const double lk = rng_.uniform(0.42, 0.55) * lw;         // kitchen | dining split
+    const double ya = rng_.uniform(4.5, 5.5) * s;            // corridor A's south side
+    const int topology = int(rng_.uniformInt(0, 2));
+    const double east = W_ - lw;
+    const double xc = lw + rng_.uniform(0.4, 0.6) * east;    // corridor C's west side
+
+    const int living = addRoom({0, yd, lw, D_}, RoomType::kLivingRoom, "living_room");
+    const int kitchen = addRoom({0, 0, lk, yd}, RoomType::kKitchen, "kitchen");
+    const int dining = addRoom({lk, 0, lw, yd}, RoomType::kLivingRoom, "dining_room");
+    rooms_[dining].dining = true;
+    open_pairs_ = {{living, kitchen}, {living, dining}, {kitchen, dining}};
+
+    std::vector<std::pair<int, int>> doors;  // rooms to connect by a door
+    int type_counter = 0;
+    auto nextType = [&] {
+      static const RoomType kBag[] = {RoomType::kBedroom, RoomType::kOffice, RoomType::kBedroom,
+                                      RoomType::kBathroom, RoomType::kBedroom, RoomType::kOffice,
+                                      RoomType::kBedroom, RoomType::kBathroom};
+      return kBag[size_t(type_counter++) % (sizeof(kBag) / sizeof(kBag[0]))];
+    };
+    // Rooms along a corridor: `span` split into rooms of about `target` m; each gets a door to
+    // `corridor` when it shares enough of its edge, else to its predecessor (reached through it).
+    auto roomsAlong = [&](bool along_x, double a0, double a1, double b0, double b1, int corridor,
+                          int ensuite_side) {
+      const std::vector<double> cuts = splitSpan(a0, a1, rng_.uniform(3.6, 4.6) * s);
+      int previous = -1;
+      for (size_t i = 0; i + 1 < cuts.size(); ++i) {
+        Rect r = along_x ? Rect{cuts[i], b0, cuts[i + 1], b1} : Rect{b0, cuts[i], b1, cuts[i + 1]};
+        const RoomType t = nextType();
+        // A deep bedroom or office keeps its corridor side; its far part becomes an en-suite.
+        const double depth = along_x ? r.d() : r.w();
+        Rect back{0, 0, 0, 0};
+        if (ensuite_side >= 0 && t != RoomType::kBathroom && depth > 5.2 && rng_.bernoulli(0.5)) {
+          const double cut = rng_.uniform(0.55, 0.65) * depth;
+          switch (ensuite_side) {  // the side away from the corridor
+            case kSouth: back = {r.x0, r.y0, r.x1, r.y1 - cut}; r.y0 = back.y1; break;
+            case kNorth: back = {r.x0, r.y0 + cut, r.x1, r.y1}; r.y1 = back.y0; break;
+            case kWest: back = {r.x0, r.y0, r.x1 - cut, r.y1}; r.x0 = back.x1; break;
+            default: back = {r.x0 + cut, r.y0, r.x1, r.y1}; r.x1 = back.x0; break;
+          }
+        }
+        const int id = addNumberedRoom(r, t);
+        if (back.w() > 0) {
+          const int ensuite = addNumberedRoom(back, t == RoomType::kBedroom ? RoomType::kBathroom
+                                                                  : RoomType::kOffice);
+          doors.push_back({id, ensuite});
+        }
+        if (corridor >= 0 && sharedLength(id, corridor) >= 1.4) {
+          doors.push_back({id, corridor});
+        } else if (previous >= 0) {
+          doors.push_back({id, previous});
+        }
+        if (previous >= 0 && rng_.bernoulli(0.2) && sharedLength(id, previous) >= 1.6) {
+          doors.push_back({id, previous});  // connecting rooms
+        }
+        previous = id;
+      }
+    };
+
+    const double ya1 = ya + cw;
+    if (topology == 0) {  // T
+      const int a = addRoom({lw, ya, W_, ya1}, RoomType::kHallway, "hallway_a");
+      const int c = addRoom({xc, ya1, xc + cw, D_}, RoomType::kHallway, "hallway_c");
+      doors.push_back({a, dining});
+      doors.push_back({a, c});
+      roomsAlong(true, lw, W_, 0, ya, a, -1);
+      roomsAlong(false, ya1, D_, lw, xc, c, kWest);
+      roomsAlong(false, ya1, D_, xc + cw, W_, c, kEast);
+    } else if (topology == 1) {  // L
+      const int a = addRoom({lw, ya, xc + cw, ya1}, RoomType::kHallway, "hallway_a");
+      const int c = addRoom({xc, ya1, xc + cw, D_}, RoomType::kHallway, "hallway_c");
+      doors.push_back({a, dining});
+      doors.push_back({a, c});
+      roomsAlong(true, lw, xc + cw, 0, ya, a, -1);
+      roomsAlong(false, ya1, D_, lw, xc, c, kWest);
+      // The east wing from north to south: its rooms beside C open onto C, the rest onto their
+      // northern neighbour.
+      std::vector<double> cuts = splitSpan(0, D_, rng_.uniform(3.6, 4.6) * s);
+      std::reverse(cuts.begin(), cuts.end());
+      int previous = -1;
+      for (size_t i = 0; i + 1 < cuts.size(); ++i) {
+        const int id = addNumberedRoom({xc + cw, cuts[i + 1], W_, cuts[i]}, nextType());
+        if (sharedLength(id, c) >= 1.4) {
+          doors.push_back({id, c});
+        } else if (sharedLength(id, a) >= 1.4) {
+          doors.push_back({id, a});
+        } else {
+          doors.push_back({id, previous});
+        }
+        previous = id;
+      }
+    } else {  // loop: A and B joined by C, B opening into the living room
+      const double yb = D_ - rng_.uniform(4.4, 5.2) * s - cw, yb1 = yb + cw;
+      const int a = addRoom({lw, ya, W_, ya1}, RoomType::kHallway, "hallway_a");
+      const int b = addRoom({lw, yb, W_, yb1}, RoomType::kHallway, "hallway_b");
+      const int c = addRoom({xc, ya1, xc + cw, yb}, RoomType::kHallway, "hallway_c");
+      doors.push_back({a, dining});
+      doors.push_back({b, living});
+      doors.push_back({a, c});
+      doors.push_back({b, c});
+      roomsAlong(true, lw, W_, 0, ya, a, -1);
+      roomsAlong(true, lw, W_, yb1, D_, b, -1);
+      // Between the corridors: rooms open onto A, or onto B when they are deep enough to split.
+      roomsAlong(true, lw, xc, ya1, yb, a, kNorth);
+      roomsAlong(true, xc + cw, W_, ya1, yb, b, kSouth);
+    }
+    buildFlatWalls();
+    for (auto& rp : rooms_) computeInterior(rp);
+    for (const auto& [x, y] : doors) doorBetween(x, y);
+    // The open plan: no wall between kitchen and dining; between them and the living room a
+    // partition from the west wall leaves the rest open.
+    openBetween(kitchen, dining, 0.0);
+    openBetween(living, kitchen, rng_.uniform(0.45, 0.8));
+    openBetween(living, dining, 0.0);
+    for (auto& rp : rooms_) addAisles(rp);
+  }
+
+  int addNumberedRoom(const Rect& r, RoomType t) {
+    const int k = ++room_counters_[size_t(t)];
+    return addRoom(r, t, std::string(roomTypeName(t)) + "_" + std::to_string(k));
+  }
+
+  // Cut points from a0 to a1 into pieces of about `target` (each weighted 0.8–1.25).
+  std::vector<double> splitSpan(double a0, double a1, double target) {
+    const int n = std::max(1, int(std::round((a1 - a0) / target)));
+    std::vector<double> weights(static_cast<size_t>(n));
+    double total = 0;
+    for (auto& w : weights) total += (w = rng_.uniform(0.8, 1.25));
+    std::vector<double> cuts{a0};
+    for (int i = 0; i < n; ++i) {
+      cuts.push_back(i + 1 == n ? a1 : cuts.back() + (a1 - a0) * weights[size_t(i)] / total);
+    }
+    return cuts;
+  }
+
+  // The edge two rooms share: along x (at y = fixed) or along y, over [u0, u1]; length 0 if none.
+  struct SharedEdge {
+    bool along_x = true;
+    double fixed = 0, u0 = 0, u1 = 0;
+    double length() const { return std::max(0.0, u1 - u0); }
+  };
+  SharedEdge sharedEdge(int a, int b) const {
+    const Rect& p = rooms_[size_t(a)].r;
+    const Rect& q = rooms_[size_t(b)].r;
+    auto same = [](double x, double y) { return std::abs(x - y) < 1e-9; };
+    SharedEdge e;
+    if (same(p.y1, q.y0) || same(p.y0, q.y1)) {
+      e = {true, same(p.y1, q.y0) ? p.y1 : p.y0, std::max(p.x0, q.x0), std::min(p.x1, q.x1)};
+    } else if (same(p.x1, q.x0) || same(p.x0, q.x1)) {
+      e = {false, same(p.x1, q.x0) ? p.x1 : p.x0, std::max(p.y0, q.y0), std::min(p.y1, q.y1)};
+    }
+    return e;
+  }
+  double sharedLength(int a, int b) const { return sharedEdge(a, b).length(); }
+
+  // Exterior walls, and one interior wall over every shared edge of two rooms (not between
+  // open-plan rooms), running half a thickness past both ends so that corners close.
+  void buildFlatWalls() {
+    const double te = cfg_.exterior_wall_thickness_m, ti = cfg_.interior_wall_thickness_m;
+    wall_south_ = addWall(true, 0, -te / 2, W_ + te / 2, te);
+    wall_north_ = addWall(true, D_, -te / 2, W_ + te / 2, te);
+    wall_west_ = addWall(false, 0, 0, D_, te);
+    wall_east_ = addWall(false, W_, 0, D_, te);
+    for (size_t a = 0; a < rooms_.size(); ++a) {
+      for (size_t b = a + 1; b < rooms_.size(); ++b) {
+        const SharedEdge e = sharedEdge(int(a), int(b));
+        if (e.length() < 1e-6) continue;
+        bool open = false;
+        for (const auto& [x, y] : open_pairs_) {
+          open |= (size_t(x) == a && size_t(y) == b) || (size_t(x) == b && size_t(y) == a);
+        }
+        if (open) continue;
+        pair_wall_[{int(a), int(b)}] = addWall(e.along_x, e.fixed, e.u0 - ti / 2, e.u1 + ti / 2, ti);
+      }
+    }
+  }
+
+  // A door in the wall between rooms a and b: a door-wide opening somewhere along it, or, on an
+  // edge too short for that (a corridor's end), an opening over the whole edge.
+  void doorBetween(int a, int b) {
+    const auto it = pair_wall_.find({std::min(a, b), std::max(a, b)});
+    FORESIGHT_CHECK(it != pair_wall_.end(), "large_flat: a door between rooms " + std::to_string(a) + " and " + std::to_string(b) + " without a wall");
+    const SharedEdge e = sharedEdge(a, b);
+    const double ti = cfg_.interior_wall_thickness_m, dw = cfg_.door_width_m;
+    const double m = ti / 2 + 0.25;
+    if (e.length() >= dw + 2 * m) {
+      const double u0 = rng_.uniform(e.u0 + m, e.u1 - m - dw);
+      addDoor(it->second, u0, u0 + dw, a, b);
+    } else {
+      addDoor(it->second, e.u0 + ti / 2 + 0.05, e.u1 - ti / 2 - 0.05, a, b);
+    }
+  }
+
+  // An open-plan boundary: no wall; from its start, a full-height partition over `closed` of
+  // its length (0: none); the rest is one wide opening (a Door record, so that tours, aisles and
+  // the doorway checks see the passage).
+  void openBetween(int a, int b, double closed) {
+    const SharedEdge e = sharedEdge(a, b);
+    const double ti = cfg_.interior_wall_thickness_m;
+    double u0 = e.u0 + (e.u0 < 1e-9 ? cfg_.exterior_wall_thickness_m / 2 : ti / 2);
+    const double u1 = e.u1 - (std::abs(e.u1 - (e.along_x ? W_ : D_)) < 1e-9
+                                  ? cfg_.exterior_wall_thickness_m / 2 : ti / 2);
+    if (closed > 0) {
+      const double end = e.u0 + closed * e.length();
+      addWall(e.along_x, e.fixed, e.u0 - ti / 2, end, ti);
+      u0 = end;
+    }
+    Door door;
+    door.opening = e.along_x ? Aabb{Vec3d(u0, e.fixed - ti / 2, 0), Vec3d(u1, e.fixed + ti / 2, height_)}
+                             : Aabb{Vec3d(e.fixed - ti / 2, u0, 0), Vec3d(e.fixed + ti / 2, u1, height_)};
+    door.room_a = a;
+    door.room_b = b;
+    scene_.doors.push_back(door);
+    const double approach = 1.0;
+    for (int id : {a, b}) {
+      Rect z = e.along_x ? Rect{u0, e.fixed - approach, u1, e.fixed + approach}
+                         : Rect{e.fixed - approach, u0, e.fixed + approach, u1};
+      rooms_[size_t(id)].door_zones.push_back(z);
+    }
   }
 
   int addRoom(const Rect& r, RoomType t, const std::string& name) {
@@ -608,10 +858,75 @@ class HouseBuilder {
     }
   }
 
+  // Free-standing clutter of the large flat, which occludes at several heights: a kitchen
+  // island, sofas back to back, shelving that divides a room, a second table.
+  void clutterLargeFlat(int room) {
+    RoomPlan& rp = rooms_[room];
+    Rng& r = rng_;
+    auto freeStanding = [&](Furniture f) {
+      Placement p;
+      if (placeFree(room, f.w, f.d, f.h, &p)) commit(room, f, p);
+    };
+    switch (rp.type) {
+      case RoomType::kKitchen:
+        freeStanding(internal::makeCabinet(r, "island", r.uniform(1.4, 2.2), r.uniform(0.8, 1.0),
+                                           r.uniform(0.88, 0.94)));
+        break;
+      case RoomType::kLivingRoom:
+        if (rp.dining) {
+          freeStanding(internal::makeShelf(r));
+        } else {
+          // Two sofas back to back: one piece of furniture each, side by side in depth.
+          Furniture a = internal::makeSofa(r, false);
+          Placement p;
+          if (placeFree(room, a.w, 2 * a.d + 0.05, a.h, &p)) {
+            Furniture b = a;
+            for (auto& part : b.parts) {  // the second faces the other way, behind the first
+              const Aabb box = part.box;
+              part.box.min.y() = 2 * a.d + 0.05 - box.max.y();
+              part.box.max.y() = 2 * a.d + 0.05 - box.min.y();
+            }
+            RoomPlan& plan = rooms_[room];
+            Placement group = p;
+            group.d = 2 * a.d + 0.05;
+            plan.placed.push_back(rectOf(group.footprint(0, a.h)));
+            addObject(plan.name + "_sofa_" + std::to_string(piece_count_[room]++),
+                      SemanticClass::kSofa, internal::buildMesh(a, group));
+            addObject(plan.name + "_sofa_" + std::to_string(piece_count_[room]++),
+                      SemanticClass::kSofa, internal::buildMesh(b, group));
+          }
+          freeStanding(internal::makeShelf(r));
+        }
+        break;
+      case RoomType::kBedroom:
+      case RoomType::kOffice:
+        if (maybe(0.6)) freeStanding(internal::makeShelf(r));
+        if (maybe(0.4)) {
+          Furniture t = internal::makeTable(r, r.uniform(0.9, 1.4), r.uniform(0.6, 0.8), 0.74);
+          t.kind = "table";
+          freeStanding(t);
+        }
+        break;
+      default:
+        break;
+    }
+  }
+
   void furnish(int room) {
     RoomPlan& rp = rooms_[room];
     piece_count_.resize(rooms_.size(), 0);
     Rng& r = rng_;
+    if (rp.dining) {
+      placeDiningGroup(room, r.uniform(1.6, 2.4), r.uniform(0.9, 1.05), 3);
+      placeDiningGroup(room, r.uniform(1.0, 1.4), r.uniform(0.8, 0.9), 2);
+      placeWall(room, internal::makeCabinet(r, "sideboard", r.uniform(1.2, 2.0),
+                                           r.uniform(0.4, 0.5), r.uniform(0.75, 0.95)));
+      placeWall(room, internal::makeShelf(r));
+      if (maybe(0.6)) placeWall(room, internal::makePlant(r));
+      clutterLargeFlat(room);
+      return;
+    }
+    if (cfg_.preset == HousePreset::kLargeFlat) clutterLargeFlat(room);
     switch (rp.type) {
       case RoomType::kLivingRoom: {
         Furniture sofa = internal::makeSofa(r, false);
@@ -783,6 +1098,9 @@ class HouseBuilder {
   std::vector<RoomPlan> rooms_;
   std::vector<WallLine> walls_;
   std::vector<int> piece_count_;
+  std::vector<std::pair<int, int>> open_pairs_;  // large_flat: rooms with no wall between
+  std::map<std::pair<int, int>, int> pair_wall_;  // large_flat: the wall of two rooms (a < b)
+  std::array<int, 6> room_counters_{};
   int wall_south_ = -1, wall_north_ = -1, wall_west_ = -1, wall_east_ = -1;
 };
 

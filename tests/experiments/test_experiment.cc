@@ -86,5 +86,33 @@ TEST(Experiment, TheShippedExperimentFilesLoadAndNameExistingWeights) {
   EXPECT_GE(files.size(), 4u);
 }
 
+TEST(Experiment, AVariantNamesARegimeFileAndItsOwnOverrides) {
+  test::TempDir tmp;
+  writeFileAtomic(tmp.path() / "slow.yaml",
+                  "planner:\n  limits:\n    max_speed_m_s: 1.0\nsimulator:\n  vehicle:\n"
+                  "    collision_radius_m: 0.35\n");
+  writeFileAtomic(tmp.path() / "e.yaml",
+                  "approaches: [conventional]\ngain_sets: [conventional]\nseeds: [1]\n"
+                  "scenes: [{preset: large_flat, seed: 4}]\n"
+                  "variants:\n  - {name: fast}\n"
+                  "  - {name: slow, base_config: slow.yaml, config: {planner: {max_extension_m: 2.5}}}\n");
+  const auto eps = expandExperiment(loadExperiment(tmp.path() / "e.yaml"));
+  ASSERT_EQ(eps.size(), 2u);
+  EXPECT_EQ(eps[0].id, "conventional-conventional-fast-large_flat_4-s1");
+  EXPECT_EQ(eps[0].config.planner.limits.max_speed_m_s, 3.0);
+  EXPECT_EQ(eps[1].config.planner.limits.max_speed_m_s, 1.0);
+  EXPECT_EQ(eps[1].config.simulator.vehicle.collision_radius_m, 0.35);
+  EXPECT_EQ(eps[1].config.planner.max_extension_m, 2.5);
+  EXPECT_EQ(eps[1].config.scene.generator.preset, HousePreset::kLargeFlat);
+  // The shipped calibration: both regimes as files.
+  const auto cal =
+      expandExperiment(loadExperiment(test::sourceDir() / "config/experiments/calibration.yaml"));
+  ASSERT_EQ(cal.size(), 2u * 5u * 3u);
+  EXPECT_EQ(cal.back().variant, "sc_explorer");
+  EXPECT_EQ(cal.back().config.simulator.vehicle.collision_radius_m, 0.35);
+  EXPECT_EQ(cal.front().config.planner.limits.max_speed_m_s, 3.0);
+  EXPECT_EQ(cal.front().config.episode.eval_period_s, 10.0);
+}
+
 }  // namespace
 }  // namespace foresight

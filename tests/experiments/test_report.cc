@@ -91,10 +91,16 @@ TEST(ReportStatistics, SyntheticSweepGivesTheHandComputedTables) {
   EXPECT_NEAR(g[0].final_coverage.half_width, 4.3027 * 0.1 / std::sqrt(3.0), 1e-5);
   EXPECT_NEAR(g[0].improvement_pct, 0.0, 1e-9);
   EXPECT_EQ(g[0].median_run, "a2");
-  // Times to 50 %: 60, 30, 30 s; to 90 %: never.
-  EXPECT_NEAR(g[0].time_to_50.mean, 40.0, 1e-9);
+  // Times to 50 %, interpolated between samples: 60, 30 and 20 s (0.3 at 0 s, 0.6 at 30 s);
+  // to 75 % and 90 %: never.
+  EXPECT_NEAR(g[0].time_to_50.mean, 110.0 / 3.0, 1e-9);
   EXPECT_EQ(g[0].time_to_50.n, 3);
+  EXPECT_EQ(g[0].time_to_75.n, 0);
   EXPECT_EQ(g[0].time_to_90.n, 0);
+  // Mean coverage over 60 s (trapezoids): a1 (0.1+0.4)/4 + (0.4+0.5)/4 = 0.35, a2 0.45, a3 0.55.
+  EXPECT_NEAR(g[0].auc.mean, 0.45, 1e-9);
+  // Every run gains at every sample: no stall.
+  EXPECT_NEAR(g[0].longest_stall_s.mean, 0.0, 1e-12);
   EXPECT_NEAR(g[0].path_length_m.mean, 20.0, 1e-9);
   EXPECT_EQ(g[1].group, "conservative+conventional");
   EXPECT_NEAR(g[1].final_coverage.mean, 0.7, 1e-9);

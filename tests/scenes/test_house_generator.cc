@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <deque>
+#include <set>
+#include <string>
 
 #include "foresight/scenes/ground_truth.h"
 #include "foresight/scenes/house_generator.h"
@@ -15,8 +17,10 @@ namespace {
 // and undefined behaviour on a few, since the seeds' coverage is the regular build's job.
 #ifdef FORESIGHT_SANITIZED
 constexpr int kSeedsPerPreset = 4;
+constexpr int kLargeFlatSeeds = 1;
 #else
 constexpr int kSeedsPerPreset = 50;
+constexpr int kLargeFlatSeeds = 12;  // ~6x the voxels of a house each
 #endif
 
 bool isStructure(const SceneObject& o) {
@@ -112,11 +116,12 @@ TEST_P(HouseGeneratorTest, ValidOverManySeeds) {
   HouseGeneratorConfig c;
   c.preset = GetParam();
   const double clearance_voxels = 3;  // 0.24 m: the thesis vehicle radius plus margin
-  for (uint64_t seed = 1; seed <= kSeedsPerPreset; ++seed) {
+  const int seeds = c.preset == HousePreset::kLargeFlat ? kLargeFlatSeeds : kSeedsPerPreset;
+  for (uint64_t seed = 1; seed <= uint64_t(seeds); ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const Scene s = generateHouse(c, seed);
     ASSERT_NO_THROW(s.validate());
-    ASSERT_GE(s.rooms.size(), 4u);
+    ASSERT_GE(s.rooms.size(), c.preset == HousePreset::kLargeFlat ? 12u : 4u);
     const Vec3d start = s.T_W_start.translation();
     std::vector<const SceneObject*> furniture, supported;
     for (const auto& o : s.objects) {
@@ -191,7 +196,7 @@ TEST_P(HouseGeneratorTest, ValidOverManySeeds) {
 
 INSTANTIATE_TEST_SUITE_P(Presets, HouseGeneratorTest,
                          ::testing::Values(HousePreset::kApartment, HousePreset::kHouse,
-                                           HousePreset::kOffice),
+                                           HousePreset::kOffice, HousePreset::kLargeFlat),
                          [](const auto& p) { return std::string(housePresetName(p.param)); });
 
 TEST(HouseGeneratorConfig, RejectsOutOfRangeValuesByName) {
@@ -207,6 +212,51 @@ TEST(HouseGeneratorConfig, RejectsOutOfRangeValuesByName) {
   c = HouseGeneratorConfig{};
   c.size_scale = std::nan("");
   EXPECT_THROW(c.validate("scene"), std::invalid_argument);
+}
+
+// The thesis-scale testbed: SC-Explorer's Large Flat is 30 x 20 m. Over seeds: at least 550 m²
+// of plan, 12+ rooms, more than one corridor, topologies that differ, rooms reached only through
+// another room, and open-plan passages without a door.
+TEST(LargeFlat, IsThesisScaleWithTopologyThatVariesWithTheSeed) {
+  HouseGeneratorConfig c;
+  c.preset = HousePreset::kLargeFlat;
+  std::set<std::string> corridor_sets;
+  int through_rooms = 0;
+  for (uint64_t seed = 1; seed <= 8; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const Scene s = generateHouse(c, seed);
+    const Vec3d plan = s.bounds.size();
+    EXPECT_GE((plan.x() - 0.4) * (plan.y() - 0.4), 550.0);
+    EXPECT_GE(s.rooms.size(), 12u);
+    std::string corridors;
+    std::vector<bool> hallway;
+    for (const auto& r : s.rooms) {
+      hallway.push_back(r.type == RoomType::kHallway);
+      if (hallway.back()) corridors += r.name + " ";
+    }
+    EXPECT_GE(std::count(hallway.begin(), hallway.end(), true), 2);
+    corridor_sets.insert(corridors);
+    // A room none of whose doors leads to a corridor or the open plan (rooms 0-2) is reached
+    // only through another room.
+    for (size_t i = 3; i < s.rooms.size(); ++i) {
+      if (hallway[i]) continue;
+      bool direct = false;
+      for (const auto& d : s.doors) {
+        const int other = d.room_a == int(i) ? d.room_b : d.room_b == int(i) ? d.room_a : -1;
+        direct |= other >= 0 && (hallway[size_t(other)] || other < 3);
+      }
+      through_rooms += !direct;
+    }
+    int sofas = 0, big_furniture = 0;
+    for (const auto& o : s.objects) {
+      sofas += o.semantic_class == SemanticClass::kSofa;
+      big_furniture += o.semantic_class == SemanticClass::kFurniture && o.mesh.bounds().size().z() > 1.5;
+    }
+    EXPECT_GE(sofas, 2);          // back to back in the living room, and others
+    EXPECT_GE(big_furniture, 4);  // wardrobes, shelving, cupboards occlude above flight height
+  }
+  EXPECT_GE(corridor_sets.size(), 2u) << "every seed had the same corridors";
+  EXPECT_GT(through_rooms, 0);
 }
 
 }  // namespace

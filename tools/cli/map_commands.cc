@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "common_options.h"
+#include "foresight/mapping/map_views.h"
 #include "foresight/mapping/map_metrics.h"
 #include "foresight/mapping/map_serialization.h"
 #include "foresight/mapping/mesh_extraction.h"
@@ -61,7 +62,9 @@ void registerMapCommands(CLI::App& app, Action* run) {
           camera.renderInto(poses[i], c.seed, i, &frame);
           integrator.integrate(frame, &tsdf);
         }
-        const MapMetrics m = computeMapMetrics(tsdf, gt);
+        // Scored with the ground truth's occupied rule (the planner's is one voxel thick).
+        const MapMetrics m = computeMapMetrics(
+            MapView(MapViewKind::kMeasured, &tsdf, nullptr, 0.95, MeasuredRule::kScoring), gt);
         const ColoredTriangleMesh mesh = extractSurfaceMesh(tsdf);
         const std::filesystem::path dir(*out);
         ensureDirectory(dir);

@@ -48,6 +48,15 @@ YAML::Node partialConfig(YamlReader& r, const std::string& key, const std::files
   return c;
 }
 
+// A config file named by an experiment (base_config), its relative paths made absolute.
+YAML::Node partialConfigFile(const std::filesystem::path& file) {
+  YAML::Node n = io::parseYaml(io::readConfigText(file), file.string());
+  if (n.IsNull()) return YAML::Node(YAML::NodeType::Map);
+  if (!n.IsMap()) throw std::invalid_argument(file.string() + ": <top level>: expected a mapping");
+  absolutize(n, file.parent_path());
+  return n;
+}
+
 std::vector<std::string> names(YamlReader& r, const std::string& key) {
   std::vector<std::string> out(r.listSize(key, true));
   for (size_t i = 0; i < out.size(); ++i) r.readElement(key, i, &out[i]);
@@ -85,12 +94,7 @@ ExperimentSpec loadExperiment(const std::filesystem::path& file) {
   YAML::Node base(YAML::NodeType::Map);
   std::string base_config;
   r.read("base_config", &base_config);
-  if (!base_config.empty()) {
-    const std::filesystem::path b = dir / base_config;
-    base = io::parseYaml(io::readConfigText(b), b.string());
-    if (!base.IsMap()) throw std::invalid_argument(b.string() + ": <top level>: expected a mapping");
-    absolutize(base, b.parent_path());
-  }
+  if (!base_config.empty()) base = partialConfigFile(dir / base_config);
   merge(base, partialConfig(r, "config", dir));
   spec.base_yaml = YAML::Dump(base);
 
@@ -157,7 +161,13 @@ ExperimentSpec loadExperiment(const std::filesystem::path& file) {
     if (x.name.empty() || x.name.find_first_of("/ ") != std::string::npos) {
       v.fail("name", "a non-empty name without '/' or spaces");
     }
-    if (v.has("config")) x.overrides_yaml = YAML::Dump(partialConfig(v, "config", dir));
+    // A variant's overrides: its base_config file (a regime, config/regimes/), then its config.
+    std::string variant_base;
+    v.read("base_config", &variant_base);
+    YAML::Node overrides(YAML::NodeType::Map);
+    if (!variant_base.empty()) overrides = partialConfigFile(dir / variant_base);
+    merge(overrides, partialConfig(v, "config", dir));
+    if (overrides.size() > 0) x.overrides_yaml = YAML::Dump(overrides);
     v.finish();
     spec.variants.push_back(x);
   }

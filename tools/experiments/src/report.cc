@@ -11,6 +11,7 @@
 #include "foresight/common/atomic_file.h"
 #include "foresight/io/plot.h"
 #include "foresight/io/record_text.h"
+#include "foresight/pipeline/coverage_curve.h"
 
 namespace foresight {
 namespace {
@@ -173,10 +174,7 @@ std::vector<ReportRun> loadSweepRuns(const std::filesystem::path& dir) {
 }
 
 double timeToCoverage(const ReportRun& run, double fraction) {
-  for (const auto& [t, c] : run.coverage) {
-    if (c >= fraction) return t;
-  }
-  return kNaN;
+  return foresight::timeToCoverage(run.coverage, fraction);
 }
 
 double longestRun(const std::vector<ReportRun>& runs) {
@@ -207,13 +205,17 @@ std::vector<GroupStats> groupStatistics(const std::vector<ReportRun>& runs) {
     GroupStats s;
     s.group = g;
     s.runs = int(rs.size());
-    std::vector<double> cov, quarter, half, t50, t90, path;
+    std::vector<double> cov, quarter, half, t50, t75, t90, path, auc, auc_early, stall;
     for (const ReportRun* r : rs) {
       cov.push_back(r->coverage.empty() ? kNaN : r->coverage.back().second);
       quarter.push_back(coverageAt(*r, longest / 4));
       half.push_back(coverageAt(*r, longest / 2));
       t50.push_back(timeToCoverage(*r, 0.5));
+      t75.push_back(timeToCoverage(*r, 0.75));
       t90.push_back(timeToCoverage(*r, 0.9));
+      auc.push_back(coverageAuc(r->coverage));
+      auc_early.push_back(coverageAuc(r->coverage, kEarlyWindowS));
+      stall.push_back(longestStall(r->coverage, 0.9));
       path.push_back(r->path_length_m);
       s.collisions_total += r->collisions;
       s.runs_with_collision += r->collisions > 0;
@@ -222,7 +224,11 @@ std::vector<GroupStats> groupStatistics(const std::vector<ReportRun>& runs) {
     s.quarter_coverage = meanConfidence95(quarter);
     s.half_coverage = meanConfidence95(half);
     s.time_to_50 = meanConfidence95(t50);
+    s.time_to_75 = meanConfidence95(t75);
     s.time_to_90 = meanConfidence95(t90);
+    s.auc = meanConfidence95(auc);
+    s.auc_early = meanConfidence95(auc_early);
+    s.longest_stall_s = meanConfidence95(stall);
     s.path_length_m = meanConfidence95(path);
     std::set<std::string> maps;
     for (const ReportRun* r : rs) {
@@ -286,12 +292,15 @@ std::string writeReport(const std::filesystem::path& sweep_dir, const std::files
   md << "## Exploration (measured map)\n\n| group | runs | coverage at " << fixed(longest / 4, 0)
      << " s | coverage at " << fixed(longest / 2, 0) << " s | vs conventional | coverage at end | "
         "vs conventional | collisions (total / runs with any) | time to 50 % (s) | time to 90 % "
-        "(s) | path length (m) |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "(s) | path length (m) | time to 75 % (s) | mean coverage (AUC) | AUC first "
+     << fixed(kEarlyWindowS, 0)
+     << " s | longest stall below 90 % (s) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::ostringstream csv;
   csv << "group,runs,coverage_quarter_mean,coverage_quarter_ci95,coverage_half_mean,"
          "coverage_half_ci95,half_improvement_pct,coverage_mean,coverage_ci95,improvement_pct,"
          "collisions_total,runs_with_collision,time_to_50_mean,time_to_50_runs,time_to_90_mean,"
-         "time_to_90_runs,path_length_mean,path_length_ci95,median_run\n";
+         "time_to_90_runs,path_length_mean,path_length_ci95,median_run,time_to_75_mean,"
+         "time_to_75_runs,auc_mean,auc_ci95,auc_early_mean,auc_early_ci95,longest_stall_mean\n";
   auto pct = [](double v) {
     return std::isnan(v) ? std::string("–") : (v >= 0 ? "+" : "") + fixed(v, 1) + " %";
   };
@@ -301,7 +310,10 @@ std::string writeReport(const std::filesystem::path& sweep_dir, const std::files
        << " | " << meanCi(g.final_coverage, 1, 100) << " % | " << pct(g.improvement_pct) << " | "
        << g.collisions_total << " / " << g.runs_with_collision << " | "
        << meanCi(g.time_to_50, 0) << " (" << g.time_to_50.n << ") | " << meanCi(g.time_to_90, 0)
-       << " (" << g.time_to_90.n << ") | " << meanCi(g.path_length_m, 1) << " |\n";
+       << " (" << g.time_to_90.n << ") | " << meanCi(g.path_length_m, 1) << " | "
+       << meanCi(g.time_to_75, 0) << " (" << g.time_to_75.n << ") | " << meanCi(g.auc, 1, 100)
+       << " % | " << meanCi(g.auc_early, 1, 100) << " % | " << meanCi(g.longest_stall_s, 0)
+       << " |\n";
     csv << g.group << ',' << g.runs << ',' << fixed(g.quarter_coverage.mean, 6) << ','
         << fixed(g.quarter_coverage.half_width, 6) << ',' << fixed(g.half_coverage.mean, 6) << ','
         << fixed(g.half_coverage.half_width, 6) << ',' << fixed(g.half_improvement_pct, 3) << ','
@@ -309,7 +321,10 @@ std::string writeReport(const std::filesystem::path& sweep_dir, const std::files
         << fixed(g.improvement_pct, 3) << ',' << g.collisions_total << ',' << g.runs_with_collision << ',' << fixed(g.time_to_50.mean, 3)
         << ',' << g.time_to_50.n << ',' << fixed(g.time_to_90.mean, 3) << ',' << g.time_to_90.n
         << ',' << fixed(g.path_length_m.mean, 3) << ',' << fixed(g.path_length_m.half_width, 3)
-        << ',' << g.median_run << '\n';
+        << ',' << g.median_run << ',' << fixed(g.time_to_75.mean, 3) << ',' << g.time_to_75.n
+        << ',' << fixed(g.auc.mean, 6) << ',' << fixed(g.auc.half_width, 6) << ','
+        << fixed(g.auc_early.mean, 6) << ',' << fixed(g.auc_early.half_width, 6) << ','
+        << fixed(g.longest_stall_s.mean, 3) << '\n';
   }
   md << "\nCoverage of the explorable space by the measured map; \"vs conventional\" is the "
         "relative difference of the mean to the conventional planner's. Times to 50/90 % are "

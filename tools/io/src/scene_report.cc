@@ -16,6 +16,24 @@ std::string sceneStatsJson(const Scene& scene, const GroundTruth& gt) {
     per_class[std::string(semanticClassName(SemanticClass(c)))] = n;
   }
   j["objects_per_class"] = per_class;
+  // The plan: the floor slab's extent (walls included), the rooms' floor, the corridors.
+  double plan_area = 0, floor_area = 0;
+  int corridors = 0;
+  for (const auto& o : scene.objects) {
+    if (o.semantic_class != SemanticClass::kFloor) continue;
+    const Vec3d s = o.mesh.bounds().size();
+    plan_area += s.x() * s.y();
+  }
+  for (const auto& r : scene.rooms) {
+    floor_area += r.interior.size().x() * r.interior.size().y();
+    corridors += r.type == RoomType::kHallway;
+  }
+  j["plan"] = {{"plan_area_m2", plan_area},
+               {"room_floor_area_m2", floor_area},
+               {"rooms", scene.rooms.size()},
+               {"corridors", corridors},
+               {"doors", scene.doors.size()},
+               {"explorable_m3", gt.counts.explorable() * gt.voxelVolumeM3()}};
   nlohmann::ordered_json rooms = nlohmann::ordered_json::array();
   for (const auto& r : scene.rooms) {
     const Vec3d s = r.interior.size();

@@ -29,6 +29,7 @@ void SscConfig::validate(const std::string& prefix) const {
 void EpisodeConfig::validate(const std::string& prefix) const {
   requireInRange(prefix + ".duration_s", duration_s, 0.1, 1e6);
   requireInRange(prefix + ".eval_period_s", eval_period_s, 0.1, 1e6);
+  requireInRange(prefix + ".early_window_s", early_window_s, 1.0, 1e6);
 }
 
 void ForesightConfig::validate() const {
@@ -200,6 +201,7 @@ void visitFields(A& a, MappingConfig& m) {
   a("truncation_m", &m.truncation_m);
   a("min_weight", &m.min_weight);
   a("occupied_distance_m", &m.occupied_distance_m);
+  a("scoring_occupied_distance_m", &m.scoring_occupied_distance_m);
   a.section("integrator", &m.integrator);
 }
 
@@ -314,6 +316,7 @@ template <typename A>
 void visitFields(A& a, EpisodeConfig& e) {
   a("duration_s", &e.duration_s);
   a("eval_period_s", &e.eval_period_s);
+  a("early_window_s", &e.early_window_s);
 }
 
 template <typename A>

@@ -15,6 +15,7 @@
 #include "foresight/io/map_io.h"
 #include "foresight/io/map_snapshot.h"
 #include "foresight/io/scene_io.h"
+#include "foresight/pipeline/coverage_curve.h"
 #include "foresight/pipeline/perception.h"
 #include "foresight/pipeline/rate_schedule.h"
 #include "foresight/pipeline/ssc_setup.h"
@@ -111,19 +112,25 @@ EpisodeResult Episode::run(const std::function<void(const std::string&)>& progre
   auto evaluate = [&](double t) {
     const auto t0 = Clock::now();
     // Each distinct map view is scored once; the approach's views reuse the scores of the
-    // measured or predicted map when they are one of those.
+    // measured or predicted map when they are one of those. Scores use the ground truth's
+    // occupied rule for the measured map (MeasuredRule::kScoring), not the planner's.
     std::map<MapViewKind, MapMetrics> scored;
-    auto add = [&](const std::string& name, MapViewKind kind, const VoxelStateQuery& q) {
+    auto add = [&](const std::string& name, MapViewKind kind) {
       auto it = scored.find(kind);
-      if (it == scored.end()) it = scored.emplace(kind, computeMapMetrics(q, s.gt)).first;
+      if (it == scored.end()) {
+        const PredictedMap* predicted = kind == MapViewKind::kMeasured ? nullptr : s.predicted.get();
+        const MapView view(kind, s.measured.get(), predicted, config_.fusion.confidence_threshold,
+                           MeasuredRule::kScoring);
+        it = scored.emplace(kind, computeMapMetrics(view, s.gt)).first;
+      }
       r.samples.push_back({t, name, it->second});
     };
-    add("measured", MapViewKind::kMeasured, *s.measured);
+    add("measured", MapViewKind::kMeasured);
     r.coverage.emplace_back(t, r.samples.back().metrics.coverage);
     if (s.predicted) {
-      add("predicted", MapViewKind::kPredicted, *s.predicted);
-      add("traversability", s.approach.traversability, *s.traversability);
-      add("information", s.approach.information, *s.information);
+      add("predicted", MapViewKind::kPredicted);
+      add("traversability", s.approach.traversability);
+      add("information", s.approach.information);
     }
     r.timing.evaluation += since(t0);
     if (progress) {
@@ -201,9 +208,18 @@ std::string episodeSummaryJson(const ForesightConfig& c, const EpisodeResult& r,
   nlohmann::ordered_json cov = nlohmann::ordered_json::array();
   for (const auto& [t, v] : r.coverage) cov.push_back({{"time_s", t}, {"coverage", num(v)}});
   j["coverage_over_time"] = cov;
+  // Exploration speed (DESIGN.md §7), from the measured map's coverage curve.
+  j["coverage_auc"] = num(coverageAuc(r.coverage));
+  j["coverage_auc_early"] = {{"window_s", c.episode.early_window_s},
+                             {"value", num(coverageAuc(r.coverage, c.episode.early_window_s))}};
+  j["time_to_coverage_s"] = {{"0.50", num(timeToCoverage(r.coverage, 0.5))},
+                             {"0.75", num(timeToCoverage(r.coverage, 0.75))},
+                             {"0.90", num(timeToCoverage(r.coverage, 0.9))}};
+  j["longest_stall_below_0.90_s"] = longestStall(r.coverage, 0.9);
   for (const EpisodeSample& s : r.samples) {
     if (s.time_s != r.samples.back().time_s) continue;
     j["final"][s.map] = {{"coverage", num(s.metrics.coverage)},
+                         {"observed_fraction", num(s.metrics.observed_fraction)},
                          {"precision_free", num(s.metrics.precision_free)},
                          {"recall_occupied", num(s.metrics.recall_occupied)},
                          {"iou_occupied", num(s.metrics.iou_occupied)},

@@ -77,14 +77,18 @@ FusionStudySummary runFusionStudy(const FusionStudySpec& spec, const std::filesy
   std::vector<Vec3d> path;
   auto sample = [&](double t) {
     auto excluded = [&](const Vec3i& v) { return measured.state(v) != VoxelState::kUnknown; };
-    FusionStudyRow m{t, "-", "measured", computeMapMetrics(measured, gt), {}};
-    m.excluding_measured = computeMapMetrics(measured, gt, excluded);
+    // Scored with the ground truth's occupied rule for the measured map (MeasuredRule::kScoring).
+    const MapView measured_view(MapViewKind::kMeasured, &measured, nullptr,
+                                cfg.fusion.confidence_threshold, MeasuredRule::kScoring);
+    FusionStudyRow m{t, "-", "measured", computeMapMetrics(measured_view, gt), {}};
+    m.excluding_measured = computeMapMetrics(measured_view, gt, excluded);
     std::ostringstream line;
     line << "t " << fixed(t, 0) << " s: measured coverage " << fixed(m.all.coverage, 3);
     s.rows.push_back(m);
     for (size_t k = 0; k < predicted.size(); ++k) {
       for (MapViewKind v : kPredictedViews) {
-        const MapView view(v, &measured, predicted[k].get(), cfg.fusion.confidence_threshold);
+        const MapView view(v, &measured, predicted[k].get(), cfg.fusion.confidence_threshold,
+                           MeasuredRule::kScoring);
         FusionStudyRow r{t, fusionStrategyName(spec.strategies[k]), mapViewName(v),
                          computeMapMetrics(view, gt), {}};
         r.excluding_measured = computeMapMetrics(view, gt, excluded);

@@ -19,13 +19,17 @@ MapViewKind parseMapView(const std::string& name, const std::string& field);
 /// Where a view's answer for a voxel came from.
 enum class VoxelSource : uint8_t { kNone = 0, kMeasured = 1, kPredicted = 2 };
 
+/// Which occupied rule a view applies to the measured map: the planner's (one voxel, the safe
+/// side) or the one maps are scored with against ground truth (TsdfMapConfig).
+enum class MeasuredRule : uint8_t { kPlanning, kScoring };
+
 /// One view over a measured map and (except for `measured`) a predicted map. Views hold
 /// pointers: both maps must outlive them.
 class MapView : public VoxelStateQuery {
  public:
   /// `predicted` may be null only for kMeasured. `confidence_threshold` is hierarchical2's.
   MapView(MapViewKind kind, const TsdfMap* measured, const PredictedMap* predicted,
-          double confidence_threshold = 0.95);
+          double confidence_threshold = 0.95, MeasuredRule rule = MeasuredRule::kPlanning);
 
   MapViewKind kind() const { return kind_; }
   /// measured: the TSDF state. predicted: the predicted map's state. hierarchical: measured if
@@ -53,6 +57,7 @@ class MapView : public VoxelStateQuery {
   const TsdfMap* measured_;
   const PredictedMap* predicted_;
   float min_abs_log_odds_;
+  float measured_occupied_distance_;
 };
 
 /// Reads a view voxel by voxel along rays or through small spheres, looking each map's block up
@@ -82,7 +87,8 @@ VoxelState MapView::resolve(const TsdfVoxel* measured, const PredictedFn& predic
                             VoxelSource* source) const {
   *source = VoxelSource::kNone;
   if (kind_ != MapViewKind::kPredicted) {
-    const VoxelState m = measured ? measured_->stateOf(*measured) : VoxelState::kUnknown;
+    const VoxelState m =
+        measured ? measured_->stateOf(*measured, measured_occupied_distance_) : VoxelState::kUnknown;
     if (m != VoxelState::kUnknown || kind_ == MapViewKind::kMeasured) {
       if (m != VoxelState::kUnknown) *source = VoxelSource::kMeasured;
       return m;

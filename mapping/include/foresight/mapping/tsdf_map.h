@@ -22,9 +22,22 @@ struct TsdfMapConfig {
   /// Below this weight a voxel counts as unobserved.
   double min_weight = 1e-4;
   /// Occupied if the distance is at most this (default: one voxel, DESIGN.md §5); <= 0 = voxel size.
+  /// The planner's rule: it keeps a band in front of every surface occupied, the safe side.
   double occupied_distance_m = 0.0;
+  /// The rule a map is scored with against ground truth (DESIGN.md §7), which marks a voxel
+  /// occupied only where a surface passes through its cube: occupied if the distance is at most
+  /// this; <= 0 = 3/8 of a voxel. Half a voxel (the cube's half-width) is exact for surfaces
+  /// along the grid axes, but a surface on a voxel face (the floor at z = 0) puts the voxel
+  /// above it at exactly that distance, which depth noise splits either way; 3/8 scored a
+  /// scripted apartment tour best of 3/8, 1/2, 5/8 and 3/4 (tests/studies/test_tour_coverage).
+  /// With the planner's one-voxel rule, the true free voxels in front of every surface (~10 % of
+  /// a home's explorable space) could never count as covered.
+  double scoring_occupied_distance_m = 0.0;
 
   double occupiedDistanceM() const { return occupied_distance_m > 0 ? occupied_distance_m : voxel_size_m; }
+  double scoringOccupiedDistanceM() const {
+    return scoring_occupied_distance_m > 0 ? scoring_occupied_distance_m : 0.375 * voxel_size_m;
+  }
   void validate(const std::string& prefix) const;
 };
 
@@ -38,10 +51,14 @@ class TsdfMap : public VoxelStateQuery {
 
   /// UNKNOWN if weight < min_weight, OCCUPIED if distance <= occupied distance, else FREE.
   VoxelState state(const Vec3i& voxel) const override;
-  VoxelState stateOf(const TsdfVoxel& v) const {
+  VoxelState stateOf(const TsdfVoxel& v) const { return stateOf(v, occupied_distance_); }
+  /// The state under another occupied distance (the scoring rule, scoringOccupiedDistance()).
+  VoxelState stateOf(const TsdfVoxel& v, float occupied_distance_m) const {
     if (v.weight < min_weight_) return VoxelState::kUnknown;
-    return v.distance <= occupied_distance_ ? VoxelState::kOccupied : VoxelState::kFree;
+    return v.distance <= occupied_distance_m ? VoxelState::kOccupied : VoxelState::kFree;
   }
+  float occupiedDistance() const { return occupied_distance_; }
+  float scoringOccupiedDistance() const { return scoring_occupied_distance_; }
   /// States of many voxels at once, reusing the last block between neighbours.
   void states(const std::vector<Vec3i>& voxels, std::vector<VoxelState>* out) const;
 
@@ -51,7 +68,7 @@ class TsdfMap : public VoxelStateQuery {
  private:
   TsdfMapConfig config_;
   float min_weight_;
-  float occupied_distance_;
+  float occupied_distance_, scoring_occupied_distance_;
   BlockLayer<TsdfVoxel> layer_;
 };
 

@@ -1,7 +1,11 @@
 #pragma once
 /// Seeded procedural houses of the kind the thesis explored (§4.2): a large living room with
 /// furniture of various sizes and small objects, a hallway, and side rooms (kitchen, bedrooms,
-/// bathroom, offices) with doors, windows, floor and ceiling.
+/// bathroom, offices) with doors, windows, floor and ceiling. `large_flat` is the thesis-scale
+/// testbed (SC-Explorer's Large Flat is 30 × 20 m): ~600 m² of plan, an open-plan living,
+/// kitchen and dining area behind a half-height-free partition, two or three corridors whose
+/// topology varies with the seed (T, L or a loop through the living area), 14–20 rooms, some
+/// reached only through another (en-suites, connecting rooms), and clutter at several heights.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -11,9 +15,11 @@
 
 namespace foresight {
 
-enum class HousePreset { kApartment, kHouse, kOffice };
-inline constexpr EnumNameTable<HousePreset, 3> kHousePresetNames = {
-    {{HousePreset::kApartment, "apartment"}, {HousePreset::kHouse, "house"}, {HousePreset::kOffice, "office"}}};
+enum class HousePreset { kApartment, kHouse, kOffice, kLargeFlat };
+inline constexpr EnumNameTable<HousePreset, 4> kHousePresetNames = {{{HousePreset::kApartment, "apartment"},
+                                                                    {HousePreset::kHouse, "house"},
+                                                                    {HousePreset::kOffice, "office"},
+                                                                    {HousePreset::kLargeFlat, "large_flat"}}};
 std::string_view housePresetName(HousePreset p);
 std::optional<HousePreset> parseHousePreset(std::string_view name);
 

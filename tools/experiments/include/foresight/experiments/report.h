@@ -47,7 +47,10 @@ struct GroupStats {
   MeanCi quarter_coverage, half_coverage;
   double half_improvement_pct = 0;
   int collisions_total = 0, runs_with_collision = 0;
-  MeanCi time_to_50, time_to_90;  ///< over the runs that reached it
+  MeanCi time_to_50, time_to_75, time_to_90;  ///< over the runs that reached it (interpolated)
+  /// Mean coverage over the run and over its first kEarlyWindowS (the area under the curve per
+  /// second, pipeline/coverage_curve.h), and the longest stall below 90 % coverage.
+  MeanCi auc, auc_early, longest_stall_s;
   MeanCi path_length_m;
   /// map → metric → final value over runs (precision_free, recall_occupied, iou_occupied).
   std::map<std::string, std::map<std::string, MeanCi>> final_metrics;
@@ -55,7 +58,10 @@ struct GroupStats {
 };
 std::vector<GroupStats> groupStatistics(const std::vector<ReportRun>& runs);
 
-/// First time the run's coverage reaches `fraction` (NaN if never).
+/// The report's early window for the coverage curve's area (the episode default's).
+inline constexpr double kEarlyWindowS = 300.0;
+/// First time the run's coverage reaches `fraction`, interpolated between the samples either
+/// side (NaN if never).
 double timeToCoverage(const ReportRun& run, double fraction);
 /// Simulated duration of the longest run (the report's time axis; coverage at ¼ and ½ of it).
 double longestRun(const std::vector<ReportRun>& runs);

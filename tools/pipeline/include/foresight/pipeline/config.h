@@ -31,7 +31,8 @@ struct SceneSourceConfig {
 struct MappingConfig {
   double truncation_m = 0.32;
   double min_weight = 1e-4;
-  double occupied_distance_m = 0.0;  ///< <= 0: one voxel
+  double occupied_distance_m = 0.0;  ///< <= 0: one voxel; the planner's rule
+  double scoring_occupied_distance_m = 0.0;  ///< <= 0: 3/8 voxel; the rule metrics use
   TsdfIntegratorConfig integrator;
 
   TsdfMapConfig mapConfig(double voxel_size_m) const {
@@ -40,6 +41,7 @@ struct MappingConfig {
     m.truncation_m = truncation_m;
     m.min_weight = min_weight;
     m.occupied_distance_m = occupied_distance_m;
+    m.scoring_occupied_distance_m = scoring_occupied_distance_m;
     return m;
   }
 };
@@ -62,6 +64,9 @@ struct SscConfig {
 struct EpisodeConfig {
   double duration_s = 900.0;     ///< simulated; the thesis's 15 minutes
   double eval_period_s = 30.0;   ///< simulated time between metric samples
+  /// The coverage curve's area is also reported over the first this many seconds: exploration
+  /// speed is read before the house saturates.
+  double early_window_s = 300.0;
   void validate(const std::string& prefix) const;
 };
 
