@@ -21,6 +21,8 @@ void PlannerConfig::validate(const std::string& prefix) const {
   requireAbove(prefix + ".max_height_m", max_height_m, min_height_m);
   requireInRange(prefix + ".min_value", min_value, 0.0, 1e9);
   requireInRange(prefix + ".max_tree_nodes", max_tree_nodes, 2, 1000000);
+  requireInRange(prefix + ".global_expansions_per_decision", global_expansions_per_decision, 1,
+                 100000);
   limits.validate(prefix + ".limits");
   traversability.validate(prefix + ".traversability");
   gain.validate(prefix + ".gain");
@@ -71,10 +73,10 @@ bool InformativePlanner::connect(int parent, const Vec3d& p, double yaw, const P
   return true;
 }
 
-bool InformativePlanner::expand(const PlanningMaps& maps, const Vec3d& current) {
-  const Node& root = nodes_.front();
-  const double r = config_.max_extension_m;
-  Vec3d target(root.position.x() + rng_.uniform(-r, r), root.position.y() + rng_.uniform(-r, r),
+bool InformativePlanner::expand(const PlanningMaps& maps, const Vec3d& current,
+                                const Aabb& sample_box) {
+  Vec3d target(rng_.uniform(sample_box.min.x(), sample_box.max.x()),
+               rng_.uniform(sample_box.min.y(), sample_box.max.y()),
                rng_.uniform(config_.min_height_m, config_.max_height_m));
   // Nearest node, then steer: at most max_extension, cropped before the first blocked point.
   int nearest = -1;
@@ -200,10 +202,18 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
   }
   nodes_.front().yaw = yaw;
   PlannerDecision d;
-  for (int e = 0; e < config_.expansions_per_decision &&
-                  int(nodes_.size()) < config_.max_tree_nodes;
-       ++e) {
-    d.expansions_added += expand(maps, position);
+  // Semi-local sampling around the vehicle; global (over the explored volume) while it turns
+  // in place because the local tree had nothing worth flying.
+  const bool global = config_.global_sampling && rotations_without_gain_ > 0;
+  Aabb box;
+  const double r = config_.max_extension_m;
+  box.min = position - Vec3d(r, r, 0);
+  box.max = position + Vec3d(r, r, 0);
+  if (global && !maps.measured->layer().boundsM().empty()) box = maps.measured->layer().boundsM();
+  const int expansions =
+      global ? config_.global_expansions_per_decision : config_.expansions_per_decision;
+  for (int e = 0; e < expansions && int(nodes_.size()) < config_.max_tree_nodes; ++e) {
+    d.expansions_added += expand(maps, position, box);
   }
   d.tree_nodes = int(nodes_.size());
   // The best branch by value; its first segment is executed.
@@ -233,7 +243,9 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
     ++rotations_without_gain_;
     d.kind = PlannerDecision::Kind::kRotate;
     d.segment = TrajectorySegment(position, yaw, position, yaw + M_PI / 2, config_.limits);
-    keepSubtree(-1, position, d.segment.endYaw(), maps);
+    // Sampling globally, the tree grows over these decisions: it is kept whole (re-rooted at the
+    // turned yaw, re-checked and re-valued); sampling locally, it starts afresh.
+    keepSubtree(config_.global_sampling ? 0 : -1, position, d.segment.endYaw(), maps);
     return d;
   }
   // Back along the flown path. The line to the last history point is the reverse of an

@@ -368,6 +368,37 @@ TEST(InformativePlanner, AShortcutPastABlockedLegGetsTheFullCheck) {
   EXPECT_EQ(d.kind, PlannerDecision::Kind::kDone) << "ended at " << d.segment.end().transpose();
 }
 
+// A known room with a long known corridor whose far end opens onto unknown space 12 m away:
+// nothing is worth flying within the local sampling box (±5 m), so the planner turns in place;
+// sampling globally while it turns, its tree reaches the corridor's end and it flies there.
+// Without global sampling it turns, finds nothing and has nowhere to go.
+TEST(InformativePlanner, SamplesTheExploredVolumeWhenNothingNearbyIsWorthFlying) {
+  TsdfMap m{TsdfMapConfig{}};
+  // Solid all round, then the room and corridor carved out as known free space.
+  setMeasured(&m, vox(-3.3, -1.8, -0.2), vox(12, 1.8, 2.6), VoxelState::kOccupied);
+  setMeasured(&m, vox(-3, -1.5, 0.0), vox(12, 1.5, 2.3), VoxelState::kFree);
+  const MapView view(MapViewKind::kMeasured, &m, nullptr);
+  const PlanningMaps maps{&m, nullptr, &view, &view};
+  const auto K = CameraIntrinsics::fromHorizontalFov(640, 480, M_PI / 2);
+  auto run = [&](bool global) {
+    PlannerConfig c;
+    c.global_sampling = global;
+    InformativePlanner planner(c, K, 3);
+    double yaw = 0;
+    for (int k = 0; k < 6; ++k) {
+      const PlannerDecision d = planner.plan(Vec3d(0, 0, 1.2), yaw, maps);
+      if (d.kind != PlannerDecision::Kind::kRotate) return d;
+      yaw = d.segment.endYaw();
+    }
+    return PlannerDecision{};
+  };
+  const PlannerDecision with = run(true);
+  EXPECT_EQ(with.kind, PlannerDecision::Kind::kExplore);
+  EXPECT_GT(with.segment.end().x(), 1.0) << "down the corridor, towards the unknown";
+  const PlannerDecision without = run(false);
+  EXPECT_NE(without.kind, PlannerDecision::Kind::kExplore);
+}
+
 TEST(InformativePlanner, SameSeedSameDecisions) {
   Hall hall(Vec3d(0, 1, 0));
   const MapView view(MapViewKind::kMeasured, &hall.measured, nullptr);

@@ -307,6 +307,8 @@ void visitFields(A& a, PlannerConfig& p) {
   a("max_height_m", &p.max_height_m);
   a("min_value", &p.min_value);
   a("max_tree_nodes", &p.max_tree_nodes);
+  a("global_sampling", &p.global_sampling);
+  a("global_expansions_per_decision", &p.global_expansions_per_decision);
   a.section("traversability", &p.traversability);
   a.section("limits", &p.limits);
   a.section("gain", &p.gain);

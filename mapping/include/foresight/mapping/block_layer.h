@@ -75,6 +75,17 @@ class BlockLayer {
   VoxelT& allocateVoxel(const Vec3i& v) {
     return allocateBlock(blockIndexOf(v))->voxels[size_t(localLinearIndex(v))];
   }
+  /// The box the allocated blocks span, in metres (empty without blocks); independent of the
+  /// hash map's order.
+  Aabb boundsM() const {
+    Aabb box;
+    const double block_m = kBlockSizeVoxels * voxel_size_m_;
+    for (const auto& kv : blocks_) {
+      box.extend(kv.first.template cast<double>() * block_m);
+      box.extend((kv.first + Vec3i::Ones()).template cast<double>() * block_m);
+    }
+    return box;
+  }
   /// Block indices in lexicographic (z, y, x) order: deterministic iteration for output.
   std::vector<Vec3i> sortedBlockIndices() const {
     std::vector<Vec3i> out;

@@ -28,6 +28,14 @@ struct PlannerConfig {
   /// backtrack.
   double min_value = 1.0;
   int max_tree_nodes = 400;
+  /// When the local tree has nothing worth flying, the decisions that turn in place before a
+  /// backtrack sample over the whole explored volume (the measured map's extent) instead of
+  /// ±max_extension_m around the vehicle, and keep their tree from one to the next (the thesis
+  /// configuration's switch from semi-local to global sampling, DESIGN.md §8): a large home is
+  /// not abandoned with unexplored rooms beyond the local box.
+  bool global_sampling = true;
+  /// Expansions of each such decision (the tree may grow across the house).
+  int global_expansions_per_decision = 120;
   VehicleLimits limits;
   TraversabilityConfig traversability;
   GainConfig gain;
@@ -72,7 +80,9 @@ class InformativePlanner {
   void updateBranch(int index);
   bool connect(int parent, const Vec3d& p, double yaw, const PlanningMaps& maps,
                const Vec3d& current, TrajectorySegment* out) const;
-  bool expand(const PlanningMaps& maps, const Vec3d& current);
+  /// One RRT* expansion towards a target drawn in `sample_box` (x and y; z within the height
+  /// limits).
+  bool expand(const PlanningMaps& maps, const Vec3d& current, const Aabb& sample_box);
   void keepSubtree(int child, const Vec3d& position, double yaw, const PlanningMaps& maps);
 
   PlannerConfig config_;
