@@ -137,8 +137,9 @@ planner:                           # RRT*-inspired informative planner (DESIGN.m
   max_height_m: 2.0
   min_value: 1.0                   # gain per second below which the vehicle turns / backtracks
   max_tree_nodes: 400
-  global_sampling: true            # nothing worth flying nearby: sample the whole explored volume
-  global_expansions_per_decision: 120  #   while turning in place, keeping that tree (DESIGN.md §8)
+  global_sampling: false           # nothing worth flying nearby: sample the whole explored volume
+  global_expansions_per_decision: 120  #   while turning in place, keeping that tree (DESIGN.md §8);
+                                   #   off: measured slower on large_flat (planner config comment)
   traversability:                  # DESIGN.md §6; the same radius for every approach
     safety_margin_m: 0.15          # checked radius = simulator.vehicle.collision_radius_m + this;
                                    #   within this distance of the vehicle the margin ramps in

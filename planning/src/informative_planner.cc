@@ -74,10 +74,17 @@ bool InformativePlanner::connect(int parent, const Vec3d& p, double yaw, const P
 }
 
 bool InformativePlanner::expand(const PlanningMaps& maps, const Vec3d& current,
-                                const Aabb& sample_box) {
-  Vec3d target(rng_.uniform(sample_box.min.x(), sample_box.max.x()),
-               rng_.uniform(sample_box.min.y(), sample_box.max.y()),
-               rng_.uniform(config_.min_height_m, config_.max_height_m));
+                                const Aabb* global_box) {
+  const Node& root = nodes_.front();
+  const double r = config_.max_extension_m;
+  // Drawn z, y, x: the order in which GCC evaluated the three constructor arguments this
+  // replaced (the order is unspecified in C++), so the same seed gives the same trees as before.
+  const double z = rng_.uniform(config_.min_height_m, config_.max_height_m);
+  const double y = global_box ? rng_.uniform(global_box->min.y(), global_box->max.y())
+                              : root.position.y() + rng_.uniform(-r, r);
+  const double x = global_box ? rng_.uniform(global_box->min.x(), global_box->max.x())
+                              : root.position.x() + rng_.uniform(-r, r);
+  const Vec3d target(x, y, z);
   // Nearest node, then steer: at most max_extension, cropped before the first blocked point.
   int nearest = -1;
   double best = 1e300;
@@ -204,16 +211,15 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
   PlannerDecision d;
   // Semi-local sampling around the vehicle; global (over the explored volume) while it turns
   // in place because the local tree had nothing worth flying.
-  const bool global = config_.global_sampling && rotations_without_gain_ > 0;
-  Aabb box;
-  const double r = config_.max_extension_m;
-  box.min = position - Vec3d(r, r, 0);
-  box.max = position + Vec3d(r, r, 0);
-  if (global && !maps.measured->layer().boundsM().empty()) box = maps.measured->layer().boundsM();
+  Aabb extent;
+  if (config_.global_sampling && rotations_without_gain_ > 0) {
+    extent = maps.measured->layer().boundsM();
+  }
+  const bool global = !extent.empty();
   const int expansions =
       global ? config_.global_expansions_per_decision : config_.expansions_per_decision;
   for (int e = 0; e < expansions && int(nodes_.size()) < config_.max_tree_nodes; ++e) {
-    d.expansions_added += expand(maps, position, box);
+    d.expansions_added += expand(maps, position, global ? &extent : nullptr);
   }
   d.tree_nodes = int(nodes_.size());
   // The best branch by value; its first segment is executed.

@@ -31,9 +31,14 @@ struct PlannerConfig {
   /// When the local tree has nothing worth flying, the decisions that turn in place before a
   /// backtrack sample over the whole explored volume (the measured map's extent) instead of
   /// ±max_extension_m around the vehicle, and keep their tree from one to the next (the thesis
-  /// configuration's switch from semi-local to global sampling, DESIGN.md §8): a large home is
-  /// not abandoned with unexplored rooms beyond the local box.
-  bool global_sampling = true;
+  /// configuration's switch from semi-local to global sampling, DESIGN.md §8), so that a large
+  /// home is not abandoned with unexplored rooms beyond the local box. Off by default: measured
+  /// on large_flat 101 (thesis regime, seed 1, 900 s) it explored less than turning and
+  /// backtracking alone (final coverage 0.317 vs 0.530): its tree, 400 nodes at most, fills the
+  /// rooms already seen and rarely threads a 0.9 m doorway, the history is spent on backtracks
+  /// that end where it started, and the vehicle stays "done" from ~500 s on. A route to a
+  /// distant frontier through known free space is the next thing to measure.
+  bool global_sampling = false;
   /// Expansions of each such decision (the tree may grow across the house).
   int global_expansions_per_decision = 120;
   VehicleLimits limits;
@@ -80,9 +85,9 @@ class InformativePlanner {
   void updateBranch(int index);
   bool connect(int parent, const Vec3d& p, double yaw, const PlanningMaps& maps,
                const Vec3d& current, TrajectorySegment* out) const;
-  /// One RRT* expansion towards a target drawn in `sample_box` (x and y; z within the height
-  /// limits).
-  bool expand(const PlanningMaps& maps, const Vec3d& current, const Aabb& sample_box);
+  /// One RRT* expansion towards a target drawn within ±max_extension_m of the root, or in
+  /// `global_box` (x and y) when given; z within the height limits.
+  bool expand(const PlanningMaps& maps, const Vec3d& current, const Aabb* global_box);
   void keepSubtree(int child, const Vec3d& position, double yaw, const PlanningMaps& maps);
 
   PlannerConfig config_;
