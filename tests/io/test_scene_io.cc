@@ -161,6 +161,16 @@ TEST(SceneIo, SceneYamlErrorsNameTheField) {
   write(tmp.path() / "scene.yaml", v2);
   EXPECT_NE(errorOf([&] { loadScene(tmp.path()); }).find("version: got 2, this build reads version 1"),
             std::string::npos);
+  // A room without its type is an error naming the room, not a living room by default.
+  std::string untyped = yaml;
+  const size_t type = untyped.find("type: ", untyped.find("rooms:"));
+  ASSERT_NE(type, std::string::npos);
+  const size_t line = untyped.rfind('\n', type) + 1;
+  untyped.erase(line, untyped.find('\n', type) - line + 1);
+  write(tmp.path() / "scene.yaml", untyped);
+  EXPECT_NE(errorOf([&] { loadScene(tmp.path()); }).find("scene.yaml: rooms[0].type: is required"),
+            std::string::npos)
+      << errorOf([&] { loadScene(tmp.path()); });
 }
 
 }  // namespace

@@ -346,6 +346,7 @@ Scene loadScene(const fs::path& path_in) {
     YamlReader rr = r.element("rooms", i);
     Room room;
     rr.read("name", &room.name);
+    if (!rr.has("type")) rr.fail("type", "is required; allowed: " + enumNameList(kRoomTypeNames));
     rr.read("type", &room.type, kRoomTypeNames);
     room.interior.min = readVec(rr, "min");
     room.interior.max = readVec(rr, "max");
