@@ -1100,7 +1100,7 @@ class HouseBuilder {
   std::vector<int> piece_count_;
   std::vector<std::pair<int, int>> open_pairs_;  // large_flat: rooms with no wall between
   std::map<std::pair<int, int>, int> pair_wall_;  // large_flat: the wall of two rooms (a < b)
-  std::array<int, 6> room_counters_{};
+  std::array<int, kRoomTypeNames.size()> room_counters_{};  // per type, for room names
   int wall_south_ = -1, wall_north_ = -1, wall_west_ = -1, wall_east_ = -1;
 };
 

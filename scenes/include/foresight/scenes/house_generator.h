@@ -3,7 +3,7 @@
 /// furniture of various sizes and small objects, a hallway, and side rooms (kitchen, bedrooms,
 /// bathroom, offices) with doors, windows, floor and ceiling. `large_flat` is the thesis-scale
 /// testbed (SC-Explorer's Large Flat is 30 × 20 m): ~600 m² of plan, an open-plan living,
-/// kitchen and dining area behind a half-height-free partition, two or three corridors whose
+/// kitchen and dining area half closed off by a partition, two or three corridors whose
 /// topology varies with the seed (T, L or a loop through the living area), 14–20 rooms, some
 /// reached only through another (en-suites, connecting rooms), and clutter at several heights.
 #include <cstdint>

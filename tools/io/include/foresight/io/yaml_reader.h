@@ -65,7 +65,6 @@ class YamlReader {
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
   std::string field(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   const std::string& file() const { return file_; }
-  const std::string& path() const { return path_; }
 
  private:
   template <typename T>
