@@ -113,13 +113,15 @@ ssc:                               # scene completion (DESIGN.md §9)
 
 fusion:                            # the predicted map (DESIGN.md §5, thesis eqs. 3.6-3.10)
   strategy: weighted               # log_odds | naive | scfusion | weighted | counting
+  region: volume                   # volume: every voxel of the SSC volume | view: the frustum only
   p_occupied_const: 0.675          # weighted / counting: constant occupied probability
   p_free_const: 0.45               # weighted / counting: constant free probability
   p_scfusion: 0.51                 # scfusion's constant (Wu et al. 2021)
   clamp_min_probability: 0.12      # log-odds clamps
   clamp_max_probability: 0.97
   decay_distance_m: 0              # > 0: updates scaled by exp(-d / decay), d from the camera
-  confidence_threshold: 0.95       # hierarchical2 trusts sigma(|L|) >= this
+  confidence_threshold: 0.55       # hierarchical2 trusts p >= this or p <= 1 - this (free and
+                                   # occupied alike; at most min(1 - clamp_min, clamp_max))
 
 # Planning approach (thesis Table 3.1): conventional | conservative | conservative_plus |
 # cautiously_optimistic | optimistic | over_optimistic. All but conventional need ssc.model.
@@ -152,7 +154,8 @@ planner:                           # RRT*-inspired informative planner (DESIGN.m
     max_yaw_rate_rad_s: 2.6
     min_duration_s: 0.5
   gain:                            # eqs. 3.11-3.14
-    set: conventional              # conventional (alpha only) | ssc (all three terms)
+    set: conventional              # conventional (alpha only) | ssc (the thesis: all three
+                                   # terms) | scx (SC-Explorer: predicted-but-unmeasured space)
     alpha: 1.0
     beta: 0.225
     gamma: 0.2
@@ -160,6 +163,12 @@ planner:                           # RRT*-inspired informative planner (DESIGN.m
     max_range_m: 5.0
     azimuth_step_deg: 10           # ray grid of the gain (each voxel counted once)
     elevation_rays: 12
+    scx:                           # gain set scx (DESIGN.md §8): per visible unmeasured voxel
+      predicted_occupied_weight: 1.0
+      predicted_free_weight: 1.0
+      unknown_weight: 0.0          # neither measured nor predicted
+      confidence_weighting: false  # true: predicted weights scaled by 2|p - 1/2|
+      occlusion: measured          # measured: rays stop at measured OCCUPIED only | information
 
 episode:
   duration_s: 900                  # simulated (the thesis's 15 minutes)

@@ -43,10 +43,12 @@ void softmaxOverClasses(std::vector<float>& logits, int num_classes) {
   }
 }
 
-std::vector<VoxelPrediction> fusionInputs(const SscPrediction& prediction, const Vec3d& camera_W) {
+std::vector<VoxelPrediction> fusionInputs(const SscPrediction& prediction, const Vec3d& camera_W,
+                                          FusionRegion region) {
   std::vector<VoxelPrediction> out;
+  out.reserve(size_t(kSscCoarseCount));
   for (int64_t l = 0; l < kSscCoarseCount; ++l) {
-    if (!prediction.in_view[size_t(l)]) continue;
+    if (region == FusionRegion::kView && !prediction.in_view[size_t(l)]) continue;
     const Vec3i k = SscVolume::coarseFromIndex(l);
     VoxelPrediction p;
     p.voxel = prediction.volume.mapVoxelOf(k);

@@ -29,7 +29,9 @@ MapView::MapView(MapViewKind kind, const TsdfMap* measured, const PredictedMap* 
     : kind_(kind),
       measured_(measured),
       predicted_(predicted),
-      min_abs_log_odds_(float(logit(confidence_threshold))) {
+      // 1e-5 below the threshold's log-odds: a threshold equal to a fusion constant (0.55 and a
+      // free update of logit(0.45)) trusts that voxel, instead of leaving it to float rounding.
+      min_abs_log_odds_(float(logit(confidence_threshold)) - 1e-5f) {
   FORESIGHT_CHECK(measured_ != nullptr, "a map view needs the measured map");
   measured_occupied_distance_ = rule == MeasuredRule::kScoring ? measured_->scoringOccupiedDistance()
                                                                : measured_->occupiedDistance();

@@ -31,7 +31,8 @@ void FusionConfig::validate(const std::string& prefix) const {
   requireInRange(prefix + ".clamp_min_probability", clamp_min_probability, eps, 0.5 - eps);
   requireInRange(prefix + ".clamp_max_probability", clamp_max_probability, 0.5 + eps, 1 - eps);
   requireInRange(prefix + ".decay_distance_m", decay_distance_m, 0.0, 1000.0);
-  requireInRange(prefix + ".confidence_threshold", confidence_threshold, 0.5, 1.0 - eps);
+  requireInRange(prefix + ".confidence_threshold", confidence_threshold, 0.5,
+                 std::min(1.0 - clamp_min_probability, clamp_max_probability));
 }
 
 FusionStrategy::FusionStrategy(const FusionConfig& config)

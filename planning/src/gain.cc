@@ -25,19 +25,35 @@ void GainConfig::validate(const std::string& prefix) const {
   requireInRange(prefix + ".max_range_m", max_range_m, 0.2, 50.0);
   requireInRange(prefix + ".azimuth_step_deg", azimuth_step_deg, 0.5, 90.0);
   requireInRange(prefix + ".elevation_rays", elevation_rays, 1, 200);
+  scx.validate(prefix + ".scx");
+}
+
+void ScxGainConfig::validate(const std::string& prefix) const {
+  requireInRange(prefix + ".predicted_occupied_weight", predicted_occupied_weight, 0.0, 100.0);
+  requireInRange(prefix + ".predicted_free_weight", predicted_free_weight, 0.0, 100.0);
+  requireInRange(prefix + ".unknown_weight", unknown_weight, 0.0, 100.0);
 }
 
 namespace {
 
 // The terms of a voxel given its information-view state, whether the measured map knows it,
-// and its predicted-map entry (null: none).
+// and its predicted-map entry (null: none). `conventional` is left to the caller (it is counted
+// along rays stopped by the measured map).
 GainTerms voxelGainGiven(VoxelState info, bool measured_unknown, const PredictedVoxel* predicted,
                          const GainConfig& config) {
   GainTerms g;
   if (info == VoxelState::kUnknown) g.unknown = 1;
-  if (measured_unknown && predicted && predicted->observed) {
-    if (PredictedMap::stateOf(*predicted) == VoxelState::kFree) g.unmeasured = 1;
+  if (!measured_unknown) return g;
+  if (predicted && predicted->observed) {
+    const bool occupied = PredictedMap::stateOf(*predicted) == VoxelState::kOccupied;
+    if (!occupied) g.unmeasured = 1;
     g.confidence = std::max(0.0, config.logit_max - std::abs(double(predicted->log_odds)));
+    const double w = config.scx.confidence_weighting
+                         ? 2.0 * std::abs(sigmoid(double(predicted->log_odds)) - 0.5)
+                         : 1.0;
+    (occupied ? g.predicted_occupied : g.predicted_free) = w;
+  } else {
+    g.unpredicted = 1;
   }
   return g;
 }
@@ -69,8 +85,10 @@ class SeenCells {
 
 GainTerms voxelGain(const PlanningMaps& maps, const Vec3i& voxel, const GainConfig& config) {
   const PredictedVoxel* p = maps.predicted ? maps.predicted->layer().voxel(voxel) : nullptr;
-  return voxelGainGiven(maps.information->state(voxel),
-                        maps.measured->state(voxel) == VoxelState::kUnknown, p, config);
+  const bool measured_unknown = maps.measured->state(voxel) == VoxelState::kUnknown;
+  GainTerms g = voxelGainGiven(maps.information->state(voxel), measured_unknown, p, config);
+  g.conventional = measured_unknown;
+  return g;
 }
 
 ViewpointGain::ViewpointGain(const PlanningMaps& maps, const Vec3d& camera_W,
@@ -86,28 +104,46 @@ ViewpointGain::ViewpointGain(const PlanningMaps& maps, const Vec3d& camera_W,
   // Every ray ends within max range horizontally and max range × sin(half vertical FOV)
   // vertically of the camera.
   const Vec3d reach(config.max_range_m, config.max_range_m, config.max_range_m * std::sin(half_vfov));
-  SeenCells seen(voxelIndexOf(camera_W - reach, v), voxelIndexOf(camera_W + reach, v));
+  const Vec3i lo = voxelIndexOf(camera_W - reach, v), hi = voxelIndexOf(camera_W + reach, v);
+  SeenCells seen(lo, hi);
   MapViewReader information(*maps.information);
   CachedBlockAccess<TsdfVoxel> measured(maps.measured->layer());
   CachedBlockAccess<PredictedVoxel> predicted(maps.predicted ? &maps.predicted->layer() : nullptr);
+  // Where a predicted map exists, each ray also carries the conventional count (measured
+  // UNKNOWN, stopped by measured OCCUPIED) in its own seen set; a ray runs until both its
+  // tallies are stopped. Without one, the information view is the measured map and the two
+  // tallies coincide.
+  const bool tally_conventional = maps.predicted != nullptr;
+  SeenCells seen_conventional = tally_conventional ? SeenCells(lo, hi) : SeenCells(lo, lo);
+  const bool by_measured = config.occludedByMeasured();
   for (int b = 0; b < bins; ++b) {
     const double az = (b + 0.5) * bin_rad_;
     for (int e = 0; e < config.elevation_rays; ++e) {
       const double el = -half_vfov + (e + 0.5) * (2 * half_vfov / config.elevation_rays);
       const Vec3d dir(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
       GainTerms& bin = bins_[size_t(b)];
+      bool open = true, conventional_open = tally_conventional;
       traverseCells(camera_W, camera_W + dir * config.max_range_m, v, [&](const Vec3i& c) {
-        const VoxelState info = information.state(c);
-        if (seen.insert(c)) {
-          const TsdfVoxel* m = measured.voxel(c);
-          const bool measured_unknown = !m || maps.measured->stateOf(*m) == VoxelState::kUnknown;
-          const GainTerms g = voxelGainGiven(info, measured_unknown, predicted.voxel(c), config);
-          bin.unknown += g.unknown;
-          bin.unmeasured += g.unmeasured;
-          bin.confidence += g.confidence;
-          ++voxels_;
+        const TsdfVoxel* m = measured.voxel(c);
+        const VoxelState measured_state = m ? maps.measured->stateOf(*m) : VoxelState::kUnknown;
+        if (open) {
+          const VoxelState info = information.state(c);
+          if (seen.insert(c)) {
+            const GainTerms g = voxelGainGiven(info, measured_state == VoxelState::kUnknown,
+                                               predicted.voxel(c), config);
+            bin += g;
+            if (!tally_conventional) bin.conventional += g.unknown;
+            ++voxels_;
+          }
+          // Rays stop at OCCUPIED: in the measured map (scx, occlusion `measured`) or in the
+          // information view.
+          open = (by_measured ? measured_state : info) != VoxelState::kOccupied;
         }
-        return info != VoxelState::kOccupied;  // rays stop at OCCUPIED
+        if (conventional_open) {
+          if (seen_conventional.insert(c)) bin.conventional += measured_state == VoxelState::kUnknown;
+          conventional_open = measured_state != VoxelState::kOccupied;
+        }
+        return open || conventional_open;
       });
     }
   }
@@ -119,11 +155,17 @@ GainTerms ViewpointGain::at(double yaw) const {
   for (int b = 0; b < n; ++b) {
     const double az = (b + 0.5) * bin_rad_;
     if (std::abs(std::remainder(az - yaw, 2 * M_PI)) > half_hfov_) continue;
-    sum.unknown += bins_[size_t(b)].unknown;
-    sum.unmeasured += bins_[size_t(b)].unmeasured;
-    sum.confidence += bins_[size_t(b)].confidence;
+    sum += bins_[size_t(b)];
   }
   return sum;
+}
+
+double ViewpointGain::bestConventional(int samples) const {
+  double best = 0;
+  for (int k = 0; k < samples; ++k) {
+    best = std::max(best, at(std::remainder(2 * M_PI * k / samples, 2 * M_PI)).conventional);
+  }
+  return best;
 }
 
 double ViewpointGain::bestYaw(int samples, GainTerms* best) const {

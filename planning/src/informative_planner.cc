@@ -38,6 +38,17 @@ std::string decisionKindName(PlannerDecision::Kind k) {
   return "?";
 }
 
+std::string counterfactualName(PlannerDecision::Counterfactual c) {
+  switch (c) {
+    case PlannerDecision::Counterfactual::kNone: return "";
+    case PlannerDecision::Counterfactual::kSame: return "same";
+    case PlannerDecision::Counterfactual::kOtherBranchSameStart: return "other_branch_same_start";
+    case PlannerDecision::Counterfactual::kOther: return "other";
+    case PlannerDecision::Counterfactual::kWouldNotFly: return "would_not_fly";
+  }
+  return "?";
+}
+
 InformativePlanner::InformativePlanner(const PlannerConfig& config,
                                        const CameraIntrinsics& intrinsics, uint64_t seed)
     : config_(config), intrinsics_(intrinsics), rng_(hash64(seed, 0x706c616eu)) {
@@ -49,6 +60,40 @@ void InformativePlanner::evaluate(Node* n, const PlanningMaps& maps) const {
   // The viewpoint's yaw is the best of the sampled directions.
   n->yaw = g.bestYaw(config_.yaw_samples, &n->gain);
   n->gain_total = n->gain.total(config_.gain);
+  if (maps.predicted) n->conventional_gain = g.bestConventional(config_.yaw_samples);
+}
+
+void InformativePlanner::instrument(int best, int child, PlannerDecision* d) const {
+  double completion = 0, total = 0;
+  for (int k = best; k > 0; k = nodes_[size_t(k)].parent) {
+    completion += nodes_[size_t(k)].gain.completionPart(config_.gain);
+    total += nodes_[size_t(k)].gain_total;
+  }
+  d->completion_share = total > 0 ? completion / total : 0.0;
+  // The conventional gain on the same tree: branch sums of its counts over the same times.
+  int conv_best = -1;
+  double conv_value = -1;
+  for (size_t i = 1; i < nodes_.size(); ++i) {
+    const Node& n = nodes_[i];
+    if (!n.alive || n.branch_time <= 0) continue;
+    // Parents precede children except after rewiring: sum along the chain.
+    double sum = 0;
+    for (int k = int(i); k > 0; k = nodes_[size_t(k)].parent) sum += nodes_[size_t(k)].conventional_gain;
+    const double value = config_.gain.alpha * sum / n.branch_time;
+    if (value > conv_value) conv_value = value, conv_best = int(i);
+  }
+  using C = PlannerDecision::Counterfactual;
+  if (conv_best < 0 || conv_value < config_.min_value) {
+    d->conventional = C::kWouldNotFly;
+    return;
+  }
+  if (conv_best == best) {
+    d->conventional = C::kSame;
+    return;
+  }
+  int conv_child = conv_best;
+  while (nodes_[size_t(conv_child)].parent != 0) conv_child = nodes_[size_t(conv_child)].parent;
+  d->conventional = conv_child == child ? C::kOtherBranchSameStart : C::kOther;
 }
 
 void InformativePlanner::updateBranch(int i) {
@@ -239,6 +284,7 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
     d.segment = c.segment;
     d.value = best_value;
     d.gain = c.gain;
+    if (maps.predicted) instrument(best, child, &d);
     history_.push_back(position);
     rotations_without_gain_ = 0;
     executed_child_ = child;  // its subtree is kept, re-checked at the next decision

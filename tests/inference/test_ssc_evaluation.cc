@@ -111,7 +111,7 @@ TEST(SceneCompletionModelConfig, RejectsUnknownModelsAndMissingWeights) {
   EXPECT_NO_THROW(c.validate("ssc"));
 }
 
-TEST(FusionInputs, OnlyVoxelsInViewAreHandedToTheFusion) {
+TEST(FusionInputs, TheViewRegionHandsOnlyVoxelsInViewAndTheVolumeRegionAll) {
   const SscVolume vol(Vec3d(-0.8, -0.8, -0.08), {0, 2, 1}, {1, 1, 1}, 0.02);
   SscPrediction p{vol, std::vector<float>(size_t(kNumSemanticClasses * kSscCoarseCount), 0.0f),
                   std::vector<uint8_t>(size_t(kSscCoarseCount), 0)};
@@ -125,7 +125,7 @@ TEST(FusionInputs, OnlyVoxelsInViewAreHandedToTheFusion) {
   setP(20, int(SemanticClass::kSofa), 1.0f);
   p.in_view[7] = p.in_view[11] = 1;
   const Vec3d cam(0.0, 0.0, 1.0);
-  const auto in = fusionInputs(p, cam);
+  const auto in = fusionInputs(p, cam, FusionRegion::kView);
   ASSERT_EQ(in.size(), 2u);
   EXPECT_EQ(in[0].voxel, vol.mapVoxelOf(SscVolume::coarseFromIndex(7)));
   EXPECT_NEAR(in[0].p_occupied, 0.7f, 1e-6);
@@ -133,6 +133,23 @@ TEST(FusionInputs, OnlyVoxelsInViewAreHandedToTheFusion) {
   EXPECT_NEAR(in[0].distance_m, (vol.coarseCenter_W(SscVolume::coarseFromIndex(7)) - cam).norm(), 1e-5);
   EXPECT_NEAR(in[1].p_occupied, 0.1f, 1e-6);
   EXPECT_EQ(in[1].occupied_class, uint8_t(SemanticClass::kWall));
+  // The whole volume: every coarse voxel once, in index order, out-of-view voxel 20 included —
+  // the fusion writes voxels the camera did not see.
+  const auto all = fusionInputs(p, cam, FusionRegion::kVolume);
+  ASSERT_EQ(int64_t(all.size()), kSscCoarseCount);
+  for (int64_t l : {int64_t(7), int64_t(11), int64_t(20)}) {
+    EXPECT_EQ(all[size_t(l)].voxel, vol.mapVoxelOf(SscVolume::coarseFromIndex(l)));
+  }
+  EXPECT_EQ(all[7].voxel, in[0].voxel);
+  EXPECT_NEAR(all[20].p_occupied, 1.0f, 1e-6);
+  EXPECT_EQ(all[20].occupied_class, uint8_t(SemanticClass::kSofa));
+  PredictedMap view_map(0.08, FusionConfig{}), volume_map(0.08, FusionConfig{});
+  view_map.fuse(in);
+  volume_map.fuse(all);
+  EXPECT_FALSE(view_map.observed(all[20].voxel));
+  EXPECT_TRUE(volume_map.observed(all[20].voxel));
+  EXPECT_EQ(volume_map.state(all[20].voxel), VoxelState::kOccupied);
+  EXPECT_EQ(volume_map.observedVoxelCount(), size_t(kSscCoarseCount));
 }
 
 TEST(Softmax, ProbabilitiesSumToOneAndKeepTheOrder) {

@@ -193,7 +193,9 @@ TEST_P(ApproachViews, EveryViewReturnsTheStateOfItsDefinition) {
     }
   }
   for (MapViewKind k : {a.traversability, a.information}) {
-    const MapView view(k, &pair.measured, &pair.predicted);
+    // "Sure" and "weak" are read at a threshold of 0.95 here (Pair's clamps let free voxels
+    // reach it); the default threshold is tested at the default clamps below.
+    const MapView view(k, &pair.measured, &pair.predicted, 0.95);
     MapViewReader reader(view);
     for (int pass = 0; pass < 2; ++pass) {  // forwards, then backwards through the blocks
       for (size_t i = 0; i < cases.size(); ++i) {
@@ -221,7 +223,7 @@ TEST(MapView, Hierarchical2TreatsConfidentFreeAndOccupiedAlike) {
   pair.set(Vec3i(1, 0, 0), M::kUnknown, P::kOccSure);
   pair.set(Vec3i(2, 0, 0), M::kUnknown, P::kFreeWeak);
   pair.set(Vec3i(3, 0, 0), M::kUnknown, P::kOccWeak);
-  const MapView h2(MapViewKind::kHierarchical2, &pair.measured, &pair.predicted);
+  const MapView h2(MapViewKind::kHierarchical2, &pair.measured, &pair.predicted, 0.95);
   EXPECT_EQ(h2.state(Vec3i(0, 0, 0)), VoxelState::kFree);
   EXPECT_EQ(h2.state(Vec3i(1, 0, 0)), VoxelState::kOccupied);
   EXPECT_EQ(h2.state(Vec3i(2, 0, 0)), VoxelState::kUnknown);
@@ -229,6 +231,35 @@ TEST(MapView, Hierarchical2TreatsConfidentFreeAndOccupiedAlike) {
   EXPECT_GE(h2.confidence(Vec3i(0, 0, 0)), 0.95);
   EXPECT_GE(h2.confidence(Vec3i(1, 0, 0)), 0.95);
   EXPECT_NEAR(h2.confidence(Vec3i(2, 0, 0)), 0.5, 1e-12);
+}
+
+TEST(MapView, Hierarchical2AtTheDefaultsTrustsVoxelsFusedToEitherClamp) {
+  // Default fusion (weighted, clamps [0.12, 0.97]) and the default threshold: a free voxel fused
+  // to the lower clamp has σ(|L|) = 0.88, which the old threshold of 0.95 could never trust —
+  // cautiously_optimistic then treated every predicted-free voxel as unknown.
+  const FusionConfig c;
+  TsdfMap measured{TsdfMapConfig{}};
+  PredictedMap predicted(kV, c);
+  const Vec3i free_v(0, 0, 0), occ_v(1, 0, 0), once_free(2, 0, 0), torn(3, 0, 0);
+  for (int i = 0; i < 30; ++i) predicted.fuse({at(free_v, 0.1f), at(occ_v, 0.9f)});
+  ASSERT_FLOAT_EQ(predicted.logOdds(free_v), float(logit(c.clamp_min_probability)));
+  ASSERT_FLOAT_EQ(predicted.logOdds(occ_v), float(logit(c.clamp_max_probability)));
+  predicted.fuse({at(once_free, 0.2f)});
+  // One occupied then three free predictions: L = logit 0.675 + 3 logit 0.45 = 0.13, p = 0.53.
+  predicted.fuse({at(torn, 0.9f)});
+  for (int i = 0; i < 3; ++i) predicted.fuse({at(torn, 0.2f)});
+  const MapView h2(MapViewKind::kHierarchical2, &measured, &predicted, c.confidence_threshold);
+  EXPECT_EQ(h2.state(free_v), VoxelState::kFree);
+  EXPECT_EQ(h2.state(occ_v), VoxelState::kOccupied);
+  EXPECT_EQ(h2.state(once_free), VoxelState::kFree) << "one free update (p = 0.45) reaches 0.55";
+  EXPECT_EQ(h2.state(torn), VoxelState::kUnknown) << "p = 0.53: not confident either way";
+  EXPECT_NEAR(h2.confidence(free_v), 0.88, 1e-6);
+  // A threshold that the free clamp cannot reach is refused, naming the key.
+  FusionConfig bad;
+  bad.confidence_threshold = 0.95;
+  EXPECT_NE(test::invalidArgumentMessage([&] { bad.validate("fusion"); })
+                .find("fusion.confidence_threshold"),
+            std::string::npos);
 }
 
 TEST(Approach, TableHasSixRowsAndUnknownNamesAreErrors) {

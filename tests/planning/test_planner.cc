@@ -86,6 +86,30 @@ TEST(Gain, EveryTermEqualsItsEquation) {
   g.set = GainSet::kConventional;
   EXPECT_EQ(b.total(g), 0.0);
   EXPECT_EQ(d.total(g), 1.0);
+  // scx: a measured voxel scores nothing; unmeasured ones by their predicted state, optionally
+  // weighted by 2|p − ½|; wholly unknown ones by the unknown weight.
+  g.set = GainSet::kScx;
+  g.scx.predicted_occupied_weight = 0.7;
+  g.scx.predicted_free_weight = 0.3;
+  g.scx.unknown_weight = 0.1;
+  EXPECT_EQ(a.total(g), 0.0);
+  EXPECT_EQ(b.predicted_free, 1);
+  EXPECT_EQ(b.predicted_occupied, 0);
+  EXPECT_EQ(c.predicted_occupied, 1);
+  EXPECT_EQ(d.unpredicted, 1);
+  EXPECT_NEAR(b.total(g), 0.3, 1e-12);
+  EXPECT_NEAR(c.total(g), 0.7, 1e-12);
+  EXPECT_NEAR(d.total(g), 0.1, 1e-12);
+  EXPECT_NEAR(c.completionPart(g), 0.7, 1e-12);
+  EXPECT_EQ(d.completionPart(g), 0.0);
+  g.scx.confidence_weighting = true;
+  EXPECT_NEAR(voxelGain(maps, B, g).predicted_free, 2 * std::abs(0.45 - 0.5), 1e-6);
+  EXPECT_NEAR(voxelGain(maps, C, g).predicted_occupied,
+              2 * std::abs(sigmoid(2 * logit(0.675)) - 0.5), 1e-6);
+  EXPECT_EQ(voxelGain(maps, D, g).unpredicted, 1) << "no prediction: no confidence to weight by";
+  // The conventional count: not measured.
+  EXPECT_EQ(a.conventional, 0);
+  EXPECT_EQ(b.conventional + c.conventional + d.conventional, 3);
 }
 
 TEST(Gain, VisibleVoxelsAreCountedOnce) {
@@ -397,6 +421,130 @@ TEST(InformativePlanner, SamplesTheExploredVolumeWhenNothingNearbyIsWorthFlying)
   EXPECT_GT(with.segment.end().x(), 1.0) << "down the corridor, towards the unknown";
   const PlannerDecision without = run(false);
   EXPECT_NE(without.kind, PlannerDecision::Kind::kExplore);
+}
+
+// A measured room 3.84 m square (interior voxels x, y ∈ [−24, 23], z ∈ [0, 29]) closed by
+// walls, with a doorway east (10 × 25 voxels) onto a room that only the predicted map knows
+// (free inside, walls predicted occupied, a predicted-occupied partition at x = 42), and a
+// larger window west (16 × 30) onto space nobody knows.
+struct DoorwayScene {
+  TsdfMap measured{TsdfMapConfig{}};
+  PredictedMap predicted{kV, FusionConfig{}};
+  const Vec3d camera = Vec3d(0.04, 0.04, 1.24);
+  explicit DoorwayScene(bool partition = true, bool behind_partition = true) {
+    setMeasured(&measured, Vec3i(-24, -24, 0), Vec3i(23, 23, 29), VoxelState::kFree);
+    auto wall = [&](const Vec3i& lo, const Vec3i& hi, const Vec3i& gap_lo, const Vec3i& gap_hi) {
+      for (int z = lo.z(); z <= hi.z(); ++z) {
+        for (int y = lo.y(); y <= hi.y(); ++y) {
+          for (int x = lo.x(); x <= hi.x(); ++x) {
+            const Vec3i v(x, y, z);
+            if ((v.array() >= gap_lo.array()).all() && (v.array() <= gap_hi.array()).all()) continue;
+            setMeasured(&measured, v, v, VoxelState::kOccupied);
+          }
+        }
+      }
+    };
+    const Vec3i none(1, 1, 1), no(0, 0, 0);
+    wall(Vec3i(24, -25, -1), Vec3i(24, 24, 30), Vec3i(24, -5, 0), Vec3i(24, 4, 24));     // east
+    wall(Vec3i(-25, -25, -1), Vec3i(-25, 24, 30), Vec3i(-25, -8, 0), Vec3i(-25, 7, 29));  // west
+    wall(Vec3i(-25, -25, -1), Vec3i(24, -25, 30), none, no);                              // south
+    wall(Vec3i(-25, 24, -1), Vec3i(24, 24, 30), none, no);                                // north
+    wall(Vec3i(-25, -25, -1), Vec3i(24, 24, -1), none, no);                               // floor
+    wall(Vec3i(-25, -25, 30), Vec3i(24, 24, 30), none, no);                               // ceiling
+    std::vector<VoxelPrediction> in;
+    for (int z = -1; z <= 30; ++z) {
+      for (int y = -26; y <= 25; ++y) {
+        for (int x = 25; x <= 63; ++x) {
+          const bool shell = x == 63 || y == -26 || y == 25 || z == -1 || z == 30;
+          const bool wall_here = shell || (partition && x == 42);
+          if (!behind_partition && x > 42 && !shell) continue;
+          in.push_back({Vec3i(x, y, z), wall_here ? 0.9f : 0.2f, 3, 1.0f});
+        }
+      }
+    }
+    predicted.fuse(in);
+  }
+};
+
+const CameraIntrinsics kK = CameraIntrinsics::fromHorizontalFov(640, 480, M_PI / 2);
+
+TEST(Gain, ScxPrefersLookingIntoAPredictedRoomWhereTheThesisGainLooksAtUnknownSpace) {
+  const DoorwayScene scene;
+  const MapView measured(MapViewKind::kMeasured, &scene.measured, nullptr);
+  const MapView info(MapViewKind::kHierarchical, &scene.measured, &scene.predicted);  // conservative
+  const PlanningMaps maps{&scene.measured, &scene.predicted, &measured, &info};
+  GainConfig thesis;
+  thesis.set = GainSet::kSsc;
+  GainConfig scx;
+  scx.set = GainSet::kScx;
+  GainTerms best;
+  const double thesis_yaw = ViewpointGain(maps, scene.camera, kK, thesis).bestYaw(16, &best);
+  EXPECT_GT(best.unknown, 0);
+  const ViewpointGain scx_gain(maps, scene.camera, kK, scx);
+  const double scx_yaw = scx_gain.bestYaw(16, &best);
+  EXPECT_LT(std::abs(std::remainder(scx_yaw - 0.0, 2 * M_PI)), M_PI / 4) << "scx looks east";
+  EXPECT_LT(std::abs(std::remainder(thesis_yaw - M_PI, 2 * M_PI)), M_PI / 4)
+      << "the thesis gain looks west: predicted space only marks the room down";
+  EXPECT_GT(best.predicted_free, 0);
+  EXPECT_EQ(best.completionPart(scx), best.total(scx)) << "unknown weight 0: all from predictions";
+  // The conventional count prefers the larger window, the same as the thesis gain here.
+  EXPECT_GT(scx_gain.at(M_PI).conventional, scx_gain.at(0).conventional);
+}
+
+TEST(Gain, ScxRaysPassPredictedWallsUnlessOccludedByTheInformationView) {
+  // With occlusion `measured`, the predicted partition does not hide the predicted space behind
+  // it; with `information` (the hierarchical view) it does, and the count equals that of a map
+  // with nothing predicted behind the partition.
+  const DoorwayScene scene, cut(true, false);
+  GainConfig g;
+  g.set = GainSet::kScx;
+  auto eastFree = [&](const DoorwayScene& s, GainOcclusion occlusion) {
+    const MapView measured(MapViewKind::kMeasured, &s.measured, nullptr);
+    const MapView info(MapViewKind::kHierarchical, &s.measured, &s.predicted);
+    const PlanningMaps maps{&s.measured, &s.predicted, &measured, &info};
+    GainConfig c = g;
+    c.scx.occlusion = occlusion;
+    return ViewpointGain(maps, s.camera, kK, c).at(0.0).predicted_free;
+  };
+  const double through = eastFree(scene, GainOcclusion::kMeasured);
+  const double stopped = eastFree(scene, GainOcclusion::kInformation);
+  EXPECT_GT(through, stopped + 100);
+  EXPECT_EQ(stopped, eastFree(cut, GainOcclusion::kInformation));
+  EXPECT_EQ(stopped, eastFree(cut, GainOcclusion::kMeasured));
+}
+
+TEST(InformativePlanner, RecordsTheCompletionShareAndTheConventionalChoiceOnTheSameTree) {
+  const DoorwayScene scene;
+  const MapView measured(MapViewKind::kMeasured, &scene.measured, nullptr);
+  const MapView info(MapViewKind::kHierarchical, &scene.measured, &scene.predicted);
+  const PlanningMaps with_prediction{&scene.measured, &scene.predicted, &measured, &info};
+  PlannerConfig cfg;
+  cfg.gain.set = GainSet::kScx;
+  InformativePlanner scx(cfg, kK, 7);
+  const PlannerDecision d = scx.plan(scene.camera, 0.0, with_prediction);
+  ASSERT_EQ(d.kind, PlannerDecision::Kind::kExplore);
+  EXPECT_DOUBLE_EQ(d.completion_share, 1.0);
+  // The conventional gain values the tree's branches by measured-unknown space: it would pick
+  // another branch than scx's (which one depends on the tree: most branches of a small tree
+  // share its first node).
+  EXPECT_NE(d.conventional, PlannerDecision::Counterfactual::kSame);
+  EXPECT_NE(d.conventional, PlannerDecision::Counterfactual::kNone);
+  // The conventional planner with no predicted map records nothing.
+  PlannerConfig conventional;
+  const PlanningMaps measured_only{&scene.measured, nullptr, &measured, &measured};
+  const PlannerDecision c = InformativePlanner(conventional, kK, 7).plan(scene.camera, 0.0, measured_only);
+  EXPECT_TRUE(std::isnan(c.completion_share));
+  EXPECT_EQ(c.conventional, PlannerDecision::Counterfactual::kNone);
+  // The thesis gain with the conventional approach's view and an empty predicted map has no
+  // completion terms: the conventional gain chooses as it does.
+  PredictedMap empty(kV, FusionConfig{});
+  const PlanningMaps empty_prediction{&scene.measured, &empty, &measured, &measured};
+  PlannerConfig ssc;
+  ssc.gain.set = GainSet::kSsc;
+  const PlannerDecision e = InformativePlanner(ssc, kK, 7).plan(scene.camera, 0.0, empty_prediction);
+  ASSERT_EQ(e.kind, PlannerDecision::Kind::kExplore);
+  EXPECT_EQ(e.completion_share, 0.0);
+  EXPECT_EQ(e.conventional, PlannerDecision::Counterfactual::kSame);
 }
 
 TEST(InformativePlanner, SameSeedSameDecisions) {

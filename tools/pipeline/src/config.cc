@@ -41,16 +41,21 @@ void ForesightConfig::validate() const {
   mapping.integrator.validate("mapping.integrator");
   ssc.validate("ssc");
   fusion.validate("fusion");
-  const Approach& a = approachByName(approach, "approach");
+  approachByName(approach, "approach");
   effectivePlanner().validate("planner");
   episode.validate("episode");
-  if ((a.usesPrediction() || planner.gain.set == GainSet::kSsc) && !ssc.network.enabled()) {
+  if (needsPrediction() && !ssc.network.enabled()) {
     throwInvalid("ssc.model", "approach '" + approach + "' with gain set '" +
                                   gainSetName(planner.gain.set) +
                                   "' needs a scene-completion model; allowed: " +
                                   sceneCompletionModelNames());
   }
   snapshot.validate("snapshot");
+}
+
+bool ForesightConfig::needsPrediction() const {
+  return approachByName(approach, "approach").usesPrediction() ||
+         planner.gain.set != GainSet::kConventional;
 }
 
 namespace {
@@ -257,6 +262,7 @@ void visitFields(A& a, SscConfig& s) {
 template <typename A>
 void visitFields(A& a, FusionConfig& f) {
   a("strategy", &f.strategy, kFusionStrategyNames);
+  a("region", &f.region, kFusionRegionNames);
   a("p_occupied_const", &f.p_occupied_const);
   a("p_free_const", &f.p_free_const);
   a("p_scfusion", &f.p_scfusion);
@@ -283,6 +289,15 @@ void visitFields(A& a, TraversabilityConfig& t) {
 }
 
 template <typename A>
+void visitFields(A& a, ScxGainConfig& x) {
+  a("predicted_occupied_weight", &x.predicted_occupied_weight);
+  a("predicted_free_weight", &x.predicted_free_weight);
+  a("unknown_weight", &x.unknown_weight);
+  a("confidence_weighting", &x.confidence_weighting);
+  a("occlusion", &x.occlusion, kGainOcclusionNames);
+}
+
+template <typename A>
 void visitFields(A& a, GainConfig& g) {
   a("set", &g.set, kGainSetNames);
   a("alpha", &g.alpha);
@@ -292,6 +307,7 @@ void visitFields(A& a, GainConfig& g) {
   a("max_range_m", &g.max_range_m);
   a("azimuth_step_deg", &g.azimuth_step_deg);
   a("elevation_rays", &g.elevation_rays);
+  a.section("scx", &g.scx);
 }
 
 template <typename A>

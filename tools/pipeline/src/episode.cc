@@ -64,8 +64,7 @@ Episode::Episode(const ForesightConfig& config) : config_(config), s_(std::make_
   s.gt = computeGroundTruth(s.scene, config_.ground_truth);
   const double v = config_.ground_truth.voxel_size_m;
   s.measured = std::make_unique<TsdfMap>(config_.mapping.mapConfig(v));
-  const bool needs_ssc = s.approach.usesPrediction() || config_.planner.gain.set == GainSet::kSsc;
-  if (needs_ssc) {
+  if (config_.needsPrediction()) {
     s.predictor = makeSscPredictor(config_);
     s.predicted = std::make_unique<PredictedMap>(v, config_.fusion);
   }
@@ -131,6 +130,12 @@ EpisodeResult Episode::run(const std::function<void(const std::string&)>& progre
       add("predicted", MapViewKind::kPredicted);
       add("traversability", s.approach.traversability);
       add("information", s.approach.information);
+      const MapView predicted(MapViewKind::kPredicted, s.measured.get(), s.predicted.get());
+      const TsdfMap& measured = *s.measured;
+      r.samples.push_back(
+          {t, "predicted_unmeasured", computeMapMetrics(predicted, s.gt, [&](const Vec3i& v) {
+             return measured.state(v) != VoxelState::kUnknown;
+           })});
     }
     r.timing.evaluation += since(t0);
     if (progress) {
@@ -169,6 +174,8 @@ EpisodeResult Episode::run(const std::function<void(const std::string&)>& progre
       r.explore_decisions += d.kind == PlannerDecision::Kind::kExplore;
       r.rotations += d.kind == PlannerDecision::Kind::kRotate;
       r.backtracks += d.kind == PlannerDecision::Kind::kBacktrack;
+      r.decision_log.push_back(
+          {t, d.kind, d.value, d.completion_share, d.conventional, d.tree_nodes});
       segment = d.segment;
       segment_t0 = t;
       have_segment = true;
@@ -203,6 +210,30 @@ std::string episodeSummaryJson(const ForesightConfig& c, const EpisodeResult& r,
   j["collisions"] = r.collisions.size();
   j["decisions"] = {{"total", r.decisions}, {"explore", r.explore_decisions},
                     {"rotate", r.rotations}, {"backtrack", r.backtracks}};
+  {
+    // Instrumentation (explore decisions made with a predicted map): the mean share of the
+    // chosen branch's gain from the completion terms, and what the conventional gain would
+    // have chosen on the same trees.
+    using C = PlannerDecision::Counterfactual;
+    int same = 0, other = 0, would_not_fly = 0, n = 0;
+    double share = 0;
+    for (const DecisionSample& d : r.decision_log) {
+      if (d.conventional == C::kNone) continue;
+      ++n;
+      share += d.completion_share;
+      same += d.conventional == C::kSame;
+      other += d.conventional == C::kOther;
+      would_not_fly += d.conventional == C::kWouldNotFly;
+    }
+    if (n > 0) {
+      j["completion_instrumentation"] = {
+          {"explore_decisions", n},
+          {"mean_completion_share", share / n},
+          {"conventional_same", same},
+          {"conventional_other", other},
+          {"conventional_would_not_fly", would_not_fly}};
+    }
+  }
   j["ssc_runs"] = r.ssc_runs;
   j["numerical_warnings"] = r.numerical_warnings;
   nlohmann::ordered_json cov = nlohmann::ordered_json::array();
@@ -255,6 +286,14 @@ void Episode::writeRecord(const std::filesystem::path& dir, const EpisodeResult&
        << semanticClassName(e.semantic_class) << '\n';
   }
   writeFileAtomic(dir / "collisions.csv", co.str());
+  std::ostringstream de;
+  de << "time_s,kind,value,completion_share,conventional_choice,tree_nodes\n";
+  for (const DecisionSample& d : r.decision_log) {
+    de << fixed(d.time_s, 3) << ',' << decisionKindName(d.kind) << ',' << fixed(d.value) << ','
+       << fixed(d.completion_share) << ',' << counterfactualName(d.conventional) << ','
+       << d.tree_nodes << '\n';
+  }
+  writeFileAtomic(dir / "decisions.csv", de.str());
   nlohmann::ordered_json t = {{"wall_time_s", r.timing.total},
                               {"real_time_factor", r.sim_time_s / std::max(1e-9, r.timing.total)},
                               {"render_s", r.timing.render},

@@ -21,7 +21,8 @@ Perception::Perception(const Scene& scene, const ForesightConfig& config, TsdfMa
       measured_(measured),
       predictor_(predictor),
       predicted_(std::move(predicted)),
-      ssc_schedule_(1.0 / config.ssc.rate_hz) {}
+      ssc_schedule_(1.0 / config.ssc.rate_hz),
+      fusion_region_(config.fusion.region) {}
 
 bool Perception::step(const Transform& T_W_B, double t_s, int64_t k) {
   auto t0 = Clock::now();
@@ -36,7 +37,7 @@ bool Perception::step(const Transform& T_W_B, double t_s, int64_t k) {
   const SscPrediction p = predictor_->predict(frame_);
   timing_.ssc += since(t0);
   t0 = Clock::now();
-  const std::vector<VoxelPrediction> in = fusionInputs(p, frame_.T_W_C.translation());
+  const std::vector<VoxelPrediction> in = fusionInputs(p, frame_.T_W_C.translation(), fusion_region_);
   for (PredictedMap* map : predicted_) map->fuse(in);
   timing_.fusion += since(t0);
   ++ssc_runs_;

@@ -41,9 +41,11 @@ struct SscPrediction {
   }
 };
 
-/// The voxels of `prediction` a fusion may touch — only those in view — with p_occ, the most
-/// probable occupied class and the distance of the voxel centre from `camera_W`.
-std::vector<VoxelPrediction> fusionInputs(const SscPrediction& prediction, const Vec3d& camera_W);
+/// The voxels of `prediction` a fusion may touch — every voxel of the volume, or only those in
+/// view (`FusionRegion::kView`) — with p_occ, the most probable occupied class and the distance
+/// of the voxel centre from `camera_W`.
+std::vector<VoxelPrediction> fusionInputs(const SscPrediction& prediction, const Vec3d& camera_W,
+                                          FusionRegion region);
 
 class SscPredictor {
  public:

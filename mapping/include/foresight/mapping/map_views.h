@@ -29,7 +29,7 @@ class MapView : public VoxelStateQuery {
  public:
   /// `predicted` may be null only for kMeasured. `confidence_threshold` is hierarchical2's.
   MapView(MapViewKind kind, const TsdfMap* measured, const PredictedMap* predicted,
-          double confidence_threshold = 0.95, MeasuredRule rule = MeasuredRule::kPlanning);
+          double confidence_threshold = 0.55, MeasuredRule rule = MeasuredRule::kPlanning);
 
   MapViewKind kind() const { return kind_; }
   /// measured: the TSDF state. predicted: the predicted map's state. hierarchical: measured if

@@ -57,8 +57,17 @@ FusionStrategyKind parseFusionStrategy(const std::string& name, const std::strin
 /// All five, in the order above.
 std::vector<FusionStrategyKind> allFusionStrategies();
 
+/// Which voxels of a scene completion are fused (DESIGN.md §5): all of its volume, as the thesis
+/// and SC-Explorer code do (the network is trained on labels for the whole volume, and what lies
+/// outside the frustum is what the camera has not seen yet), or only those inside the camera
+/// frustum and valid range (the ablation).
+enum class FusionRegion { kVolume, kView };
+inline constexpr EnumNameTable<FusionRegion, 2> kFusionRegionNames = {
+    {{FusionRegion::kVolume, "volume"}, {FusionRegion::kView, "view"}}};
+
 struct FusionConfig {
   FusionStrategyKind strategy = FusionStrategyKind::kWeighted;
+  FusionRegion region = FusionRegion::kVolume;
   /// Constant probabilities of the weighted (eq. 3.9) and counting (eq. 3.10) strategies.
   double p_occupied_const = 0.675;
   double p_free_const = 0.45;
@@ -70,8 +79,11 @@ struct FusionConfig {
   /// > 0: every update is scaled by exp(−d / decay), d the distance from the camera (not from
   /// the volume's corner, DESIGN.md §10). 0 = no decay.
   double decay_distance_m = 0.0;
-  /// hierarchical2 trusts a prediction when σ(|L|) reaches this (DESIGN.md §6).
-  double confidence_threshold = 0.95;
+  /// hierarchical2 trusts a prediction, free or occupied, when σ(|L|) reaches this (DESIGN.md
+  /// §6): p ≥ t or p ≤ 1 − t. SC-Explorer's 0.55; validate() refuses a threshold a free voxel
+  /// cannot reach under the clamps (above 1 − clamp_min_probability) or an occupied one (above
+  /// clamp_max_probability), since hierarchical2 would then never trust that state.
+  double confidence_threshold = 0.55;
 
   void validate(const std::string& prefix) const;
 };

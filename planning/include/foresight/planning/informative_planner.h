@@ -4,6 +4,7 @@
 /// expansions per decision, valued by gain per time along each branch; the root's child on the
 /// best branch is executed, the rest of its subtree kept and re-checked at the next decision.
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -56,7 +57,18 @@ struct PlannerDecision {
   GainTerms gain;    ///< of the executed segment's viewpoint
   int tree_nodes = 0;
   int expansions_added = 0;
+  /// Instrumentation of explore decisions made with a predicted map (DESIGN.md §8; NaN / kNone
+  /// otherwise). The share of the chosen branch's gain that comes from the scene-completion
+  /// terms (GainTerms::completionPart).
+  double completion_share = std::numeric_limits<double>::quiet_NaN();
+  /// What the conventional gain (measured UNKNOWN, rays stopped by the measured map, its own
+  /// best yaw per viewpoint) would choose on the same tree with the same segment times: the
+  /// same branch; another branch that starts with the same (executed) segment; another first
+  /// segment; or nothing worth flying (below min_value).
+  enum class Counterfactual { kNone, kSame, kOtherBranchSameStart, kOther, kWouldNotFly }
+      conventional = Counterfactual::kNone;
 };
+std::string counterfactualName(PlannerDecision::Counterfactual c);
 std::string decisionKindName(PlannerDecision::Kind k);
 
 class InformativePlanner {
@@ -77,6 +89,7 @@ class InformativePlanner {
     TrajectorySegment segment;  ///< from the parent
     GainTerms gain;
     double gain_total = 0;
+    double conventional_gain = 0;  ///< the conventional count at its own best yaw
     double branch_gain = 0, branch_time = 0;  ///< sums from the root
     bool alive = true;
   };
@@ -89,6 +102,8 @@ class InformativePlanner {
   /// `global_box` (x and y) when given; z within the height limits.
   bool expand(const PlanningMaps& maps, const Vec3d& current, const Aabb* global_box);
   void keepSubtree(int child, const Vec3d& position, double yaw, const PlanningMaps& maps);
+  /// Fills the decision's instrumentation for the chosen node `best` (explore decisions).
+  void instrument(int best, int child, PlannerDecision* d) const;
 
   PlannerConfig config_;
   CameraIntrinsics intrinsics_;

@@ -95,6 +95,9 @@ struct ForesightConfig {
   SnapshotConfig snapshot;
 
   /// The planner config with the vehicle radius filled in from the simulator.
+  /// The approach or the gain set reads the predicted map (and so needs a scene-completion
+  /// model): every approach but conventional, and every gain set but conventional.
+  bool needsPrediction() const;
   PlannerConfig effectivePlanner() const {
     PlannerConfig p = planner;
     p.traversability.vehicle_radius_m = simulator.vehicle.collision_radius_m;

@@ -9,6 +9,7 @@
 
 #include "foresight/mapping/map_metrics.h"
 #include "foresight/pipeline/config.h"
+#include "foresight/planning/informative_planner.h"
 #include "foresight/sim/simulator.h"
 
 namespace foresight {
@@ -16,7 +17,10 @@ namespace foresight {
 /// Metrics of one map or view at one evaluation time.
 struct EpisodeSample {
   double time_s = 0;
-  std::string map;  ///< measured | predicted | traversability | information
+  /// measured | predicted | traversability | information | predicted_unmeasured (the predicted
+  /// map over the explorable voxels the measured map does not know yet: what a completion
+  /// offers ahead of the camera, and how much of it is right)
+  std::string map;
   MapMetrics metrics;
 };
 
@@ -24,6 +28,16 @@ struct TrajectorySample {
   double time_s = 0;
   Vec3d position_W = Vec3d::Zero(), velocity_W = Vec3d::Zero();
   double yaw_rad = 0;
+};
+
+/// One planner decision, for decisions.csv (DESIGN.md §8 instrumentation).
+struct DecisionSample {
+  double time_s = 0;
+  PlannerDecision::Kind kind = PlannerDecision::Kind::kDone;
+  double value = 0;
+  double completion_share = 0;  ///< NaN where the decision had no predicted map
+  PlannerDecision::Counterfactual conventional = PlannerDecision::Counterfactual::kNone;
+  int tree_nodes = 0;
 };
 
 /// Wall-clock seconds per component (not part of the deterministic record).
@@ -41,6 +55,7 @@ struct EpisodeResult {
   std::vector<EpisodeSample> samples;
   std::vector<TrajectorySample> trajectory;
   std::vector<CollisionEvent> collisions;
+  std::vector<DecisionSample> decision_log;
   EpisodeTiming timing;
   /// The measured coverage at each evaluation time.
   std::vector<std::pair<double, double>> coverage;

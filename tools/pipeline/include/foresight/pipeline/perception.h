@@ -52,6 +52,7 @@ class Perception {
   SscPredictor* predictor_;
   std::vector<PredictedMap*> predicted_;
   RateSchedule ssc_schedule_;
+  FusionRegion fusion_region_;
   RgbdFrame frame_;
   PerceptionTiming timing_;
   int ssc_runs_ = 0;
