@@ -114,5 +114,50 @@ TEST(Experiment, AVariantNamesARegimeFileAndItsOwnOverrides) {
   EXPECT_EQ(cal.front().config.episode.eval_period_s, 10.0);
 }
 
+TEST(Experiment, AComparisonIsDeclaredAgainstOneOfItsGroupsAtTimesWithinTheEpisode) {
+  test::TempDir tmp;
+  const std::string base =
+      "groups:\n  - {approach: conventional, gain_set: conventional}\n"
+      "  - {approach: conservative, gain_set: scx}\n"
+      "config:\n  ssc: {model: unet2d, weights: w.pt}\n"
+      "scenes: [{preset: house, seed: 2}]\nseeds: [7]\nduration_s: 600\n";
+  auto load = [&](const std::string& comparison) {
+    writeFileAtomic(tmp.path() / "c.yaml", base + comparison);
+    return loadExperiment(tmp.path() / "c.yaml");
+  };
+  auto error = [&](const std::string& comparison) {
+    try {
+      load(comparison);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_FALSE(load("").comparison.declared());
+  const ExperimentSpec spec = load(
+      "comparison:\n  baseline: {approach: conventional, gain_set: conventional}\n"
+      "  times_s: [150, 300]\n");
+  ASSERT_TRUE(spec.comparison.declared());
+  EXPECT_EQ(spec.comparison.baselineGroup(), "conventional+conventional");
+  EXPECT_EQ(spec.comparison.times_s, (std::vector<double>{150, 300}));
+  EXPECT_EQ(spec.comparison.resamples, 2000);
+  EXPECT_NE(error("comparison:\n  baseline: {approach: optimistic, gain_set: scx}\n"
+                  "  times_s: [150]\n")
+                .find("c.yaml: comparison.baseline: must be one of the experiment's groups"),
+            std::string::npos);
+  EXPECT_NE(error("comparison:\n  baseline: {approach: conventional, gain_set: conventional}\n"
+                  "  times_s: [150, 900]\n")
+                .find("comparison.times_s: every time must lie in (0, duration_s = 600]"),
+            std::string::npos);
+  EXPECT_NE(error("comparison:\n  baseline: {approach: conventional, gain_set: conventional}\n"
+                  "  times_s: []\n")
+                .find("comparison.times_s"),
+            std::string::npos);
+  EXPECT_NE(error("comparison:\n  baseline: {approach: conventional, gain_set: conventional}\n"
+                  "  times_s: [10]\n  when: now\n")
+                .find("comparison.when: unknown key"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace foresight

@@ -133,5 +133,85 @@ TEST(ReportStatistics, SyntheticSweepGivesTheHandComputedTables) {
   const std::string cot = readFile(d / "report" / "coverage_over_time.csv");
   EXPECT_NE(cot.find("conventional+conventional,30.000,3,0.500000,"), std::string::npos) << cot;
 }
+TEST(ReportStatistics, PairedComparisonAgainstTheDeclaredBaseline) {
+  test::TempDir tmp;
+  const auto& d = tmp.path();
+  // Baseline a1-a3 (seeds 1-3); the group is 0.1 above its pair at every sample; b4 has no
+  // pair and is left out.
+  const std::vector<std::vector<double>> a = {{0.1, 0.4, 0.5}, {0.2, 0.5, 0.6}, {0.3, 0.6, 0.7}};
+  std::string entries;
+  auto entry = [&](const std::string& id, const std::string& approach, int seed) {
+    entries += std::string(entries.empty() ? "" : ",") + "{\"id\": \"" + id +
+               "\", \"approach\": \"" + approach +
+               "\", \"gain_set\": \"scx\", \"variant\": \"default\", \"scene\": \"flat_1\", "
+               "\"seed\": " + std::to_string(seed) + ", \"status\": \"done\", \"folder\": "
+               "\"episodes/" + id + "\"}";
+  };
+  for (int i = 0; i < 3; ++i) {
+    std::vector<double> b = a[size_t(i)];
+    for (double& v : b) v += 0.1;
+    writeRun(d / "episodes" / ("a" + std::to_string(i + 1)), a[size_t(i)], 0, 10);
+    writeRun(d / "episodes" / ("b" + std::to_string(i + 1)), b, i == 0 ? 1 : 0, 10);
+    entry("a" + std::to_string(i + 1), "conventional", i + 1);
+    entry("b" + std::to_string(i + 1), "conservative", i + 1);
+  }
+  writeRun(d / "episodes/b4", {0.9, 0.9, 0.9}, 0, 10);
+  entry("b4", "conservative", 4);
+  writeFileAtomic(d / "sweep.json",
+                  "{\"comparison\": {\"baseline\": {\"approach\": \"conventional\", "
+                  "\"gain_set\": \"scx\"}, \"times_s\": [30, 60], \"resamples\": 500, "
+                  "\"seed\": 3}, \"episodes\": [" + entries + "]}\n");
+  const ExperimentComparison c = loadComparison(d);
+  ASSERT_TRUE(c.declared());
+  EXPECT_EQ(c.baselineGroup(), "conventional+scx");
+  const std::vector<ReportRun> runs = loadSweepRuns(d);
+  const std::vector<PairedComparison> p = pairedStatistics(runs, c);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].group, "conservative+scx");
+  EXPECT_EQ(p[0].pairs, 3);
+  EXPECT_EQ(p[0].collisions_group, 1);
+  EXPECT_EQ(p[0].collisions_baseline, 0);
+  auto metric = [&](const std::string& map, const std::string& name) {
+    for (const PairedMetric& m : p[0].metrics) {
+      if (m.map == map && m.name == name) return m;
+    }
+    ADD_FAILURE() << "no metric " << map << " " << name;
+    return PairedMetric{};
+  };
+  // Every pair differs by exactly 0.1: so do the mean and every bootstrap resample.
+  const PairedMetric at30 = metric("measured", "coverage at 30 s");
+  EXPECT_EQ(at30.pairs, 3);
+  EXPECT_NEAR(at30.diff_mean, 0.1, 1e-12);
+  EXPECT_NEAR(at30.diff_low, 0.1, 1e-12);
+  EXPECT_NEAR(at30.diff_high, 0.1, 1e-12);
+  EXPECT_NEAR(at30.relative_pct, 100.0 * (0.6 / 0.5 - 1.0), 1e-9);
+  // No "completed" map in these records: the measured map stands for it.
+  EXPECT_NEAR(metric("completed", "coverage at 60 s").diff_mean, 0.1, 1e-12);
+  // Times to 50 %: baseline 60, 30, 20 s; group 30, 20, 10 s. Differences −30, −10, −10.
+  const PairedMetric t50 = metric("measured", "time to 50 %");
+  EXPECT_TRUE(t50.lower_is_better);
+  EXPECT_NEAR(t50.baseline_mean, 110.0 / 3.0, 1e-9);
+  EXPECT_NEAR(t50.group_mean, 20.0, 1e-9);
+  EXPECT_NEAR(t50.diff_mean, -50.0 / 3.0, 1e-9);
+  EXPECT_NEAR(t50.relative_pct, 100.0 * (1.0 - 20.0 / (110.0 / 3.0)), 1e-9);
+  EXPECT_GE(t50.diff_low, -30.0 - 1e-12);
+  EXPECT_LE(t50.diff_high, -10.0 + 1e-12);
+  EXPECT_LT(t50.diff_low, t50.diff_mean);
+  EXPECT_GT(t50.diff_high, t50.diff_mean);
+  // 75 %: only b3 reaches it, a3 never: no pair.
+  EXPECT_EQ(metric("measured", "time to 75 %").pairs, 0);
+  // The seeded bootstrap is reproducible: a second computation gives the same intervals.
+  const std::vector<PairedComparison> q = pairedStatistics(runs, c);
+  ASSERT_EQ(q[0].metrics.size(), p[0].metrics.size());
+  for (size_t i = 0; i < p[0].metrics.size(); ++i) {
+    EXPECT_TRUE(q[0].metrics[i].diff_low == p[0].metrics[i].diff_low ||
+                (std::isnan(q[0].metrics[i].diff_low) && std::isnan(p[0].metrics[i].diff_low)))
+        << p[0].metrics[i].name;
+  }
+  const std::string md = writeReport(d, d / "report");
+  EXPECT_NE(md.find("## Paired comparison with conventional+scx"), std::string::npos) << md;
+  EXPECT_NE(md.find("| measured | coverage at 30 s | 3/3 |"), std::string::npos) << md;
+  EXPECT_TRUE(std::filesystem::exists(d / "report" / "paired.csv"));
+}
 }  // namespace
 }  // namespace foresight

@@ -1,5 +1,7 @@
 #include "foresight/experiments/experiment.h"
 
+#include <algorithm>
+
 #include <yaml-cpp/yaml.h>
 
 #include <sstream>
@@ -174,6 +176,31 @@ ExperimentSpec loadExperiment(const std::filesystem::path& file) {
   if (spec.variants.empty()) spec.variants.push_back(ExperimentVariant{});
   r.read("duration_s", &spec.duration_s);
   r.read("timeout_s", &spec.timeout_s);
+  if (r.has("comparison")) {
+    YamlReader c = r.child("comparison");
+    ExperimentComparison& k = spec.comparison;
+    YamlReader b = c.child("baseline");
+    b.read("approach", &k.baseline_approach);
+    b.read("gain_set", &k.baseline_gain_set);
+    b.finish();
+    k.times_s.resize(c.listSize("times_s", true));
+    for (size_t i = 0; i < k.times_s.size(); ++i) c.readElement("times_s", i, &k.times_s[i]);
+    c.read("resamples", &k.resamples);
+    c.read("seed", &k.seed);
+    c.finish();
+    const auto group = std::make_pair(k.baseline_approach, k.baseline_gain_set);
+    if (std::find(spec.groups.begin(), spec.groups.end(), group) == spec.groups.end()) {
+      c.fail("baseline", "must be one of the experiment's groups {approach, gain_set}; got {" +
+                             k.baseline_approach + ", " + k.baseline_gain_set + "}");
+    }
+    for (double t : k.times_s) {
+      if (!(t > 0 && t <= spec.duration_s)) {
+        c.fail("times_s", "every time must lie in (0, duration_s = " + io::fixed(spec.duration_s, 0) +
+                              "]; got " + io::fixed(t, 3));
+      }
+    }
+    if (k.resamples < 100 || k.resamples > 1000000) c.fail("resamples", "must be in [100, 1000000]");
+  }
   r.finish();
   if (!(spec.duration_s > 0)) r.fail("duration_s", "must be > 0");
   if (!(spec.timeout_s > 0)) r.fail("timeout_s", "must be > 0");

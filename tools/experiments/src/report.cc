@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <functional>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -9,6 +11,7 @@
 #include <sstream>
 
 #include "foresight/common/atomic_file.h"
+#include "foresight/common/random.h"
 #include "foresight/io/plot.h"
 #include "foresight/io/record_text.h"
 #include "foresight/pipeline/coverage_curve.h"
@@ -30,6 +33,10 @@ nlohmann::json readJson(const std::filesystem::path& file) {
 }
 
 double number(const nlohmann::json& v) { return v.is_number() ? v.get<double>() : kNaN; }
+
+struct Vec3dPlain {
+  double x = 0, y = 0, z = 0;
+};
 
 // metrics.csv: time_s,map,<metric columns>.
 void readMetrics(const std::filesystem::path& file, ReportRun* run) {
@@ -273,6 +280,210 @@ std::vector<GroupStats> groupStatistics(const std::vector<ReportRun>& runs) {
   return out;
 }
 
+namespace {
+
+const std::vector<std::pair<double, double>>* coverageSeries(const ReportRun& r, const std::string& map) {
+  for (const std::string& m : {map, std::string("measured")}) {
+    const auto a = r.series.find(m);
+    if (a == r.series.end()) continue;
+    const auto b = a->second.find("coverage");
+    if (b != a->second.end()) return &b->second;
+  }
+  return nullptr;
+}
+
+double lastAtOrBefore(const std::vector<std::pair<double, double>>& s, double time_s) {
+  double c = kNaN;
+  for (const auto& [t, v] : s) {
+    if (t <= time_s + 1e-9) c = v;
+  }
+  return c;
+}
+
+// trajectory.csv's time and position columns; empty if the record does not hold one (a study's
+// committed results keep no trajectories).
+std::vector<std::pair<double, Vec3dPlain>> readTrajectory(const std::filesystem::path& file) {
+  std::vector<std::pair<double, Vec3dPlain>> out;
+  if (!std::filesystem::exists(file)) return out;
+  std::istringstream in(readFile(file));
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    double t, x, y, z;
+    if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &t, &x, &y, &z) == 4) {
+      out.emplace_back(t, Vec3dPlain{x, y, z});
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+ExperimentComparison loadComparison(const std::filesystem::path& sweep_dir) {
+  const nlohmann::json j = readJson(sweep_dir / "sweep.json");
+  ExperimentComparison c;
+  if (!j.contains("comparison")) return c;
+  const std::string file = (sweep_dir / "sweep.json").string();
+  try {
+    const auto& k = j.at("comparison");
+    c.baseline_approach = k.at("baseline").at("approach");
+    c.baseline_gain_set = k.at("baseline").at("gain_set");
+    c.times_s = k.at("times_s").get<std::vector<double>>();
+    c.resamples = k.at("resamples");
+    c.seed = k.at("seed");
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(file + ": comparison: " + e.what());
+  }
+  return c;
+}
+
+std::vector<PairedComparison> pairedStatistics(const std::vector<ReportRun>& runs,
+                                               const ExperimentComparison& c) {
+  std::vector<PairedComparison> out;
+  if (!c.declared()) return out;
+  // The scene's ceiling: the largest final measured coverage of any run on it.
+  std::map<std::string, double> ceiling;
+  for (const ReportRun& r : runs) {
+    if (!r.coverage.empty()) ceiling[r.scene] = std::max(ceiling[r.scene], r.coverage.back().second);
+  }
+  auto key = [](const ReportRun& r) {
+    return r.variant + "|" + r.scene + "|" + std::to_string(r.seed);
+  };
+  std::map<std::string, const ReportRun*> baseline;
+  for (const ReportRun& r : runs) {
+    if (r.approach == c.baseline_approach && r.gain_set == c.baseline_gain_set) baseline[key(r)] = &r;
+  }
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<std::pair<const ReportRun*, const ReportRun*>>> pairs;
+  for (const ReportRun& r : runs) {
+    if (r.approach == c.baseline_approach && r.gain_set == c.baseline_gain_set) continue;
+    const auto b = baseline.find(key(r));
+    if (b == baseline.end()) continue;
+    if (!pairs.count(r.group)) order.push_back(r.group);
+    pairs[r.group].emplace_back(&r, b->second);
+  }
+  // Metric extractors: value of one run.
+  struct Extractor {
+    std::string name, map;
+    bool lower_is_better;
+    std::function<double(const ReportRun&)> value;
+  };
+  std::vector<Extractor> extractors;
+  for (const std::string map : {"measured", "completed"}) {
+    auto curve = [map](const ReportRun& r) { return coverageSeries(r, map); };
+    for (double t : c.times_s) {
+      extractors.push_back({"coverage at " + fixed(t, 0) + " s", map, false, [=](const ReportRun& r) {
+                              const auto* s = curve(r);
+                              return s ? lastAtOrBefore(*s, t) : kNaN;
+                            }});
+    }
+    extractors.push_back({"mean coverage (AUC)", map, false, [=](const ReportRun& r) {
+                            const auto* s = curve(r);
+                            return s ? coverageAuc(*s) : kNaN;
+                          }});
+    extractors.push_back({"AUC first " + fixed(kEarlyWindowS, 0) + " s", map, false,
+                          [=](const ReportRun& r) {
+                            const auto* s = curve(r);
+                            return s ? coverageAuc(*s, kEarlyWindowS) : kNaN;
+                          }});
+    for (double f : {0.5, 0.75, 0.9}) {
+      extractors.push_back({"time to " + fixed(100 * f, 0) + " %", map, true, [=](const ReportRun& r) {
+                              const auto* s = curve(r);
+                              return s ? foresight::timeToCoverage(*s, f) : kNaN;
+                            }});
+    }
+    extractors.push_back({"time to 75 % of the ceiling", map, true, [=, &ceiling](const ReportRun& r) {
+                            const auto* s = curve(r);
+                            return s ? foresight::timeToCoverage(*s, 0.75 * ceiling.at(r.scene)) : kNaN;
+                          }});
+  }
+  for (const std::string& g : order) {
+    const auto& ps = pairs[g];
+    PairedComparison pc;
+    pc.group = g;
+    pc.baseline = c.baselineGroup();
+    pc.pairs = int(ps.size());
+    for (const auto& [a, b] : ps) {
+      pc.collisions_group += a->collisions;
+      pc.collisions_baseline += b->collisions;
+    }
+    for (const Extractor& x : extractors) {
+      PairedMetric m;
+      m.name = x.name;
+      m.map = x.map;
+      m.lower_is_better = x.lower_is_better;
+      m.pairs_total = int(ps.size());
+      std::vector<double> gv, bv;
+      for (const auto& [a, b] : ps) {
+        const double va = x.value(*a), vb = x.value(*b);
+        if (std::isfinite(va) && std::isfinite(vb)) gv.push_back(va), bv.push_back(vb);
+      }
+      m.pairs = int(gv.size());
+      auto stats = [&](const std::vector<size_t>& idx, double* diff, double* rel) {
+        double sg = 0, sb = 0;
+        for (size_t i : idx) sg += gv[i], sb += bv[i];
+        const double n = double(idx.size());
+        *diff = (sg - sb) / n;
+        *rel = sb != 0 ? 100.0 * (x.lower_is_better ? 1.0 - sg / sb : sg / sb - 1.0) : kNaN;
+      };
+      if (m.pairs == 0) {
+        m.baseline_mean = m.group_mean = m.diff_mean = m.diff_low = m.diff_high = kNaN;
+        m.relative_pct = m.relative_low = m.relative_high = kNaN;
+        pc.metrics.push_back(m);
+        continue;
+      }
+      std::vector<size_t> all(gv.size());
+      for (size_t i = 0; i < all.size(); ++i) all[i] = i;
+      stats(all, &m.diff_mean, &m.relative_pct);
+      double sg = 0, sb = 0;
+      for (size_t i = 0; i < gv.size(); ++i) sg += gv[i], sb += bv[i];
+      m.group_mean = sg / gv.size();
+      m.baseline_mean = sb / bv.size();
+      // Seeded percentile bootstrap over pairs (the same resamples for every metric of a group).
+      Rng rng(hash64(c.seed, std::hash<std::string>{}(g)));
+      std::vector<double> diffs, rels;
+      std::vector<size_t> idx(gv.size());
+      for (int k = 0; k < c.resamples; ++k) {
+        for (size_t& i : idx) i = size_t(rng.next() % gv.size());
+        double d, r;
+        stats(idx, &d, &r);
+        diffs.push_back(d);
+        if (std::isfinite(r)) rels.push_back(r);
+      }
+      auto percentile = [](std::vector<double> v, double q) {
+        if (v.empty()) return kNaN;
+        std::sort(v.begin(), v.end());
+        const double pos = q * double(v.size() - 1);
+        const size_t lo = size_t(std::floor(pos));
+        const size_t hi = std::min(v.size() - 1, lo + 1);
+        return v[lo] + (pos - double(lo)) * (v[hi] - v[lo]);
+      };
+      m.diff_low = percentile(diffs, 0.025);
+      m.diff_high = percentile(diffs, 0.975);
+      m.relative_low = percentile(rels, 0.025);
+      m.relative_high = percentile(rels, 0.975);
+      pc.metrics.push_back(m);
+    }
+    for (const auto& [a, b] : ps) {
+      const auto ta = readTrajectory(a->dir / "trajectory.csv");
+      const auto tb = readTrajectory(b->dir / "trajectory.csv");
+      double when = kNaN;
+      for (size_t i = 0; i < std::min(ta.size(), tb.size()); ++i) {
+        const Vec3dPlain& p = ta[i].second;
+        const Vec3dPlain& q = tb[i].second;
+        const double d2 = (p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y) + (p.z - q.z) * (p.z - q.z);
+        if (d2 > 0.01) {
+          when = ta[i].first;
+          break;
+        }
+      }
+      pc.divergence_s.push_back(when);
+    }
+    out.push_back(std::move(pc));
+  }
+  return out;
+}
+
 std::string writeReport(const std::filesystem::path& sweep_dir, const std::filesystem::path& out_dir) {
   const std::vector<ReportRun> runs = loadSweepRuns(sweep_dir);
   if (runs.empty()) {
@@ -339,6 +550,55 @@ std::string writeReport(const std::filesystem::path& sweep_dir, const std::files
     }
   }
   writeFileAtomic(out_dir / "groups.csv", csv.str());
+
+  // Paired comparison against the declared baseline (declared in the experiment file).
+  const ExperimentComparison comparison = loadComparison(sweep_dir);
+  const std::vector<PairedComparison> paired = pairedStatistics(runs, comparison);
+  if (comparison.declared()) {
+    md << "\n## Paired comparison with " << comparison.baselineGroup()
+       << " (declared before the run)\n\nPer pair (same variant, scene and seed): the group's "
+          "value minus the baseline's; mean and 95 % percentile bootstrap interval ("
+       << comparison.resamples << " resamples of the pairs, seed " << comparison.seed
+       << "). Relative: change of the means (for times, % sooner). Pairs: those where both "
+          "values exist (a time is missing where a run never reached that coverage).\n\n";
+    std::ostringstream pcsv;
+    pcsv << "group,baseline,map,metric,pairs,pairs_total,baseline_mean,group_mean,diff_mean,"
+            "diff_low,diff_high,relative_pct,relative_low,relative_high\n";
+    for (const PairedComparison& pc : paired) {
+      std::vector<double> div;
+      for (double d : pc.divergence_s) {
+        if (std::isfinite(d)) div.push_back(d);
+      }
+      std::sort(div.begin(), div.end());
+      md << "### " << pc.group << " vs " << pc.baseline << "\n\n" << pc.pairs
+         << " pairs; collisions " << pc.collisions_group << " (group) vs " << pc.collisions_baseline
+         << " (baseline)";
+      if (!div.empty()) {
+        md << "; trajectories diverge (> 0.1 m apart) after " << fixed(div[div.size() / 2], 1)
+           << " s (median of " << div.size() << " pairs; range " << fixed(div.front(), 1) << "–"
+           << fixed(div.back(), 1) << " s)";
+      }
+      md << ".\n\n| map | metric | pairs | baseline | group | difference [95 % CI] | relative [95 % CI] |\n"
+            "|---|---|---|---|---|---|---|\n";
+      for (const PairedMetric& m : pc.metrics) {
+        const bool time = m.lower_is_better;
+        const int digits = time ? 1 : 4;
+        md << "| " << m.map << " | " << m.name << " | " << m.pairs << "/" << m.pairs_total << " | "
+           << fixed(m.baseline_mean, digits) << " | " << fixed(m.group_mean, digits) << " | "
+           << fixed(m.diff_mean, digits) << " [" << fixed(m.diff_low, digits) << ", "
+           << fixed(m.diff_high, digits) << "] | " << fixed(m.relative_pct, 1) << " % "
+           << (time ? "sooner " : "") << "[" << fixed(m.relative_low, 1) << ", "
+           << fixed(m.relative_high, 1) << "] |\n";
+        pcsv << pc.group << ',' << pc.baseline << ',' << m.map << ',' << m.name << ',' << m.pairs
+             << ',' << m.pairs_total << ',' << fixed(m.baseline_mean) << ',' << fixed(m.group_mean)
+             << ',' << fixed(m.diff_mean) << ',' << fixed(m.diff_low) << ',' << fixed(m.diff_high)
+             << ',' << fixed(m.relative_pct) << ',' << fixed(m.relative_low) << ','
+             << fixed(m.relative_high) << '\n';
+      }
+      md << "\n";
+    }
+    writeFileAtomic(out_dir / "paired.csv", pcsv.str());
+  }
 
   // Coverage over time with bands; map quality over time; collisions per group.
   std::ostringstream cot;

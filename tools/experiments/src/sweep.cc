@@ -1,7 +1,9 @@
 #include "foresight/experiments/sweep.h"
 
+#include <algorithm>
 #include <chrono>
 #include <map>
+#include <tuple>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -70,6 +72,19 @@ SweepSummary runSweep(const ExperimentSpec& spec, const std::filesystem::path& o
     }
     summary.episodes.push_back(st);
   }
+  // Run pairs first: seed by seed, scene by scene, every variant and group of one (scene,
+  // seed) before the next, so that an interrupted study holds complete pairs. The episode
+  // list is group-major (expandExperiment): index = ((group·V + variant)·S + scene)·N + seed.
+  {
+    const size_t N = spec.seeds.size(), S = spec.scenes.size(), V = spec.variants.size();
+    auto key = [&](size_t i) {
+      const size_t seed = i % N, scene = (i / N) % S, variant = (i / (N * S)) % V,
+                   group = i / (N * S * V);
+      return std::make_tuple(seed, scene, variant, group);
+    };
+    std::stable_sort(pending.begin(), pending.end(),
+                     [&](size_t a, size_t b) { return key(a) < key(b); });
+  }
 
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] {
@@ -86,6 +101,14 @@ SweepSummary runSweep(const ExperimentSpec& spec, const std::filesystem::path& o
     j["total"] = summary.total;
     j["done"] = summary.done;
     j["failed"] = summary.failed;
+    if (spec.comparison.declared()) {
+      const ExperimentComparison& c = spec.comparison;
+      j["comparison"] = {{"baseline", {{"approach", c.baseline_approach},
+                                       {"gain_set", c.baseline_gain_set}}},
+                         {"times_s", c.times_s},
+                         {"resamples", c.resamples},
+                         {"seed", c.seed}};
+    }
     nlohmann::ordered_json list = nlohmann::ordered_json::array();
     for (size_t i = 0; i < episodes.size(); ++i) {
       const SweepEpisode& e = episodes[i];

@@ -175,6 +175,13 @@ void YamlReader::readElement(const std::string& key, size_t i, uint64_t* value) 
   if (!error.empty()) fail(key + "[" + std::to_string(i) + "]", error);
 }
 
+void YamlReader::readElement(const std::string& key, size_t i, double* value) {
+  ask(key);
+  read_.insert(key);
+  const std::string error = decode(node_[key][i], value);
+  if (!error.empty()) fail(key + "[" + std::to_string(i) + "]", error);
+}
+
 YAML::Node YamlReader::raw(const std::string& key) {
   ask(key);
   read_.insert(key);

@@ -130,6 +130,9 @@ EpisodeResult Episode::run(const std::function<void(const std::string&)>& progre
       add("predicted", MapViewKind::kPredicted);
       add("traversability", s.approach.traversability);
       add("information", s.approach.information);
+      // The map with completions (measured where observed, else predicted), whatever the
+      // approach plans on: what the paired study compares beside the measured map.
+      add("completed", MapViewKind::kHierarchical);
       const MapView predicted(MapViewKind::kPredicted, s.measured.get(), s.predicted.get());
       const TsdfMap& measured = *s.measured;
       r.samples.push_back(

@@ -25,6 +25,18 @@ struct ExperimentVariant {
   std::string overrides_yaml;  ///< a partial config (YAML mapping), merged over the base
 };
 
+/// A paired comparison declared with the experiment, before it runs (DESIGN.md §7; the study
+/// rule "declare comparison times before running"): every group against a named baseline
+/// group, pair by pair (same variant, scene and seed), at the declared times.
+struct ExperimentComparison {
+  std::string baseline_approach, baseline_gain_set;
+  std::vector<double> times_s;  ///< simulated times at which coverage is compared
+  int resamples = 2000;         ///< bootstrap resamples of the pairs
+  uint64_t seed = 1;            ///< of the bootstrap
+  bool declared() const { return !baseline_approach.empty(); }
+  std::string baselineGroup() const { return baseline_approach + "+" + baseline_gain_set; }
+};
+
 struct ExperimentSpec {
   std::string name;
   std::filesystem::path file;  ///< where it was read from (relative paths resolve against it)
@@ -39,6 +51,7 @@ struct ExperimentSpec {
   double duration_s = 900;
   /// Wall-clock limit of one episode; a hung episode is killed and recorded as failed.
   double timeout_s = 3600;
+  ExperimentComparison comparison;
 };
 
 /// Reads an experiment file (config/experiments/*.yaml). Unknown keys, empty lists, unknown

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "foresight/experiments/experiment.h"
+
 namespace foresight {
 
 /// Student's t quantile t(0.975, dof) (two-sided 95 %), dof ≥ 1.
@@ -67,6 +69,41 @@ double timeToCoverage(const ReportRun& run, double fraction);
 double longestRun(const std::vector<ReportRun>& runs);
 /// The run's coverage at the last sample at or before `time_s` (NaN if none).
 double coverageAt(const ReportRun& run, double time_s);
+
+/// One metric of a paired comparison: per pair (same variant, scene and seed) the group's value
+/// minus the baseline's, over the pairs where both are finite.
+struct PairedMetric {
+  std::string name;        ///< e.g. "coverage at 300 s", "time to 75 %"
+  std::string map;         ///< measured | completed
+  bool lower_is_better = false;  ///< times: the relative figure is "% sooner"
+  int pairs = 0, pairs_total = 0;
+  double baseline_mean = 0, group_mean = 0;
+  /// Mean paired difference and its seeded bootstrap 95 % percentile interval.
+  double diff_mean = 0, diff_low = 0, diff_high = 0;
+  /// Relative change of the means, % (for times: 100·(1 − group/baseline), "sooner"), with its
+  /// bootstrap interval over the same resamples.
+  double relative_pct = 0, relative_low = 0, relative_high = 0;
+};
+
+struct PairedComparison {
+  std::string group, baseline;
+  int pairs = 0;
+  int collisions_group = 0, collisions_baseline = 0;
+  std::vector<PairedMetric> metrics;
+  /// Per pair, the first time the two trajectories are more than 0.1 m apart (from
+  /// trajectory.csv where the records hold it; NaN where not, or never).
+  std::vector<double> divergence_s;
+};
+
+/// The comparison of every group with `c`'s baseline, pair by pair (DESIGN.md §7): coverage at
+/// the declared times, the coverage curve's area over the run and its first kEarlyWindowS, and
+/// the times to 50 / 75 / 90 % coverage and to 75 % of the scene's ceiling (the largest final
+/// coverage any run of the study reached on that scene), for the measured map and the map with
+/// completions ("completed", the measured map where a run has no predicted map).
+std::vector<PairedComparison> pairedStatistics(const std::vector<ReportRun>& runs,
+                                               const ExperimentComparison& c);
+/// The comparison a sweep folder's sweep.json declares (not declared() if none).
+ExperimentComparison loadComparison(const std::filesystem::path& sweep_dir);
 
 /// Writes into `out_dir`: report.md, groups.csv, coverage_over_time.csv, coverage.png,
 /// map_quality.png, collisions.png and snapshots/ (median run of each group: measured and

@@ -57,6 +57,7 @@ class YamlReader {
   /// Element `i` of a list of scalars.
   void readElement(const std::string& key, size_t i, std::string* value);
   void readElement(const std::string& key, size_t i, uint64_t* value);
+  void readElement(const std::string& key, size_t i, double* value);
   /// The node of `key` as it is (marked read), for files that merge partial configs.
   YAML::Node raw(const std::string& key);
   /// Throws if the mapping holds keys nobody read; the message lists the keys asked for.

@@ -17,7 +17,8 @@ namespace foresight {
 /// Metrics of one map or view at one evaluation time.
 struct EpisodeSample {
   double time_s = 0;
-  /// measured | predicted | traversability | information | predicted_unmeasured (the predicted
+  /// measured | predicted | traversability | information | completed (the hierarchical view:
+  /// the map with completions) | predicted_unmeasured (the predicted
   /// map over the explorable voxels the measured map does not know yet: what a completion
   /// offers ahead of the camera, and how much of it is right)
   std::string map;
