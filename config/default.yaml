@@ -142,6 +142,15 @@ planner:                           # RRT*-inspired informative planner (DESIGN.m
   global_sampling: false           # nothing worth flying nearby: sample the whole explored volume
   global_expansions_per_decision: 120  #   while turning in place, keeping that tree (DESIGN.md §8);
                                    #   off: measured slower on large_flat (planner config comment)
+  frontier_routing: false          # nothing worth flying after four turns: fly a route through
+                                   #   known free space to the best frontier cluster, before
+                                   #   backtracking (frontier_route.h)
+  frontier_route:
+    cell_m: 0.24                   # coarse search grid
+    min_cluster_cells: 4           # smaller frontier clusters are ignored
+    min_distance_m: 1.0            # clusters nearer than this are ignored
+    max_route_m: 150.0             # search radius along the route
+    reached_radius_m: 1.0          # a cluster this near an earlier route's goal is not chosen
   traversability:                  # DESIGN.md §6; the same radius for every approach
     safety_margin_m: 0.15          # checked radius = simulator.vehicle.collision_radius_m + this;
                                    #   within this distance of the vehicle the margin ramps in

@@ -23,6 +23,7 @@ void PlannerConfig::validate(const std::string& prefix) const {
   requireInRange(prefix + ".max_tree_nodes", max_tree_nodes, 2, 1000000);
   requireInRange(prefix + ".global_expansions_per_decision", global_expansions_per_decision, 1,
                  100000);
+  frontier_route.validate(prefix + ".frontier_route");
   limits.validate(prefix + ".limits");
   traversability.validate(prefix + ".traversability");
   gain.validate(prefix + ".gain");
@@ -33,6 +34,7 @@ std::string decisionKindName(PlannerDecision::Kind k) {
     case PlannerDecision::Kind::kExplore: return "explore";
     case PlannerDecision::Kind::kRotate: return "rotate";
     case PlannerDecision::Kind::kBacktrack: return "backtrack";
+    case PlannerDecision::Kind::kRoute: return "route";
     case PlannerDecision::Kind::kDone: return "done";
   }
   return "?";
@@ -110,7 +112,11 @@ void InformativePlanner::updateBranch(int i) {
 bool InformativePlanner::connect(int parent, const Vec3d& p, double yaw, const PlanningMaps& maps,
                                  const Vec3d& current, TrajectorySegment* out) const {
   const Node& from = nodes_[size_t(parent)];
-  if (traversableFraction(*maps.traversability, from.position, p, current,
+  // The segment may cross unknown space within the clearing radius (leaving an unseen spot);
+  // its end must be known free: a viewpoint chosen inside the clearing radius but in unseen
+  // space (beside or behind the camera) flew the vehicle into walls it had never measured.
+  if (!pointKnownFree(*maps.traversability, p, current, config_.traversability) ||
+      traversableFraction(*maps.traversability, from.position, p, current,
                           config_.traversability) < 1.0) {
     return false;
   }
@@ -287,10 +293,33 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
     if (maps.predicted) instrument(best, child, &d);
     history_.push_back(position);
     rotations_without_gain_ = 0;
+    route_.clear();
     executed_child_ = child;  // its subtree is kept, re-checked at the next decision
     return d;
   }
-  // Nothing worth flying: turn in place a quarter, four times, then go back one viewpoint.
+  // Nothing worth flying. On a frontier route: its next leg, if still traversable.
+  auto flyTo = [&](const Vec3d& target, PlannerDecision::Kind kind) {
+    d.kind = kind;
+    const Vec3d delta = target - position;
+    const double heading = delta.head<2>().norm() > 1e-3 ? std::atan2(delta.y(), delta.x()) : yaw;
+    d.segment = TrajectorySegment(position, yaw, target, heading, config_.limits);
+    rotations_without_gain_ = 0;
+    keepSubtree(-1, target, d.segment.endYaw(), maps);
+  };
+  if (!route_.empty()) {
+    const Vec3d next = route_.front();
+    if (pointKnownFree(*maps.traversability, next, position, config_.traversability) &&
+        traversableFraction(*maps.traversability, position, next, position,
+                            config_.traversability) >= 1.0) {
+      route_.erase(route_.begin());
+      history_.push_back(position);
+      flyTo(next, PlannerDecision::Kind::kRoute);
+      return d;
+    }
+    route_.clear();  // blocked by what was measured since: plan afresh
+  }
+  // Turn in place a quarter, four times; then route to a frontier (if enabled) or go back one
+  // viewpoint.
   if (rotations_without_gain_ < 4) {
     ++rotations_without_gain_;
     d.kind = PlannerDecision::Kind::kRotate;
@@ -299,6 +328,24 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
     // turned yaw, re-checked and re-valued); sampling locally, it starts afresh.
     keepSubtree(config_.global_sampling ? 0 : -1, position, d.segment.endYaw(), maps);
     return d;
+  }
+  if (config_.frontier_routing) {
+    const auto r = routeToFrontier(*maps.traversability, position, maps.measured->layer().boundsM(),
+                                   config_.min_height_m, config_.max_height_m,
+                                   config_.traversability, config_.frontier_route, reached_goals_);
+    if (r && !r->waypoints.empty() &&
+        pointKnownFree(*maps.traversability, r->waypoints.front(), position,
+                       config_.traversability) &&
+        traversableFraction(*maps.traversability, position, r->waypoints.front(), position,
+                            config_.traversability) >= 1.0) {
+      reached_goals_.push_back(r->waypoints.back());
+      route_.assign(r->waypoints.begin() + 1, r->waypoints.end());
+      d.route_length_m = r->length_m;
+      d.route_cells_checked = r->cells_checked;
+      history_.push_back(position);
+      flyTo(r->waypoints.front(), PlannerDecision::Kind::kRoute);
+      return d;
+    }
   }
   // Back along the flown path. The line to the last history point is the reverse of an
   // executed explore segment (the vehicle stands where that segment ended, or where a backtrack

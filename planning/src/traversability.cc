@@ -42,6 +42,13 @@ bool pointTraversable(const MapView& view, const Vec3d& p, const Vec3d& current,
   return true;
 }
 
+bool pointKnownFree(const MapView& view, const Vec3d& p, const Vec3d& current,
+                    const TraversabilityConfig& config) {
+  TraversabilityConfig known = config;
+  known.clearing_radius_m = 0.0;
+  return pointTraversable(view, p, current, known);
+}
+
 double traversableFraction(const MapView& view, const Vec3d& a, const Vec3d& b,
                            const Vec3d& current, const TraversabilityConfig& config) {
   const double len = (b - a).norm();

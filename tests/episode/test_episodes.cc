@@ -2,6 +2,7 @@
 // that must stay collision-free, reach a coverage floor and reproduce their summary exactly.
 #include <gtest/gtest.h>
 
+#include "foresight/common/atomic_file.h"
 #include "foresight/pipeline/episode.h"
 #include "test_paths.h"
 
@@ -17,7 +18,7 @@ ForesightConfig regressionConfig(const std::string& approach, GainSet gain = Gai
   c.episode.duration_s = 60.0;
   c.episode.eval_period_s = 30.0;
   c.planner.gain.set = gain;
-  if (approach != "conventional" || gain == GainSet::kSsc) {
+  if (c.needsPrediction()) {
     // The shipped network: the repository alone suffices.
     c.ssc.network.model = "unet2d";
     c.ssc.network.weights = (test::sourceDir() / "models" / "unet2d.pt").string();
@@ -50,7 +51,7 @@ void checkEpisode(const std::string& approach, double coverage_floor,
   test::TempDir dir;
   first.writeRecord(dir.path(), a);
   for (const char* f : {"config.yaml", "summary.json", "metrics.csv", "trajectory.csv",
-                        "collisions.csv", "timing.json", "measured_map.fsmap",
+                        "collisions.csv", "decisions.csv", "timing.json", "measured_map.fsmap",
                         "measured_surface.ply", "snapshot_scene.png", "snapshot_explorable.png",
                         "snapshot_measured.png"}) {
     EXPECT_TRUE(std::filesystem::exists(dir.path() / f)) << f;
@@ -58,6 +59,11 @@ void checkEpisode(const std::string& approach, double coverage_floor,
   if (c.ssc.network.enabled()) {
     EXPECT_TRUE(std::filesystem::exists(dir.path() / "predicted_map.ply"));
     EXPECT_TRUE(std::filesystem::exists(dir.path() / "snapshot_predicted.png"));
+    // The instrumentation of DESIGN.md §8: every explore decision made with the predicted map.
+    const std::string summary = readFile(dir.path() / "summary.json");
+    EXPECT_NE(summary.find("\"completion_instrumentation\""), std::string::npos);
+    EXPECT_NE(readFile(dir.path() / "metrics.csv").find(",predicted_unmeasured,"), std::string::npos);
+    EXPECT_NE(readFile(dir.path() / "metrics.csv").find(",completed,"), std::string::npos);
   }
 }
 
@@ -67,6 +73,10 @@ TEST(RegressionEpisode, Conservative) { checkEpisode("conservative", 0.75); }
 
 TEST(RegressionEpisode, ConservativeWithTheSscGain) {
   checkEpisode("conservative", 0.75, GainSet::kSsc);
+}
+
+TEST(RegressionEpisode, ConservativeWithTheScxGain) {
+  checkEpisode("conservative", 0.75, GainSet::kScx);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "foresight/common/random.h"
 #include "foresight/mapping/tsdf_integrator.h"
 #include "foresight/mapping/voxel_ray.h"
+#include "foresight/planning/frontier_route.h"
 #include "foresight/planning/informative_planner.h"
 
 namespace foresight {
@@ -545,6 +546,108 @@ TEST(InformativePlanner, RecordsTheCompletionShareAndTheConventionalChoiceOnTheS
   ASSERT_EQ(e.kind, PlannerDecision::Kind::kExplore);
   EXPECT_EQ(e.completion_share, 0.0);
   EXPECT_EQ(e.conventional, PlannerDecision::Counterfactual::kSame);
+}
+
+TEST(InformativePlanner, RoutesThroughADoorwayToAFrontierBeyondTheLocalBox) {
+  // A known room (6 × 6 m), a 1 m doorway east onto a known corridor that turns north and runs
+  // to y = 14 m, where unknown space begins: 9 m beyond the sampling box around the vehicle.
+  TsdfMap m{TsdfMapConfig{}};
+  setMeasured(&m, vox(-3.3, -3.3, -0.2), vox(5.3, 14, 2.6), VoxelState::kOccupied);
+  setMeasured(&m, vox(-3, -3, 0.0), vox(3, 3, 2.3), VoxelState::kFree);
+  setMeasured(&m, vox(3, -0.5, 0.0), vox(3.5, 0.5, 2.3), VoxelState::kFree);  // doorway
+  setMeasured(&m, vox(3.5, -0.5, 0.0), vox(5, 14, 2.3), VoxelState::kFree);   // corridor
+  const MapView view(MapViewKind::kMeasured, &m, nullptr);
+  const PlanningMaps maps{&m, nullptr, &view, &view};
+  auto run = [&](bool routing, std::vector<PlannerDecision::Kind>* kinds) {
+    PlannerConfig c;
+    c.frontier_routing = routing;
+    InformativePlanner planner(c, kK, 3);
+    Vec3d p(0, 0, 1.2);
+    double yaw = 0, max_y = p.y();
+    for (int k = 0; k < 60; ++k) {
+      const PlannerDecision d = planner.plan(p, yaw, maps);
+      kinds->push_back(d.kind);
+      if (d.kind == PlannerDecision::Kind::kDone) break;
+      if (d.kind == PlannerDecision::Kind::kRoute) {
+        EXPECT_GE(traversableFraction(view, p, d.segment.end(), p, c.traversability), 1.0)
+            << "every route leg passes the full check";
+      }
+      p = d.segment.end();
+      yaw = d.segment.endYaw();
+      max_y = std::max(max_y, p.y());
+      if (d.kind == PlannerDecision::Kind::kExplore && p.y() > 10) break;  // at the frontier
+    }
+    return max_y;
+  };
+  std::vector<PlannerDecision::Kind> with, without;
+  EXPECT_GT(run(true, &with), 11.0) << "routed down the corridor to the unknown";
+  EXPECT_NE(std::find(with.begin(), with.end(), PlannerDecision::Kind::kRoute), with.end());
+  EXPECT_EQ(with.front(), PlannerDecision::Kind::kRotate) << "it turns in place first";
+  EXPECT_LT(run(false, &without), 6.0) << "without routing the tree never leaves its box";
+  EXPECT_EQ(std::find(without.begin(), without.end(), PlannerDecision::Kind::kRoute), without.end());
+}
+
+TEST(FrontierRoute, ChoosesTheLargerClusterPerRouteLengthAndSkipsReachedGoals) {
+  // A known hall 20 × 4 m; unknown space beyond its open west end (4 m wide) and beyond a 1 m
+  // gap in its east wall: the wide frontier wins although it is farther; once reached, the
+  // other; once both are reached, none.
+  TsdfMap m{TsdfMapConfig{}};
+  setMeasured(&m, vox(-10.3, -2.3, -0.2), vox(10.3, 2.3, 2.6), VoxelState::kOccupied);
+  setMeasured(&m, vox(-10.3, -2, 0.0), vox(10, 2, 2.3), VoxelState::kFree);
+  // Unknown beyond both ends: clear those voxels.
+  for (const auto& [lo, hi] : {std::make_pair(vox(-10.6, -2.3, -0.2), vox(-10.3, 2.3, 2.6)),
+                               std::make_pair(vox(10.0, -0.5, 0.0), vox(10.6, 0.5, 2.3))}) {
+    for (int z = lo.z(); z <= hi.z(); ++z)
+      for (int y = lo.y(); y <= hi.y(); ++y)
+        for (int x = lo.x(); x <= hi.x(); ++x)
+          if (TsdfVoxel* t = const_cast<TsdfVoxel*>(m.layer().voxel(Vec3i(x, y, z)))) t->weight = 0;
+  }
+  const MapView view(MapViewKind::kMeasured, &m, nullptr);
+  const Vec3d from(3, 0, 1.2);
+  TraversabilityConfig tc;
+  FrontierRouteConfig fc;
+  const Aabb extent = m.layer().boundsM();
+  const auto west = routeToFrontier(view, from, extent, 0.5, 2.0, tc, fc, {});
+  ASSERT_TRUE(west.has_value());
+  EXPECT_LT(west->waypoints.back().x(), -9.0) << "the wide frontier, 13 m away";
+  EXPECT_GT(west->cluster_cells, 4);
+  EXPECT_NEAR(west->length_m, (west->waypoints.back() - from).norm(), 0.5) << "a straight hall";
+  const auto east = routeToFrontier(view, from, extent, 0.5, 2.0, tc, fc, {west->waypoints.back()});
+  ASSERT_TRUE(east.has_value());
+  EXPECT_GT(east->waypoints.back().x(), 9.0) << "the west goal was reached: the slit";
+  EXPECT_FALSE(routeToFrontier(view, from, extent, 0.5, 2.0, tc, fc,
+                               {west->waypoints.back(), east->waypoints.back()})
+                   .has_value());
+}
+
+TEST(InformativePlanner, NeverEndsASegmentInUnseenSpaceInsideTheClearingRadius) {
+  // Known free ahead (x ≥ 0), unseen behind: the clearing radius lets the vehicle cross unknown
+  // space right beside it, but no segment may end there — a viewpoint 0.5 m behind the camera
+  // looks at plenty of unknown space and flew the vehicle backwards into unmeasured walls.
+  TsdfMap m{TsdfMapConfig{}};
+  setMeasured(&m, vox(0.0, -3, -0.2), vox(6, 3, 2.6), VoxelState::kOccupied);
+  setMeasured(&m, vox(0.0, -2.7, 0.0), vox(5.7, 2.7, 2.3), VoxelState::kFree);
+  for (int z = vox(0, 0, -0.2).z(); z <= vox(0, 0, 2.6).z(); ++z)  // x = 0 wall: open
+    for (int y = vox(0, -2.7, 0).y(); y <= vox(0, 2.7, 0).y(); ++y)
+      if (TsdfVoxel* t = const_cast<TsdfVoxel*>(m.layer().voxel(Vec3i(vox(0, 0, 0).x(), y, z)))) t->weight = 0;
+  const MapView view(MapViewKind::kMeasured, &m, nullptr);
+  const PlanningMaps maps{&m, nullptr, &view, &view};
+  PlannerConfig c;
+  InformativePlanner planner(c, kK, 4);
+  Vec3d p(0.5, 0.0, 1.2);
+  double yaw = 0;
+  int explored = 0;
+  for (int k = 0; k < 12; ++k) {
+    const PlannerDecision d = planner.plan(p, yaw, maps);
+    if (d.kind == PlannerDecision::Kind::kExplore) {
+      ++explored;
+      EXPECT_TRUE(pointKnownFree(view, d.segment.end(), p, c.traversability))
+          << "decision " << k << " ends at " << d.segment.end().transpose();
+    }
+    p = d.segment.end();
+    yaw = d.segment.endYaw();
+  }
+  EXPECT_GT(explored, 0);
 }
 
 TEST(InformativePlanner, SameSeedSameDecisions) {

@@ -311,6 +311,15 @@ void visitFields(A& a, GainConfig& g) {
 }
 
 template <typename A>
+void visitFields(A& a, FrontierRouteConfig& f) {
+  a("cell_m", &f.cell_m);
+  a("min_cluster_cells", &f.min_cluster_cells);
+  a("min_distance_m", &f.min_distance_m);
+  a("max_route_m", &f.max_route_m);
+  a("reached_radius_m", &f.reached_radius_m);
+}
+
+template <typename A>
 void visitFields(A& a, PlannerConfig& p) {
   a("expansions_per_decision", &p.expansions_per_decision);
   a("max_extension_m", &p.max_extension_m);
@@ -325,6 +334,8 @@ void visitFields(A& a, PlannerConfig& p) {
   a("max_tree_nodes", &p.max_tree_nodes);
   a("global_sampling", &p.global_sampling);
   a("global_expansions_per_decision", &p.global_expansions_per_decision);
+  a("frontier_routing", &p.frontier_routing);
+  a.section("frontier_route", &p.frontier_route);
   a.section("traversability", &p.traversability);
   a.section("limits", &p.limits);
   a.section("gain", &p.gain);

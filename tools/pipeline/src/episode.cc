@@ -177,6 +177,7 @@ EpisodeResult Episode::run(const std::function<void(const std::string&)>& progre
       r.explore_decisions += d.kind == PlannerDecision::Kind::kExplore;
       r.rotations += d.kind == PlannerDecision::Kind::kRotate;
       r.backtracks += d.kind == PlannerDecision::Kind::kBacktrack;
+      r.routes += d.kind == PlannerDecision::Kind::kRoute;
       r.decision_log.push_back(
           {t, d.kind, d.value, d.completion_share, d.conventional, d.tree_nodes});
       segment = d.segment;
@@ -213,6 +214,7 @@ std::string episodeSummaryJson(const ForesightConfig& c, const EpisodeResult& r,
   j["collisions"] = r.collisions.size();
   j["decisions"] = {{"total", r.decisions}, {"explore", r.explore_decisions},
                     {"rotate", r.rotations}, {"backtrack", r.backtracks}};
+  if (r.routes > 0) j["decisions"]["route"] = r.routes;
   {
     // Instrumentation (explore decisions made with a predicted map): the mean share of the
     // chosen branch's gain from the completion terms, and what the conventional gain would

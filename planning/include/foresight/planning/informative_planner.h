@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "foresight/common/random.h"
+#include "foresight/planning/frontier_route.h"
 #include "foresight/planning/gain.h"
 #include "foresight/planning/trajectory_segment.h"
 #include "foresight/planning/traversability.h"
@@ -42,6 +43,12 @@ struct PlannerConfig {
   bool global_sampling = false;
   /// Expansions of each such decision (the tree may grow across the house).
   int global_expansions_per_decision = 120;
+  /// When the local tree has nothing worth flying and the turns in place found nothing either,
+  /// fly a route through known free space to the most valuable reachable frontier cluster
+  /// (frontier_route.h) before falling back to backtracking; the route is flown leg by leg while
+  /// the tree still finds nothing (any branch worth flying takes over).
+  bool frontier_routing = false;
+  FrontierRouteConfig frontier_route;
   VehicleLimits limits;
   TraversabilityConfig traversability;
   GainConfig gain;
@@ -51,12 +58,15 @@ struct PlannerConfig {
 
 /// What one decision chose and why.
 struct PlannerDecision {
-  enum class Kind { kExplore, kRotate, kBacktrack, kDone } kind = Kind::kDone;
+  enum class Kind { kExplore, kRotate, kBacktrack, kRoute, kDone } kind = Kind::kDone;
   TrajectorySegment segment;
   double value = 0;  ///< gain per second of the chosen branch
   GainTerms gain;    ///< of the executed segment's viewpoint
   int tree_nodes = 0;
   int expansions_added = 0;
+  /// kRoute decisions that planned a new route: its length and the traversability checks made.
+  double route_length_m = 0;
+  int route_cells_checked = 0;
   /// Instrumentation of explore decisions made with a predicted map (DESIGN.md §8; NaN / kNone
   /// otherwise). The share of the chosen branch's gain that comes from the scene-completion
   /// terms (GainTerms::completionPart).
@@ -113,6 +123,8 @@ class InformativePlanner {
   /// path, which backtracking retraces leg by leg.
   std::vector<Vec3d> history_;
   int rotations_without_gain_ = 0;
+  std::vector<Vec3d> route_;          ///< remaining waypoints of the frontier route
+  std::vector<Vec3d> reached_goals_;  ///< goals of routes planned so far
   int executed_child_ = -1;  ///< the root's child executed last, until the next decision
 };
 

@@ -26,6 +26,12 @@ struct TraversabilityConfig {
 bool pointTraversable(const MapView& view, const Vec3d& p_W, const Vec3d& current_W,
                       const TraversabilityConfig& config);
 
+/// pointTraversable without the clearing radius: the whole checked sphere is FREE in `view`.
+/// Every segment the planner flies ends in such a point (DESIGN.md §6): unknown space beside
+/// the vehicle may be crossed on the way out of an unseen spot, never chosen as a destination.
+bool pointKnownFree(const MapView& view, const Vec3d& p_W, const Vec3d& current_W,
+                    const TraversabilityConfig& config);
+
 /// Checks points every half voxel along the segment a → b. Returns the fraction of the segment
 /// (0..1) that is traversable from a before the first blocked point (1 = all of it).
 double traversableFraction(const MapView& view, const Vec3d& a_W, const Vec3d& b_W,

@@ -50,7 +50,7 @@ struct EpisodeTiming {
 struct EpisodeResult {
   std::string outcome;  ///< completed | collision
   double sim_time_s = 0, path_length_m = 0;
-  int decisions = 0, explore_decisions = 0, rotations = 0, backtracks = 0, ssc_runs = 0;
+  int decisions = 0, explore_decisions = 0, rotations = 0, backtracks = 0, routes = 0, ssc_runs = 0;
   /// Non-finite states the simulator met and handled (STYLE.md habit 19).
   int numerical_warnings = 0;
   std::vector<EpisodeSample> samples;

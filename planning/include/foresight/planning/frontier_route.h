@@ -1,0 +1,45 @@
+#pragma once
+/// A route through known free space to a distant frontier (DESIGN.md §8, issue: no stalls): when
+/// the semi-local tree finds nothing worth flying, a shortest path over a coarse grid of
+/// traversable cells leads to the most valuable cluster of frontier cells (traversable cells
+/// beside unknown space at flight height), so the vehicle leaves an explored room through a
+/// doorway the local tree never threads.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "foresight/common/types.h"
+#include "foresight/planning/traversability.h"
+
+namespace foresight {
+
+struct FrontierRouteConfig {
+  double cell_m = 0.24;          ///< coarse grid (3 map voxels)
+  int min_cluster_cells = 4;     ///< smaller frontier clusters are ignored (noise, slits)
+  double min_distance_m = 1.0;   ///< clusters nearer than this along the route are ignored
+  double max_route_m = 150.0;    ///< search radius along the route
+  /// A cluster within this distance of a goal already reached is not chosen again.
+  double reached_radius_m = 1.0;
+
+  void validate(const std::string& prefix) const;
+};
+
+struct FrontierRoute {
+  /// Waypoints after `from` (the last is the goal), each leg traversable in the view when
+  /// planned: the grid path with its corners cut wherever the straight leg passes the check.
+  std::vector<Vec3d> waypoints;
+  double length_m = 0;
+  int cluster_cells = 0;   ///< frontier cells of the chosen cluster
+  int cells_checked = 0;   ///< traversability checks made (the search's cost)
+};
+
+/// The route from `from_W` to the frontier cluster with the largest cells / (1 m + route length)
+/// within the view's known extent `extent` and heights [min_z, max_z], or nothing if none is
+/// reachable. `reached` are goals of earlier routes.
+std::optional<FrontierRoute> routeToFrontier(const MapView& view, const Vec3d& from_W,
+                                             const Aabb& extent, double min_z, double max_z,
+                                             const TraversabilityConfig& traversability,
+                                             const FrontierRouteConfig& config,
+                                             const std::vector<Vec3d>& reached);
+
+}  // namespace foresight
