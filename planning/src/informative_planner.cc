@@ -312,6 +312,9 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
         traversableFraction(*maps.traversability, position, next, position,
                             config_.traversability) >= 1.0) {
       route_.erase(route_.begin());
+      // Its goal counts as reached once the last leg is flown: a route the tree interrupts (it
+      // found something worth flying on the way) leaves its frontier open for later.
+      if (route_.empty()) reached_goals_.push_back(next);
       history_.push_back(position);
       flyTo(next, PlannerDecision::Kind::kRoute);
       return d;
@@ -338,8 +341,8 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
                        config_.traversability) &&
         traversableFraction(*maps.traversability, position, r->waypoints.front(), position,
                             config_.traversability) >= 1.0) {
-      reached_goals_.push_back(r->waypoints.back());
       route_.assign(r->waypoints.begin() + 1, r->waypoints.end());
+      if (route_.empty()) reached_goals_.push_back(r->waypoints.back());
       d.route_length_m = r->length_m;
       d.route_cells_checked = r->cells_checked;
       history_.push_back(position);

@@ -18,7 +18,8 @@ struct FrontierRouteConfig {
   int min_cluster_cells = 4;     ///< smaller frontier clusters are ignored (noise, slits)
   double min_distance_m = 1.0;   ///< clusters nearer than this along the route are ignored
   double max_route_m = 150.0;    ///< search radius along the route
-  /// A cluster within this distance of a goal already reached is not chosen again.
+  /// A cluster within this distance of a goal already reached (a route flown to its end) is
+  /// not chosen again.
   double reached_radius_m = 1.0;
 
   void validate(const std::string& prefix) const;
