@@ -150,6 +150,7 @@ TEST(ReportStatistics, PairedComparisonAgainstTheDeclaredBaseline) {
   for (int i = 0; i < 3; ++i) {
     std::vector<double> b = a[size_t(i)];
     for (double& v : b) v += 0.1;
+    if (i == 2) b.pop_back();  // b3 stops at 30 s (a collision): its 0.7 is held to 60 s
     writeRun(d / "episodes" / ("a" + std::to_string(i + 1)), a[size_t(i)], 0, 10);
     writeRun(d / "episodes" / ("b" + std::to_string(i + 1)), b, i == 0 ? 1 : 0, 10);
     entry("a" + std::to_string(i + 1), "conventional", i + 1);
@@ -185,8 +186,10 @@ TEST(ReportStatistics, PairedComparisonAgainstTheDeclaredBaseline) {
   EXPECT_NEAR(at30.diff_low, 0.1, 1e-12);
   EXPECT_NEAR(at30.diff_high, 0.1, 1e-12);
   EXPECT_NEAR(at30.relative_pct, 100.0 * (0.6 / 0.5 - 1.0), 1e-9);
-  // No "completed" map in these records: the measured map stands for it.
-  EXPECT_NEAR(metric("completed", "coverage at 60 s").diff_mean, 0.1, 1e-12);
+  // No "completed" map in these records: the measured map stands for it. At 60 s, b3 (stopped
+  // at 30 s) holds 0.7, its pair has reached 0.7: differences 0.1, 0.1, 0.
+  EXPECT_NEAR(metric("completed", "coverage at 60 s").diff_mean, 0.2 / 3.0, 1e-12);
+  EXPECT_NEAR(metric("measured", "coverage at 60 s").group_mean, (0.6 + 0.7 + 0.7) / 3.0, 1e-12);
   // Times to 50 %: baseline 60, 30, 20 s; group 30, 20, 10 s. Differences −30, −10, −10.
   const PairedMetric t50 = metric("measured", "time to 50 %");
   EXPECT_TRUE(t50.lower_is_better);

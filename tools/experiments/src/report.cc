@@ -369,8 +369,25 @@ std::vector<PairedComparison> pairedStatistics(const std::vector<ReportRun>& run
     std::function<double(const ReportRun&)> value;
   };
   std::vector<Extractor> extractors;
+  // A run stopped early (a collision under the stop policy) keeps the map it had: its curve
+  // is held at its last value to the end of the longest run, so that times, areas and
+  // coverage at later times compare the same span.
+  const double longest = longestRun(runs);
+  std::map<std::pair<const ReportRun*, std::string>, std::vector<std::pair<double, double>>> held;
+  for (const ReportRun& r : runs) {
+    for (const std::string map : {"measured", "completed"}) {
+      const auto* s = coverageSeries(r, map);
+      if (!s) continue;
+      std::vector<std::pair<double, double>> h = *s;
+      if (!h.empty() && h.back().first < longest - 1e-6) h.emplace_back(longest, h.back().second);
+      held[{&r, map}] = std::move(h);
+    }
+  }
   for (const std::string map : {"measured", "completed"}) {
-    auto curve = [map](const ReportRun& r) { return coverageSeries(r, map); };
+    auto curve = [map, &held](const ReportRun& r) -> const std::vector<std::pair<double, double>>* {
+      const auto it = held.find({&r, map});
+      return it == held.end() ? nullptr : &it->second;
+    };
     for (double t : c.times_s) {
       extractors.push_back({"coverage at " + fixed(t, 0) + " s", map, false, [=](const ReportRun& r) {
                               const auto* s = curve(r);
@@ -560,7 +577,8 @@ std::string writeReport(const std::filesystem::path& sweep_dir, const std::files
           "value minus the baseline's; mean and 95 % percentile bootstrap interval ("
        << comparison.resamples << " resamples of the pairs, seed " << comparison.seed
        << "). Relative: change of the means (for times, % sooner). Pairs: those where both "
-          "values exist (a time is missing where a run never reached that coverage).\n\n";
+          "values exist (a time is missing where a run never reached that coverage). A run "
+          "stopped by a collision keeps its last coverage to the end of the longest run.\n\n";
     std::ostringstream pcsv;
     pcsv << "group,baseline,map,metric,pairs,pairs_total,baseline_mean,group_mean,diff_mean,"
             "diff_low,diff_high,relative_pct,relative_low,relative_high\n";
