@@ -457,7 +457,9 @@ std::vector<PairedComparison> pairedStatistics(const std::vector<ReportRun>& run
       m.group_mean = sg / gv.size();
       m.baseline_mean = sb / bv.size();
       // Seeded percentile bootstrap over pairs (the same resamples for every metric of a group).
-      Rng rng(hash64(c.seed, std::hash<std::string>{}(g)));
+      uint64_t name_hash = 1469598103934665603ull;  // FNV-1a of the group name: the same
+      for (unsigned char ch : g) name_hash = (name_hash ^ ch) * 1099511628211ull;  // everywhere
+      Rng rng(hash64(c.seed, name_hash));
       std::vector<double> diffs, rels;
       std::vector<size_t> idx(gv.size());
       for (int k = 0; k < c.resamples; ++k) {

@@ -220,13 +220,14 @@ std::string episodeSummaryJson(const ForesightConfig& c, const EpisodeResult& r,
     // chosen branch's gain from the completion terms, and what the conventional gain would
     // have chosen on the same trees.
     using C = PlannerDecision::Counterfactual;
-    int same = 0, other = 0, would_not_fly = 0, n = 0;
+    int same = 0, same_start = 0, other = 0, would_not_fly = 0, n = 0;
     double share = 0;
     for (const DecisionSample& d : r.decision_log) {
       if (d.conventional == C::kNone) continue;
       ++n;
       share += d.completion_share;
       same += d.conventional == C::kSame;
+      same_start += d.conventional == C::kOtherBranchSameStart;
       other += d.conventional == C::kOther;
       would_not_fly += d.conventional == C::kWouldNotFly;
     }
@@ -235,6 +236,7 @@ std::string episodeSummaryJson(const ForesightConfig& c, const EpisodeResult& r,
           {"explore_decisions", n},
           {"mean_completion_share", share / n},
           {"conventional_same", same},
+          {"conventional_other_branch_same_start", same_start},
           {"conventional_other", other},
           {"conventional_would_not_fly", would_not_fly}};
     }
