@@ -1,0 +1,39 @@
+# The headline study (issue: scene completion that can change a decision): does scene completion
+# make exploration faster, with identical safety? The conventional planner against three
+# SSC-aware planners on the testbed's large_flat homes, paired by scene and seed, in the thesis's
+# flight regime, 15 simulated minutes. 4 groups x 3 scenes x 10 seeds = 120 episodes.
+#
+# Seeds: large_flat scene seeds 1-3 are the reported scenes; nothing was tuned on them. Scene
+# seeds 101-103 are the calibration / tuning scenes (config/experiments/calibration.yaml); the
+# scx gain runs at DESIGN.md's defaults (weights 1 / 1 / 0, no confidence weighting, measured
+# occlusion), untuned. One pilot pair on large_flat 101 (tuning scene, seed 1, 300 s) was run to
+# check that every group runs; it is not part of the study.
+#
+# Comparison times, declared before any episode of this file ran: 150, 300, 600 and 900 s. From
+# the calibration measured so far (one episode: large_flat 101, thesis regime, conventional, seed
+# 1: coverage 0.27 at 50 s, 0.53 at 900 s, T50 555 s) the homes are far from explored at 600 s,
+# so every declared time reads planners before saturation; 300 s is also the early AUC window.
+name: headline
+base_config: ../regimes/thesis.yaml
+config:
+  ssc:
+    model: unet2d
+    weights: ../../models/unet2d.pt
+    num_threads: 1                 # two episodes side by side on two cores (sweep --jobs 2)
+groups:
+  - {approach: conventional, gain_set: conventional}
+  - {approach: conservative, gain_set: ssc}
+  - {approach: conservative, gain_set: scx}
+  - {approach: cautiously_optimistic, gain_set: scx}
+scenes:
+  - {preset: large_flat, seed: 1}
+  - {preset: large_flat, seed: 2}
+  - {preset: large_flat, seed: 3}
+seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
+duration_s: 900
+timeout_s: 7200
+comparison:
+  baseline: {approach: conventional, gain_set: conventional}
+  times_s: [150, 300, 600, 900]
+  resamples: 2000
+  seed: 1
