@@ -297,7 +297,7 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
     executed_child_ = child;  // its subtree is kept, re-checked at the next decision
     return d;
   }
-  // Nothing worth flying. On a frontier route: its next leg, if still traversable.
+  // Nothing worth flying. A straight leg to `target`, heading along it (backtracks, routes).
   auto flyTo = [&](const Vec3d& target, PlannerDecision::Kind kind) {
     d.kind = kind;
     const Vec3d delta = target - position;
@@ -306,6 +306,7 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
     rotations_without_gain_ = 0;
     keepSubtree(-1, target, d.segment.endYaw(), maps);
   };
+  // On a frontier route: its next leg, if still traversable.
   if (!route_.empty()) {
     const Vec3d next = route_.front();
     if (pointKnownFree(*maps.traversability, next, position, config_.traversability) &&
@@ -369,12 +370,7 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
     if (traversableFraction(*maps.traversability, position, back, position, check) < 1.0) {
       continue;
     }
-    d.kind = PlannerDecision::Kind::kBacktrack;
-    const Vec3d delta = back - position;
-    const double heading = delta.head<2>().norm() > 1e-3 ? std::atan2(delta.y(), delta.x()) : yaw;
-    d.segment = TrajectorySegment(position, yaw, back, heading, config_.limits);
-    rotations_without_gain_ = 0;
-    keepSubtree(-1, back, d.segment.endYaw(), maps);
+    flyTo(back, PlannerDecision::Kind::kBacktrack);
     return d;
   }
   d.kind = PlannerDecision::Kind::kDone;
