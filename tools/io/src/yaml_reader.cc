@@ -161,25 +161,22 @@ YamlReader YamlReader::element(const std::string& key, size_t i) {
   return YamlReader(n, file_, name);
 }
 
+template <typename T>
+void YamlReader::readElementDecoded(const std::string& key, size_t i, T* value) {
+  ask(key);
+  read_.insert(key);
+  const std::string error = decode(node_[key][i], value);
+  if (!error.empty()) fail(key + "[" + std::to_string(i) + "]", error);
+}
+
 void YamlReader::readElement(const std::string& key, size_t i, std::string* value) {
-  ask(key);
-  read_.insert(key);
-  const std::string error = decode(node_[key][i], value);
-  if (!error.empty()) fail(key + "[" + std::to_string(i) + "]", error);
+  readElementDecoded(key, i, value);
 }
-
 void YamlReader::readElement(const std::string& key, size_t i, uint64_t* value) {
-  ask(key);
-  read_.insert(key);
-  const std::string error = decode(node_[key][i], value);
-  if (!error.empty()) fail(key + "[" + std::to_string(i) + "]", error);
+  readElementDecoded(key, i, value);
 }
-
 void YamlReader::readElement(const std::string& key, size_t i, double* value) {
-  ask(key);
-  read_.insert(key);
-  const std::string error = decode(node_[key][i], value);
-  if (!error.empty()) fail(key + "[" + std::to_string(i) + "]", error);
+  readElementDecoded(key, i, value);
 }
 
 YAML::Node YamlReader::raw(const std::string& key) {

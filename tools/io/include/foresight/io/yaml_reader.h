@@ -70,6 +70,8 @@ class YamlReader {
  private:
   template <typename T>
   void readDecoded(const std::string& key, T* value);
+  template <typename T>
+  void readElementDecoded(const std::string& key, size_t i, T* value);
   void ask(const std::string& key);
 
   YAML::Node node_;
