@@ -81,6 +81,8 @@ mapping:                           # the measured map (DESIGN.md §5); voxel = g
     max_range_m: 5.0               # planar depth used for mapping
     carve_beyond_max_range: true   # deeper returns clear free space up to max_range_m
     weighting: inverse_square      # constant | inverse_square
+    behind_surface_m: 0.24         # no update farther behind the measured point along its ray
+                                   #   (<= 0: only the truncation, Voxblox; see tsdf_integrator.h)
     weight_dropoff: true
     dropoff_epsilon_m: 0           # <= 0: one voxel
     max_weight: 10000
@@ -151,6 +153,8 @@ planner:                           # RRT*-inspired informative planner (DESIGN.m
     min_distance_m: 1.0            # clusters nearer than this are ignored
     max_route_m: 150.0             # search radius along the route
     reached_radius_m: 1.0          # a cluster this near an earlier route's goal is not chosen
+    sight_m: 2.0                   # a frontier cell sees unknown_run unknown voxels in a row
+    unknown_run: 3                 #   within this distance horizontally, before any surface
   traversability:                  # DESIGN.md §6; the same radius for every approach
     safety_margin_m: 0.15          # checked radius = simulator.vehicle.collision_radius_m + this;
                                    #   within this distance of the vehicle the margin ramps in

@@ -14,6 +14,7 @@ void TsdfIntegratorConfig::validate(const std::string& prefix) const {
   requireInRange(prefix + ".min_range_m", min_range_m, 0.0, 10.0);
   requireInRange(prefix + ".max_range_m", max_range_m, min_range_m + 0.01, 50.0);
   requireInRange(prefix + ".dropoff_epsilon_m", dropoff_epsilon_m, 0.0, 1.0);
+  requireInRange(prefix + ".behind_surface_m", behind_surface_m, 0.0, 10.0);
   requireAbove(prefix + ".max_weight", max_weight, 0.0);
   requireInRange(prefix + ".num_threads", num_threads, 1, 256);
 }
@@ -37,12 +38,15 @@ namespace {
 // The update rule both integrators share: truncated SDF along the ray, weight, drop-off.
 struct UpdateRule {
   float truncation, dropoff_eps, max_weight;
+  float behind;  ///< along-ray limit behind the measured point (infinite: none)
   bool inverse_square, dropoff;
 
   UpdateRule(const TsdfIntegratorConfig& c, const TsdfMapConfig& m)
       : truncation(float(m.truncation_m)),
         dropoff_eps(float(c.dropoff_epsilon_m > 0 ? c.dropoff_epsilon_m : m.voxel_size_m)),
         max_weight(float(c.max_weight)),
+        behind(c.behind_surface_m > 0 ? float(c.behind_surface_m)
+                                       : std::numeric_limits<float>::infinity()),
         inverse_square(c.weighting == TsdfWeighting::kInverseSquare),
         dropoff(c.weight_dropoff) {}
 
@@ -362,6 +366,7 @@ void ProjectiveTsdfIntegrator::integrate(const RgbdFrame& frame, TsdfMap* map) c
       const float along = c_C.norm() / zc;  // ray length per unit of planar depth
       float sdf, depth;
       if (d <= max_r) {
+        if ((zc - d) * along > rule.behind) continue;
         sdf = (d - zc) * along * cosines.at(u, v);
         depth = d;
       } else {
@@ -413,14 +418,17 @@ void RaycastTsdfIntegrator::integrate(const RgbdFrame& frame, TsdfMap* map) cons
       const Vec3d p = o + double(clearing ? config_.max_range_m : d) * dir;
       const Vec3d unit = dir.normalized();
       const double cos_inc = cosines.at(pu, pv);
-      // The update reaches -truncation at truncation / cos behind the point along the ray.
-      const Vec3d end = clearing ? p : Vec3d(p + (mc.truncation_m / cos_inc) * unit);
+      // The update reaches -truncation at truncation / cos behind the point along the ray, or
+      // stops at the behind-surface limit.
+      const double behind = std::min(mc.truncation_m / cos_inc, double(rule.behind));
+      const Vec3d end = clearing ? p : Vec3d(p + behind * unit);
       const double dist_p = (p - o).norm();
       const float depth = float(clearing ? config_.max_range_m : d);
       const Rgb color = pixelColor(frame, pu, pv);
       traverseCells(o + config_.min_range_m * dir, end, v, [&](const Vec3i& cell) {
         // Voxblox's distance: along the ray, from the voxel centre's projection to the point.
         const double along_v = (voxelCenter(cell, v) - o).dot(unit);
+        if (!clearing && along_v - dist_p > rule.behind) return true;
         const float sdf = clearing ? rule.truncation : float((dist_p - along_v) * cos_inc);
         rule.apply(sdf, depth, [&] { return color; }, &map->layer().allocateVoxel(cell));
         return true;

@@ -5,8 +5,10 @@
 #include <functional>
 #include <limits>
 #include <queue>
+#include <unordered_set>
 
 #include "foresight/common/check.h"
+#include "foresight/mapping/voxel_ray.h"
 
 namespace foresight {
 
@@ -16,6 +18,8 @@ void FrontierRouteConfig::validate(const std::string& prefix) const {
   requireInRange(prefix + ".min_distance_m", min_distance_m, 0.0, 100.0);
   requireInRange(prefix + ".max_route_m", max_route_m, 1.0, 10000.0);
   requireInRange(prefix + ".reached_radius_m", reached_radius_m, 0.0, 100.0);
+  requireInRange(prefix + ".sight_m", sight_m, 0.1, 20.0);
+  requireInRange(prefix + ".unknown_run", unknown_run, 1, 100);
 }
 
 namespace {
@@ -79,19 +83,37 @@ std::optional<FrontierRoute> routeToFrontier(const MapView& view, const Vec3d& f
   auto check = [&](const Vec3d& p) { return pointTraversable(view, p, from, tc); };
   const int start = grid.index(grid.nearest(from));
   grid.setFree(start);  // the vehicle is there; its first leg is checked from `from` itself
-  // Frontier: a traversable cell with UNKNOWN space just beyond its checked sphere in a
-  // horizontal direction (probed half a cell and a whole cell past the check radius, so that
-  // one cell of every row meets the band; floor and ceiling are not frontiers).
-  const double reach = tc.checkRadiusM();
-  auto frontier = [&](const Vec3i& c) {
-    const Vec3d p = grid.center(c);
-    for (const Vec3d& d : {Vec3d(1, 0, 0), Vec3d(-1, 0, 0), Vec3d(0, 1, 0), Vec3d(0, -1, 0)}) {
-      for (double r : {reach + 0.5 * config.cell_m, reach + config.cell_m}) {
-        if (view.state(voxelIndexOf(p + r * d, view.voxelSizeM())) == VoxelState::kUnknown) return true;
-      }
+  // Frontier: a traversable cell that looks into unknown space (FrontierRouteConfig::sight_m).
+  // Probing fixed distances beside the checked sphere (an earlier rule) found nothing at real
+  // map boundaries: the free space a camera carves ends raggedly, ray by ray, and cells whose
+  // whole sphere is FREE stand back from it by more than the probe.
+  MapViewReader reader(view);
+  const double voxel = view.voxelSizeM();
+  // Walks the 8 horizontal lines of sight from `p` until a surface or sight_m, calling
+  // `unknown(v)` for every UNKNOWN voxel met; true if a line met `unknown_run` in a row (with
+  // `first_run_only`, it returns there).
+  auto look = [&](const Vec3d& p, bool first_run_only, const auto& unknown) {
+    bool sees = false;
+    for (int k = 0; k < 8; ++k) {
+      const double a = k * M_PI / 4;
+      const Vec3d end = p + config.sight_m * Vec3d(std::cos(a), std::sin(a), 0.0);
+      int run = 0;
+      traverseCells(p, end, voxel, [&](const Vec3i& v) {
+        const VoxelState state = reader.state(v);
+        if (state == VoxelState::kOccupied) return false;
+        if (state == VoxelState::kUnknown) {
+          unknown(v);
+          sees |= ++run >= config.unknown_run;
+        } else {
+          run = 0;
+        }
+        return !(first_run_only && sees);
+      });
+      if (first_run_only && sees) return true;
     }
-    return false;
+    return sees;
   };
+  auto frontier = [&](const Vec3i& c) { return look(grid.center(c), true, [](const Vec3i&) {}); };
   // Dijkstra over 26-connected traversable cells.
   std::vector<double> dist(size_t(grid.size()), std::numeric_limits<double>::infinity());
   std::vector<int> parent(size_t(grid.size()), -1);
@@ -109,7 +131,8 @@ std::optional<FrontierRoute> routeToFrontier(const MapView& view, const Vec3d& f
     if (i != start && frontier(c)) {
       is_frontier[size_t(i)] = 1;
       frontiers.push_back(i);
-      continue;  // a route ends at the frontier; it does not pass through unknown's edge
+      // Searched on through: a cluster is the whole band of cells that see its unknown space,
+      // not just the shell the search meets first (which stands sight_m back and sees little).
     }
     for (int dz = -1; dz <= 1; ++dz) {
       for (int dy = -1; dy <= 1; ++dy) {
@@ -128,11 +151,12 @@ std::optional<FrontierRoute> routeToFrontier(const MapView& view, const Vec3d& f
       }
     }
   }
-  // Clusters of frontier cells (26-connected), each scored by its size over its route length.
+  // Clusters of frontier cells (26-connected), each scored by the distinct UNKNOWN voxels its
+  // cells' lines of sight meet, over the route length to its nearest cell.
   std::vector<int> cluster(size_t(grid.size()), -1);
   int best_goal = -1;
   double best_score = -1;
-  int best_size = 0;
+  int best_size = 0, best_unknown = 0;
   for (int f : frontiers) {
     if (cluster[size_t(f)] >= 0) continue;
     std::vector<int> members = {f};
@@ -163,8 +187,18 @@ std::optional<FrontierRoute> routeToFrontier(const MapView& view, const Vec3d& f
     bool done_before = false;
     for (const Vec3d& r : reached) done_before |= (r - g).norm() < config.reached_radius_m;
     if (done_before) continue;
-    const double score = double(members.size()) / (1.0 + dist[size_t(goal)]);
-    if (score > best_score) best_score = score, best_goal = goal, best_size = int(members.size());
+    std::unordered_set<int64_t> unknown;
+    for (int m : members) {
+      look(grid.center(grid.cellOf(m)), false, [&](const Vec3i& v) {
+        unknown.insert((int64_t(v.x() & 0x1fffff) << 42) | (int64_t(v.y() & 0x1fffff) << 21) |
+                       int64_t(v.z() & 0x1fffff));
+      });
+    }
+    const double score = double(unknown.size()) / (1.0 + dist[size_t(goal)]);
+    if (score > best_score) {
+      best_score = score, best_goal = goal, best_size = int(members.size());
+      best_unknown = int(unknown.size());
+    }
   }
   if (best_goal < 0) return std::nullopt;
   // The grid path, then its corners cut: from each waypoint, the farthest later one whose
@@ -188,6 +222,7 @@ std::optional<FrontierRoute> routeToFrontier(const MapView& view, const Vec3d& f
     k = next + 1;
   }
   route.cluster_cells = best_size;
+  route.unknown_seen = best_unknown;
   return route;
 }
 

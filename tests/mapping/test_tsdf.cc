@@ -183,7 +183,9 @@ TEST(TsdfIntegrator, FastAndReferenceAgreeOnStates) {
   const double fraction = double(agree) / double(both);
   EXPECT_GE(fraction, 0.99) << agree << " agree of " << both << " observed by both, " << only_one
                             << " by one only";
-  EXPECT_LT(only_one, both / 5);
+  // The shell is ~20 % of the voxels both observe (31182 of 155820 here): the behind-surface
+  // limit removed the far part of the band behind surfaces, which both used to observe.
+  EXPECT_LT(only_one, both / 4);
   EXPECT_GT(both, 100000);
 }
 
@@ -233,6 +235,78 @@ TEST(TsdfIntegrator, ResultDoesNotDependOnThreadCount) {
     const std::string bytes = serializeTsdfMap(map);
     if (first.empty()) first = bytes;
     EXPECT_EQ(bytes, first) << threads << " threads";
+  }
+}
+
+// A corridor wall (x in [3, 3.12]) with a 0.9 m doorway (y in [0, 0.9]) into a room, seen once
+// straight through the doorway and then edge-on by a camera flying up the corridor towards it,
+// as a vehicle does. The edge-on views see the wall at ~84° incidence: with normal projection
+// the truncation bounds the projected distance, so a voxel in the doorway that the near jamb
+// hides gets a small negative distance although it lies up to a metre behind the wall along
+// the ray — the doorway closes to the planner. The behind-surface limit (along the ray) keeps
+// it open.
+struct DoorwayCounts {
+  int occupied = 0, free = 0, unknown = 0;
+};
+template <typename Integrator>
+DoorwayCounts doorwaySeenEdgeOn(double behind_surface_m) {
+  const double t = 0.2;
+  std::vector<SceneObject> o;
+  o.push_back(test::boxObject("floor", SemanticClass::kFloor, Vec3d(0, -7, -t), Vec3d(7, 5, 0)));
+  o.push_back(test::boxObject("ceiling", SemanticClass::kCeiling, Vec3d(0, -7, 2.6), Vec3d(7, 5, 2.6 + t)));
+  o.push_back(test::boxObject("corridor_west", SemanticClass::kWall, Vec3d(1.0, -7, 0), Vec3d(1.12, 5, 2.6)));
+  o.push_back(test::boxObject("wall_south", SemanticClass::kWall, Vec3d(3.0, -7, 0), Vec3d(3.12, 0, 2.6)));
+  o.push_back(test::boxObject("wall_north", SemanticClass::kWall, Vec3d(3.0, 0.9, 0), Vec3d(3.12, 5, 2.6)));
+  o.push_back(test::boxObject("room_east", SemanticClass::kWall, Vec3d(6.0, -7, 0), Vec3d(6.12, 5, 2.6)));
+  o.push_back(test::boxObject("end_south", SemanticClass::kWall, Vec3d(0, -7.12, 0), Vec3d(7, -7, 2.6)));
+  o.push_back(test::boxObject("end_north", SemanticClass::kWall, Vec3d(0, 5, 0), Vec3d(7, 5.12, 2.6)));
+  const Scene scene = test::sceneOf("doorway", o, Vec3d(-0.5, -7.5, -0.5), Vec3d(7.5, 5.5, 3.5));
+  const RgbdCameraConfig cc = cameraConfig(320, 240);
+  const RgbdCamera camera(scene, cc);
+  TsdfIntegratorConfig ic;
+  ic.behind_surface_m = behind_surface_m;
+  const Integrator integrator(ic, cc.intrinsics);
+  TsdfMap map{TsdfMapConfig{}};
+  auto pose = [](double x, double y, double yaw) {
+    Transform T_W_B = Transform::Identity();
+    T_W_B.translation() = Vec3d(x, y, 1.2);
+    T_W_B.linear() = Eigen::AngleAxisd(yaw, Vec3d::UnitZ()).toRotationMatrix();
+    return T_W_B * defaultCameraMount();
+  };
+  std::vector<Transform> poses = {pose(1.6, 0.45, 0.0)};
+  for (double y = -5.5; y <= -2.0; y += 0.5) poses.push_back(pose(2.5, y, M_PI / 2));
+  for (size_t i = 0; i < poses.size(); ++i) integrator.integrate(camera.render(poses[i], 0, i), &map);
+  // The passage a 0.25 m sphere needs through the doorway's middle.
+  DoorwayCounts n;
+  for (double x = 2.85; x <= 3.3; x += kV) {
+    for (double y = 0.2; y <= 0.7; y += kV) {
+      for (double z = 0.6; z <= 1.8; z += kV) {
+        const VoxelState s = map.state(voxelIndexOf(Vec3d(x, y, z), kV));
+        n.occupied += s == VoxelState::kOccupied;
+        n.free += s == VoxelState::kFree;
+        n.unknown += s == VoxelState::kUnknown;
+      }
+    }
+  }
+  return n;
+}
+
+TEST(TsdfIntegrator, TheBehindSurfaceLimitKeepsADoorwaySeenEdgeOnOpen) {
+  for (int reference = 0; reference < 2; ++reference) {
+    SCOPED_TRACE(reference ? "raycast" : "projective");
+    auto run = [&](double behind) {
+      return reference ? doorwaySeenEdgeOn<RaycastTsdfIntegrator>(behind)
+                       : doorwaySeenEdgeOn<ProjectiveTsdfIntegrator>(behind);
+    };
+    const DoorwayCounts limited = run(TsdfIntegratorConfig{}.behind_surface_m);
+    const DoorwayCounts truncation_only = run(0.0);
+    EXPECT_EQ(limited.occupied, 0) << limited.free << " free, " << limited.unknown << " unknown";
+    EXPECT_EQ(limited.unknown, 0);
+    EXPECT_GT(truncation_only.occupied, 20) << "the failure the limit removes";
+    std::printf("%s: doorway passage occupied/free/unknown %d/%d/%d (limit), %d/%d/%d (truncation only)\n",
+                reference ? "raycast" : "projective", limited.occupied, limited.free,
+                limited.unknown, truncation_only.occupied, truncation_only.free,
+                truncation_only.unknown);
   }
 }
 

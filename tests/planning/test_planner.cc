@@ -587,10 +587,10 @@ TEST(InformativePlanner, RoutesThroughADoorwayToAFrontierBeyondTheLocalBox) {
   EXPECT_EQ(std::find(without.begin(), without.end(), PlannerDecision::Kind::kRoute), without.end());
 }
 
-TEST(FrontierRoute, ChoosesTheLargerClusterPerRouteLengthAndSkipsReachedGoals) {
+TEST(FrontierRoute, ChoosesTheFrontierSeeingMoreUnknownPerRouteLengthAndSkipsReachedGoals) {
   // A known hall 20 × 4 m; unknown space beyond its open west end (4 m wide) and beyond a 1 m
-  // gap in its east wall: the wide frontier wins although it is farther; once reached, the
-  // other; once both are reached, none.
+  // gap in its east wall: the wide frontier wins although it is farther (its cells see more
+  // unknown space); once reached, the other; once both are reached, none.
   TsdfMap m{TsdfMapConfig{}};
   setMeasured(&m, vox(-10.3, -2.3, -0.2), vox(10.3, 2.3, 2.6), VoxelState::kOccupied);
   setMeasured(&m, vox(-10.3, -2, 0.0), vox(10, 2, 2.3), VoxelState::kFree);
@@ -609,15 +609,53 @@ TEST(FrontierRoute, ChoosesTheLargerClusterPerRouteLengthAndSkipsReachedGoals) {
   const Aabb extent = m.layer().boundsM();
   const auto west = routeToFrontier(view, from, extent, 0.5, 2.0, tc, fc, {});
   ASSERT_TRUE(west.has_value());
-  EXPECT_LT(west->waypoints.back().x(), -9.0) << "the wide frontier, 13 m away";
+  // A goal is the cluster's nearest cell: the first that sees the unknown, sight_m (2 m) short.
+  EXPECT_LT(west->waypoints.back().x(), -8.0) << "the wide frontier, 13 m away";
   EXPECT_GT(west->cluster_cells, 4);
   EXPECT_NEAR(west->length_m, (west->waypoints.back() - from).norm(), 0.5) << "a straight hall";
   const auto east = routeToFrontier(view, from, extent, 0.5, 2.0, tc, fc, {west->waypoints.back()});
   ASSERT_TRUE(east.has_value());
-  EXPECT_GT(east->waypoints.back().x(), 9.0) << "the west goal was reached: the slit";
+  EXPECT_GT(east->waypoints.back().x(), 8.0) << "the west goal was reached: the slit";
+  EXPECT_GT(west->unknown_seen, 2 * east->unknown_seen) << "a 4 m opening against a 1 m slit";
   EXPECT_FALSE(routeToFrontier(view, from, extent, 0.5, 2.0, tc, fc,
                                {west->waypoints.back(), east->waypoints.back()})
                    .has_value());
+}
+
+TEST(FrontierRoute, UnseenSpaceBehindAWallIsNoFrontierButAGapOntoItIs) {
+  // A known room 6 × 4 m whose north wall is one voxel thick, with unseen space right behind it:
+  // no cell of the room is a frontier (a camera there sees the wall; an earlier rule probed fixed
+  // distances past the checked sphere and routed the vehicle to every such wall). Open a 1 m
+  // gap in that wall: the cells that look through it are.
+  auto room = [](bool gap) {
+    TsdfMap m{TsdfMapConfig{}};
+    setMeasured(&m, vox(-3.3, -2.3, -0.2), vox(3.3, 2.0, 2.6), VoxelState::kOccupied);
+    setMeasured(&m, vox(-3, -2, 0.0), vox(3, 1.95, 2.3), VoxelState::kFree);
+    if (gap) {
+      for (int z = vox(0, 0, 0.0).z(); z <= vox(0, 0, 2.3).z(); ++z)
+        for (int x = vox(-0.5, 0, 0).x(); x <= vox(0.5, 0, 0).x(); ++x)
+          m.layer().allocateVoxel(Vec3i(x, vox(0, 2.0, 0).y(), z)).weight = 0;
+    }
+    return m;
+  };
+  const Vec3d from(-2, -1.5, 1.2);
+  TraversabilityConfig tc;
+  FrontierRouteConfig fc;
+  const TsdfMap closed = room(false);
+  const MapView closed_view(MapViewKind::kMeasured, &closed, nullptr);
+  EXPECT_FALSE(routeToFrontier(closed_view, from, closed.layer().boundsM(), 0.5, 2.0, tc, fc, {})
+                   .has_value());
+  const TsdfMap open = room(true);
+  const MapView open_view(MapViewKind::kMeasured, &open, nullptr);
+  const auto r = routeToFrontier(open_view, from, open.layer().boundsM(), 0.5, 2.0, tc, fc, {});
+  ASSERT_TRUE(r.has_value());
+  const Vec3d goal = r->waypoints.back();
+  EXPECT_LT(std::abs(goal.x()), 2.0) << "in front of the gap";
+  EXPECT_GT(goal.y(), -0.5);
+  for (size_t k = 0; k < r->waypoints.size(); ++k) {
+    const Vec3d a = k ? r->waypoints[k - 1] : from;
+    EXPECT_GE(traversableFraction(open_view, a, r->waypoints[k], from, tc), 1.0);
+  }
 }
 
 TEST(InformativePlanner, NeverEndsASegmentInUnseenSpaceInsideTheClearingRadius) {

@@ -1,11 +1,19 @@
 // Coverage that can approach 1 (DESIGN.md §7): a scripted tour through every room of a house,
 // scored with the rule that agrees with the ground truth, covers more of the explorable space
 // than the planner's one-voxel rule (used for scoring before) could. Measured here (apartment 1,
-// noise on, 269 s tour, 0.993 observed): 0.878 with the planner's rule, 0.900 with half a voxel
-// (the floor's top lies on a voxel face, and its noisy distances straddle the half-voxel tie),
-// 0.928 with 3/8 of a voxel, the default. What remains is the TSDF's band behind a surface: it
-// bleeds through 12 cm interior walls and thin furniture (4.5 % of explorable space marked
-// occupied at every height), so the 0.97 needs a mapping change, not a scoring one.
+// noise on, 269 s tour):
+//   behind-surface limit (mapping.integrator.behind_surface_m)   none    0.32    0.24    0.16
+//   observed fraction                                            0.993   0.979   0.976   0.973
+//   coverage, scoring rule (3/8 voxel)                           0.928   0.942   0.950   0.957
+//   coverage, planning rule (one voxel)                          0.878   0.898   0.911   0.914
+//   free precision                                               0.9956  0.9945  0.9933  0.9918
+//   occupied recall (observed)                                   0.973   0.964   0.956   0.944
+// Without the limit the TSDF's band behind a surface (truncation / cos along a grazing ray)
+// marks true free space behind 12 cm walls and thin furniture occupied (4.5 % of explorable
+// space); the default 0.24 m keeps a doorway seen edge-on open (test_tsdf) and buys 2.2 points
+// of coverage for 0.2 of free precision and 1.7 of occupied recall (surface voxels seen only at
+// grazing incidence lose their negative updates). 0.97 is not reached: 2.4 % of the
+// explorable space stays unobserved on this tour.
 #include <gtest/gtest.h>
 
 #include "foresight/mapping/map_metrics.h"
@@ -46,8 +54,8 @@ TEST(TourCoverage, AFullTourScoredByTheGroundTruthRuleCoversMoreThanThePlannersR
               "free precision %.4f, occupied recall %.4f\n",
               end, scored.observed_fraction, scored.coverage, planning.coverage,
               scored.precision_free, scored.recall_occupied);
-  EXPECT_GE(scored.coverage, 0.92);
-  EXPECT_LT(planning.coverage, scored.coverage - 0.04);
+  EXPECT_GE(scored.coverage, 0.945);
+  EXPECT_LT(planning.coverage, scored.coverage - 0.03);
   // Scoring by the ground truth's rule must not buy coverage with wrong free space.
   EXPECT_GE(scored.precision_free, 0.99);
   // The planner's own rule is unchanged: the one-voxel band stays occupied for it.

@@ -16,7 +16,7 @@ namespace foresight::cli {
 void addConfigOptions(CLI::App* cmd, ConfigOptions* o) {
   cmd->add_option("--config", o->config_file, "YAML config (default: built-in defaults)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--preset", o->preset, "house preset: apartment, house, office");
+  cmd->add_option("--preset", o->preset, "house preset: apartment, house, office, large_flat");
   cmd->add_option("--scene-seed", o->scene_seed, "seed of the generated scene");
   cmd->add_option("--size-scale", o->size_scale, "footprint scale of the generated scene");
   cmd->add_option("--scene", o->scene_file, "scene.yaml (or its folder) instead of generating");

@@ -193,6 +193,7 @@ void visitFields(A& a, TsdfIntegratorConfig& c) {
   a("max_range_m", &c.max_range_m);
   a("carve_beyond_max_range", &c.carve_beyond_max_range);
   a("weighting", &c.weighting, kTsdfWeightingNames);
+  a("behind_surface_m", &c.behind_surface_m);
   a("weight_dropoff", &c.weight_dropoff);
   a("dropoff_epsilon_m", &c.dropoff_epsilon_m);
   a("max_weight", &c.max_weight);
@@ -317,6 +318,8 @@ void visitFields(A& a, FrontierRouteConfig& f) {
   a("min_distance_m", &f.min_distance_m);
   a("max_route_m", &f.max_route_m);
   a("reached_radius_m", &f.reached_radius_m);
+  a("sight_m", &f.sight_m);
+  a("unknown_run", &f.unknown_run);
 }
 
 template <typename A>

@@ -36,6 +36,12 @@ struct TsdfIntegratorConfig {
   TsdfWeighting weighting = TsdfWeighting::kInverseSquare;
   /// Behind the surface the weight falls linearly from `dropoff_epsilon_m` (<= 0: one voxel) to
   /// zero at the truncation distance.
+  /// Voxels farther than this behind the measured point along its ray are not updated (<= 0:
+  /// no limit but the truncation, Voxblox's rule). With normal projection the truncation bounds
+  /// the projected distance, so at a grazing view the band behind a surface reaches
+  /// truncation / cos along the ray: a wall seen edge-on from a corridor then marks a metre of
+  /// the room behind it occupied, and closes doorways beside it to the planner's check.
+  double behind_surface_m = 0.24;
   bool weight_dropoff = true;
   double dropoff_epsilon_m = 0.0;
   double max_weight = 1e4;

@@ -21,6 +21,13 @@ struct FrontierRouteConfig {
   /// A cluster within this distance of a goal already reached (a route flown to its end) is
   /// not chosen again.
   double reached_radius_m = 1.0;
+  /// A traversable cell is a frontier if a horizontal line of sight from its centre (8
+  /// directions) meets `unknown_run` consecutive UNKNOWN voxels within `sight_m` before any
+  /// OCCUPIED one: the camera would see unknown space from there. Lines stopped by a surface do
+  /// not count (the unknown inside and behind walls is no frontier), nor do isolated unknown
+  /// voxels left among measured free ones.
+  double sight_m = 2.0;
+  int unknown_run = 3;
 
   void validate(const std::string& prefix) const;
 };
@@ -31,10 +38,12 @@ struct FrontierRoute {
   std::vector<Vec3d> waypoints;
   double length_m = 0;
   int cluster_cells = 0;   ///< frontier cells of the chosen cluster
+  int unknown_seen = 0;    ///< distinct UNKNOWN voxels its cells' lines of sight meet
   int cells_checked = 0;   ///< traversability checks made (the search's cost)
 };
 
-/// The route from `from_W` to the frontier cluster with the largest cells / (1 m + route length)
+/// The route from `from_W` to the frontier cluster with the largest unknown_seen / (1 m + route
+/// length to its nearest cell)
 /// within the view's known extent `extent` and heights [min_z, max_z], or nothing if none is
 /// reachable. `reached` are goals of earlier routes.
 std::optional<FrontierRoute> routeToFrontier(const MapView& view, const Vec3d& from_W,
