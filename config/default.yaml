@@ -144,9 +144,10 @@ planner:                           # RRT*-inspired informative planner (DESIGN.m
   global_sampling: false           # nothing worth flying nearby: sample the whole explored volume
   global_expansions_per_decision: 120  #   while turning in place, keeping that tree (DESIGN.md §8);
                                    #   off: measured slower on large_flat (planner config comment)
-  frontier_routing: false          # nothing worth flying after four turns: fly a route through
+  frontier_routing: true           # nothing worth flying after four turns: fly a route through
                                    #   known free space to the best frontier cluster, before
-                                   #   backtracking (frontier_route.h)
+                                   #   backtracking (frontier_route.h); off, the conventional
+                                   #   planner reached 0.78 instead of 0.98 on large_flat 101
   frontier_route:
     cell_m: 0.24                   # coarse search grid
     min_cluster_cells: 4           # smaller frontier clusters are ignored

@@ -6,13 +6,19 @@
 # Seeds: large_flat scene seeds 1-3 are the reported scenes; nothing was tuned on them. Scene
 # seeds 101-103 are the calibration / tuning scenes (config/experiments/calibration.yaml); the
 # scx gain runs at DESIGN.md's defaults (weights 1 / 1 / 0, no confidence weighting, measured
-# occlusion), untuned. One pilot pair on large_flat 101 (tuning scene, seed 1, 300 s) was run to
-# check that every group runs; it is not part of the study.
+# occlusion), untuned.
 #
-# Comparison times, declared before any episode of this file ran: 150, 300, 600 and 900 s. From
-# the calibration measured so far (one episode: large_flat 101, thesis regime, conventional, seed
-# 1: coverage 0.27 at 50 s, 0.53 at 900 s, T50 555 s) the homes are far from explored at 600 s,
-# so every declared time reads planners before saturation; 300 s is also the early AUC window.
+# History: a first run of this file (13 episodes, results/headline_pilot_9333da6) was made before
+# the TSDF's behind-surface limit and default frontier routing; its conventional baseline stalled
+# in a room whose doorways the map had closed. The study restarted in session 8 with today's
+# planner and map; no episode of the restart had run when the times below were (re)declared.
+#
+# Comparison times: 150, 300, 600 and 900 s (unchanged). Calibration behind them (tuning scene
+# large_flat 101, thesis regime, conventional, seed 1, 900 s, with the behind-surface limit and
+# routing): coverage 0.48 at 150 s, 0.78 at 300 s, 0.91 at 600 s, 0.98 at 900 s; T50 201 s, T75
+# 241 s, T90 565 s. So 150 and 300 s read the planners mid-exploration, 600 s near the 90 % mark,
+# 900 s near saturation (where only collisions and the last rooms differ); 300 s is also the
+# early-AUC window.
 name: headline
 base_config: ../regimes/thesis.yaml
 config:

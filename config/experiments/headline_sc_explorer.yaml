@@ -9,10 +9,11 @@
 # occlusion), untuned. One pilot pair on large_flat 101 (tuning scene, seed 1, 300 s) was run to
 # check that every group runs; it is not part of the study.
 #
-# Comparison times, declared before any episode of this file ran: 150, 300, 600 and 900 s. From
-# the calibration measured so far (one episode: large_flat 101, thesis regime, conventional, seed
-# 1: coverage 0.27 at 50 s, 0.53 at 900 s, T50 555 s) the homes are far from explored at 600 s,
-# so every declared time reads planners before saturation; 300 s is also the early AUC window.
+# Comparison times, declared before any episode of this file ran (none has yet): 150, 300, 600
+# and 900 s. Calibrated only in the thesis regime so far (large_flat 101, conventional, seed 1,
+# with the behind-surface limit and frontier routing: 0.48 / 0.78 / 0.91 / 0.98 at these times);
+# at a third of the speed this regime should read every time before saturation — the
+# calibration experiment measures it.
 name: headline_sc_explorer
 base_config: ../regimes/sc_explorer.yaml
 config:

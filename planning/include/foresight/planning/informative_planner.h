@@ -47,7 +47,7 @@ struct PlannerConfig {
   /// fly a route through known free space to the most valuable reachable frontier cluster
   /// (frontier_route.h) before falling back to backtracking; the route is flown leg by leg while
   /// the tree still finds nothing (any branch worth flying takes over).
-  bool frontier_routing = false;
+  bool frontier_routing = true;
   FrontierRouteConfig frontier_route;
   VehicleLimits limits;
   TraversabilityConfig traversability;
