@@ -73,6 +73,30 @@ TEST(YamlReader, ErrorsNameTheFileTheKeyPathAndWhatIsAllowed) {
   EXPECT_NE(errorOf("count: [").find("f.yaml: not valid YAML"), std::string::npos);
 }
 
+TEST(YamlReader, AKeyWrittenTwiceIsAnErrorNamingItsPathAndLines) {
+  // yaml-cpp answers a lookup with the first of two equal keys: the second section was ignored.
+  EXPECT_EQ(test::invalidArgumentMessage([] { io::parseYaml("count: 1\ncount: 2\n", "d.yaml"); }),
+            "d.yaml: count: key written twice (lines 1 and 2)");
+  EXPECT_EQ(test::invalidArgumentMessage(
+                [] { io::parseYaml("inner:\n  colour: red\n  length_m: 2\n  colour: green\n", "d.yaml"); }),
+            "d.yaml: inner.colour: key written twice (lines 2 and 4)");
+  EXPECT_EQ(test::invalidArgumentMessage(
+                [] { io::parseYaml("items:\n  - {a: 1}\n  - {a: 1, a: 2}\n", "d.yaml"); }),
+            "d.yaml: items[1].a: key written twice (lines 3 and 3)");
+  // Equal keys in different mappings, and aliases, are fine.
+  EXPECT_NO_THROW(io::parseYaml("x: &v {a: 1}\ny: *v\nz: {a: 2}\n", "d.yaml"));
+  // Nested aliases that would expand to 10^9 nodes are refused, not walked.
+  std::string laughs = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int k = 1; k <= 9; ++k) {
+    const std::string prev = "*a" + std::to_string(k - 1);
+    laughs += "a" + std::to_string(k) + ": &a" + std::to_string(k) + " [" + prev;
+    for (int j = 1; j < 10; ++j) laughs += ", " + prev;
+    laughs += "]\n";
+  }
+  EXPECT_NE(test::invalidArgumentMessage([&] { io::parseYaml(laughs, "l.yaml"); }).find("l.yaml: more than"),
+            std::string::npos);
+}
+
 TEST(YamlReader, ListElementsAreNamedByIndex) {
   YamlReader r(io::parseYaml("items: [{a: 1}, {a: x}]\nnames: [p, [q]]\n", "l.yaml"), "l.yaml", "");
   ASSERT_EQ(r.listSize("items", true), 2u);

@@ -3,17 +3,57 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "foresight/common/atomic_file.h"
 
 namespace foresight::io {
 
+namespace {
+
+// yaml-cpp keeps both entries of a key written twice and answers lookups with the first, so a
+// second `camera:` section would be ignored without a word. Aliases are walked where they are
+// used; `budget` bounds the walk, so that nested aliases cannot expand without limit.
+void refuseDuplicateKeys(const YAML::Node& n, const std::string& path, const std::string& source,
+                         int64_t* budget) {
+  if (--*budget < 0) {
+    throw std::invalid_argument(source + ": more than 10^6 YAML nodes (with aliases expanded)");
+  }
+  if (n.IsMap()) {
+    std::map<std::string, int> line_of;
+    for (const auto& kv : n) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
+      const std::string where = path.empty() ? key : path + "." + key;
+      const int line = kv.first.Mark().line + 1;
+      if (kv.first.IsScalar()) {
+        const auto [it, inserted] = line_of.emplace(key, line);
+        if (!inserted) {
+          throw std::invalid_argument(source + ": " + where + ": key written twice (lines " +
+                                      std::to_string(it->second) + " and " +
+                                      std::to_string(line) + ")");
+        }
+      }
+      refuseDuplicateKeys(kv.second, where, source, budget);
+    }
+  } else if (n.IsSequence()) {
+    for (size_t i = 0; i < n.size(); ++i) {
+      refuseDuplicateKeys(n[i], path + "[" + std::to_string(i) + "]", source, budget);
+    }
+  }
+}
+
+}  // namespace
+
 YAML::Node parseYaml(const std::string& text, const std::string& source) {
+  YAML::Node root;
   try {
-    return YAML::Load(text);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument(source + ": not valid YAML: " + e.what());
   }
+  int64_t budget = 1000000;
+  refuseDuplicateKeys(root, "", source, &budget);
+  return root;
 }
 
 std::string readConfigText(const std::filesystem::path& file) {
