@@ -52,12 +52,23 @@ TEST(Cli, BadInputExitsNonZeroNamingTheProblemAndKeepsResults) {
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.output.find("nothing"), std::string::npos) << r.output;
 
+  // Usage errors exit 2 like every other user error (CLI11's own codes were 104-114).
   r = run("scene generate");
-  EXPECT_NE(r.code, 0);
+  EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("--out"), std::string::npos) << r.output;
 
   r = run("no-such-command");
-  EXPECT_NE(r.code, 0);
+  EXPECT_EQ(r.code, 2);
+
+  // A negative seed is refused, not wrapped to 2^64 - 1.
+  r = run("scene generate --seed -1 --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--seed"), std::string::npos) << r.output;
+  EXPECT_EQ(readFile(out / "scene.yaml"), before);
+  r = run("explore --seed -3 --duration 0.1 --out " + (tmp.path() / "episode").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--seed"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(tmp.path() / "episode"));
   for (const auto& e : std::filesystem::directory_iterator(out)) {
     EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos);
   }

@@ -12,6 +12,14 @@
 
 namespace foresight::cli {
 
+/// Seeds are unsigned 64-bit: "-1" would otherwise wrap to 2^64 - 1 without a word.
+inline const CLI::Validator kNonNegativeInteger(
+    [](std::string& s) {
+      const bool digits = !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+      return digits ? std::string() : "expected a non-negative integer, got '" + s + "'";
+    },
+    "UINT");
+
 struct ConfigOptions {
   std::string config_file;  ///< empty: built-in defaults
   std::optional<std::string> preset;

@@ -24,7 +24,8 @@ void addExploreOptions(CLI::App* cmd, ExploreOptions* o) {
   for (const Approach& a : allApproaches()) names += (names.empty() ? "" : ", ") + a.name;
   cmd->add_option("--approach", o->approach, "planning approach: " + names);
   cmd->add_option("--gain", o->gain, "gain set: conventional, ssc, scx");
-  cmd->add_option("--seed", o->seed, "episode seed (noise, planner sampling)");
+  cmd->add_option("--seed", o->seed, "episode seed (noise, planner sampling)")
+      ->check(kNonNegativeInteger);
   cmd->add_option("--duration", o->duration, "simulated seconds")->check(CLI::Range(0.1, 1e6));
 }
 

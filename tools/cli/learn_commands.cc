@@ -22,7 +22,8 @@ void registerLearnCommands(CLI::App& app, Action* run) {
         ->check(CLI::Range(1, 100000));
     cmd->add_option("--frames-per-scene", spec->frames_per_scene, "viewpoints per house")
         ->check(CLI::Range(1, 100000));
-    cmd->add_option("--seed", spec->seed, "first scene seed, and seed of the viewpoints");
+    cmd->add_option("--seed", spec->seed, "first scene seed, and seed of the viewpoints")
+        ->check(kNonNegativeInteger);
     cmd->add_option("--val-fraction", spec->val_fraction, "share of houses for validation")
         ->check(CLI::Range(0.0, 0.5));
     cmd->add_option("--test-fraction", spec->test_fraction, "share of houses for test")

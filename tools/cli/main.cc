@@ -25,7 +25,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // CLI11 prints the message (or the help) and picks its own codes (104-114 for usage
+    // errors); a usage error exits 2 like every other user error.
+    return app.exit(e) == 0 ? 0 : 2;
   }
   try {
     if (run) run();

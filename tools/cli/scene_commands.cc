@@ -17,7 +17,8 @@ void addConfigOptions(CLI::App* cmd, ConfigOptions* o) {
   cmd->add_option("--config", o->config_file, "YAML config (default: built-in defaults)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--preset", o->preset, "house preset: apartment, house, office, large_flat");
-  cmd->add_option("--scene-seed", o->scene_seed, "seed of the generated scene");
+  cmd->add_option("--scene-seed", o->scene_seed, "seed of the generated scene")
+      ->check(kNonNegativeInteger);
   cmd->add_option("--size-scale", o->size_scale, "footprint scale of the generated scene");
   cmd->add_option("--scene", o->scene_file, "scene.yaml (or its folder) instead of generating");
 }
@@ -86,7 +87,8 @@ void registerSceneCommands(CLI::App& app, Action* run) {
     auto opts = std::make_shared<ConfigOptions>();
     auto out = std::make_shared<std::string>();
     addConfigOptions(cmd, opts.get());
-    cmd->add_option("--seed", opts->scene_seed, "seed of the generated scene (= --scene-seed)");
+    cmd->add_option("--seed", opts->scene_seed, "seed of the generated scene (= --scene-seed)")
+        ->check(kNonNegativeInteger);
     cmd->add_option("--out", *out, "output folder")->required();
     cmd->callback([=] {
       *run = [=] {

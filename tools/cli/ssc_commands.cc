@@ -46,7 +46,8 @@ void registerSscCommands(CLI::App& app, Action* run) {
         ->check(CLI::Range(1, 100000));
     cmd->add_option("--frames-per-scene", *frames, "viewpoints per house")
         ->check(CLI::Range(1, 100000));
-    cmd->add_option("--pose-seed", *pose_seed, "seed of the viewpoints");
+    cmd->add_option("--pose-seed", *pose_seed, "seed of the viewpoints")
+        ->check(kNonNegativeInteger);
     cmd->add_option("--forward-offset", *offsets,
                     "volume placements to compare (ssc.placement.forward_offset_m), repeatable");
     cmd->add_option("--out", *out, "output folder (frames.csv, summary.csv, summary.md)")
