@@ -95,6 +95,15 @@ TEST(Cli, EvalSscNeedsAModelAndReadableWeights) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("'sscnet' is not a model; allowed: none, palnet"), std::string::npos)
       << r.output;
+  // 'none' is a model for an episode, not for commands that score or time one: a user message,
+  // not the internal check that aborted before.
+  for (const std::string cmd : {"eval-ssc --model none --weights x.pt --out " + out.string(),
+                                std::string("bench ssc --model none --weights x.pt")}) {
+    r = run(cmd);
+    EXPECT_EQ(r.code, 2) << cmd;
+    EXPECT_NE(r.output.find("--model: 'none' runs no network"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("internal check"), std::string::npos) << r.output;
+  }
   EXPECT_FALSE(std::filesystem::exists(out)) << "nothing is written before the inputs are valid";
 }
 

@@ -37,7 +37,9 @@ struct ModelOptions {
 void addModelOptions(CLI::App* cmd, ModelOptions* o);
 /// The models named on the command line (labels made unique), or the config's ssc model.
 /// Throws std::invalid_argument naming the option when none is given or counts differ.
-std::vector<SscEvalModel> resolveModels(const ModelOptions& o, const ForesightConfig& c);
+/// With `network_required` (commands that time or score a network), `--model none` is refused.
+std::vector<SscEvalModel> resolveModels(const ModelOptions& o, const ForesightConfig& c,
+                                        bool network_required);
 
 /// Prints one progress line and flushes (the progress callback of the long-running commands).
 void printLine(const std::string& line);

@@ -36,7 +36,7 @@ ForesightConfig resolveExplore(const ExploreOptions& o) {
   if (o.seed) c.seed = *o.seed;
   if (o.duration) c.episode.duration_s = *o.duration;
   if (!o.models.models.empty() || o.models.threads) {
-    const std::vector<SscEvalModel> m = resolveModels(o.models, c);
+    const std::vector<SscEvalModel> m = resolveModels(o.models, c, false);
     if (m.size() != 1) throw std::invalid_argument("--model: an episode runs one model");
     c.ssc.network = m.front().config;
   }

@@ -12,7 +12,8 @@ void addModelOptions(CLI::App* cmd, ModelOptions* o) {
       ->check(CLI::Range(1, 256));
 }
 
-std::vector<SscEvalModel> resolveModels(const ModelOptions& o, const ForesightConfig& c) {
+std::vector<SscEvalModel> resolveModels(const ModelOptions& o, const ForesightConfig& c,
+                                        bool network_required) {
   std::vector<SscEvalModel> out;
   if (o.models.empty()) {
     if (!c.ssc.network.enabled()) {
@@ -28,6 +29,10 @@ std::vector<SscEvalModel> resolveModels(const ModelOptions& o, const ForesightCo
                                   std::to_string(o.weights.size()) + " weight files)");
     }
     for (size_t i = 0; i < o.models.size(); ++i) {
+      if (network_required && o.models[i] == "none") {
+        throw std::invalid_argument("--model: 'none' runs no network; this command times or "
+                                    "scores one: palnet or unet2d");
+      }
       SceneCompletionModelConfig m = c.ssc.network;
       m.model = o.models[i];
       m.weights = o.weights[i];

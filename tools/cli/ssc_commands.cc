@@ -65,7 +65,7 @@ void registerSscCommands(CLI::App& app, Action* run) {
           p.forward_offset_m = o;
           p.validate("--forward-offset");
         }
-        const std::vector<SscEvalModel> m = resolveModels(*models, spec.config);
+        const std::vector<SscEvalModel> m = resolveModels(*models, spec.config, true);
         const SscEvalResult r = runSscEvaluation(
             spec, m, printLine);
         const std::string table = formatSscEvalTable(r);
@@ -100,7 +100,7 @@ void registerSscCommands(CLI::App& app, Action* run) {
         FusionStudySpec spec;
         spec.config = resolveConfig(*opts);
         if (!models->models.empty() || models->threads) {
-          const std::vector<SscEvalModel> m = resolveModels(*models, spec.config);
+          const std::vector<SscEvalModel> m = resolveModels(*models, spec.config, false);
           if (m.size() != 1) throw std::invalid_argument("--model: the fusion study runs one model");
           spec.config.ssc.network = m.front().config;
         }
@@ -131,6 +131,9 @@ void registerSscCommands(CLI::App& app, Action* run) {
   cmd->callback([=] {
     *run = [=] {
       const ForesightConfig c = resolveConfig(*opts);
+      // The networks are resolved first: a bad --model or --weights fails before any timing.
+      std::vector<SscEvalModel> m;
+      if (!models->models.empty() || c.ssc.network.enabled()) m = resolveModels(*models, c, true);
       const Scene scene = resolveScene(c.scene);
       const GroundTruth gt = computeGroundTruth(scene, c.ground_truth);
       const RgbdCamera camera(scene, c.camera);
@@ -177,8 +180,6 @@ void registerSscCommands(CLI::App& app, Action* run) {
         }
         std::printf("| encode grid (UNet2d input) | %d | %.1f |\n", threads, median(grid_ms));
       }
-      std::vector<SscEvalModel> m;
-      if (!models->models.empty() || c.ssc.network.enabled()) m = resolveModels(*models, c);
       for (const SscEvalModel& model : m) {
         for (int threads : {1, 2}) {
           SceneCompletionModelConfig mc = model.config;
