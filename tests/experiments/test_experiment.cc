@@ -6,6 +6,7 @@
 
 #include "foresight/common/atomic_file.h"
 #include "foresight/experiments/experiment.h"
+#include "foresight/experiments/sweep.h"
 #include "test_paths.h"
 
 namespace foresight {
@@ -157,6 +158,56 @@ TEST(Experiment, AComparisonIsDeclaredAgainstOneOfItsGroupsAtTimesWithinTheEpiso
                   "  times_s: [10]\n  when: now\n")
                 .find("comparison.when: unknown key"),
             std::string::npos);
+}
+
+TEST(SweepRecord, AResumedSweepKeepsOnlyRecordsWhoseEveryKeptFileIsWhole) {
+  // Before, a record counted as done on its config.yaml and summary.json alone: one missing
+  // metrics.csv (pruned or copied by hand) was never repaired, and report read it as empty.
+  test::TempDir tmp;
+  const std::filesystem::path d = tmp.path() / "episode";
+  const std::string config = "seed: 1\n";
+  auto write = [&] {
+    std::filesystem::create_directories(d);
+    writeFileAtomic(d / "config.yaml", config);
+    writeFileAtomic(d / "summary.json", R"({"outcome": "completed", "coverage_over_time": []})");
+    writeFileAtomic(d / "timing.json", R"({"total_s": 1.0})");
+    writeFileAtomic(d / "metrics.csv", "time_s,map,coverage\n0.000,measured,0.1\n");
+    writeFileAtomic(d / "decisions.csv", "time_s,kind\n");
+    writeFileAtomic(d / "collisions.csv", "time_s,object\n");
+  };
+  write();
+  EXPECT_TRUE(validEpisodeRecord(d, config));
+  EXPECT_FALSE(validEpisodeRecord(d, "seed: 2\n")) << "another episode's config";
+  for (const char* file : {"metrics.csv", "timing.json", "decisions.csv", "collisions.csv", "summary.json"}) {
+    write();
+    std::filesystem::remove(d / file);
+    EXPECT_FALSE(validEpisodeRecord(d, config)) << "without " << file;
+  }
+  write();
+  writeFileAtomic(d / "metrics.csv", "time_s,map,coverage\n");
+  EXPECT_FALSE(validEpisodeRecord(d, config)) << "metrics without a row";
+  write();
+  writeFileAtomic(d / "metrics.csv", "time_s,map,coverage\n0.000,measured,0.1\n10.000,meas");
+  EXPECT_FALSE(validEpisodeRecord(d, config)) << "a truncated metrics row";
+  write();
+  writeFileAtomic(d / "timing.json", "{\"total_s\": ");
+  EXPECT_FALSE(validEpisodeRecord(d, config)) << "truncated timing";
+  write();
+  std::filesystem::remove(d / "trajectory.csv");
+  EXPECT_TRUE(validEpisodeRecord(d, config)) << "trajectories are not kept by committed studies";
+}
+
+TEST(SweepRecord, ACorruptedManifestIsAnErrorNotAReset) {
+  test::TempDir tmp;
+  const std::filesystem::path out = tmp.path() / "sweep";
+  std::filesystem::create_directories(out);
+  writeFileAtomic(out / "sweep.json", "{\"episodes\": [{\"id\": ");
+  const ExperimentSpec spec = loadExperiment(test::sourceDir() / "config/experiments/smoke.yaml");
+  const std::string message = test::invalidArgumentMessage(
+      [&] { runSweep(spec, out, 1, tmp.path() / "no-such-foresight", [](const std::string&) {}); });
+  EXPECT_NE(message.find((out / "sweep.json").string() + ": not a sweep manifest"), std::string::npos)
+      << message;
+  EXPECT_FALSE(std::filesystem::exists(out / "episodes")) << "nothing started";
 }
 
 }  // namespace

@@ -28,11 +28,37 @@ std::string lastLine(const std::filesystem::path& log) {
 
 }  // namespace
 
+namespace {
+
+// A CSV file of the record: a header and rows of as many fields (`min_rows` of them at least).
+bool completeCsv(const std::filesystem::path& file, size_t min_rows) {
+  std::istringstream in(readFile(file));
+  std::string line;
+  if (!std::getline(in, line) || line.empty()) return false;
+  const auto fields = [](const std::string& l) { return std::count(l.begin(), l.end(), ',') + 1; };
+  const auto width = fields(line);
+  size_t rows = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || fields(line) != width) return false;
+    ++rows;
+  }
+  return rows >= min_rows;
+}
+
+}  // namespace
+
 bool validEpisodeRecord(const std::filesystem::path& dir, const std::string& config_yaml) {
   try {
     if (readFile(dir / "config.yaml") != config_yaml) return false;
     const auto j = nlohmann::json::parse(readFile(dir / "summary.json"));
-    return j.contains("outcome") && j["outcome"].is_string() && j.contains("coverage_over_time");
+    if (!(j.contains("outcome") && j["outcome"].is_string() && j.contains("coverage_over_time"))) {
+      return false;
+    }
+    // The other small files a study keeps (scripts/export_study.sh) must be there and whole;
+    // the summary is written last, but a record copied or pruned by hand may lack them.
+    if (!nlohmann::json::parse(readFile(dir / "timing.json")).is_object()) return false;
+    return completeCsv(dir / "metrics.csv", 1) && completeCsv(dir / "decisions.csv", 0) &&
+           completeCsv(dir / "collisions.csv", 0);
   } catch (const std::exception&) {
     return false;
   }
@@ -43,16 +69,22 @@ SweepSummary runSweep(const ExperimentSpec& spec, const std::filesystem::path& o
                       const std::function<void(const std::string&)>& progress) {
   if (jobs < 1) throw std::invalid_argument("--jobs: must be at least 1");
   const std::vector<SweepEpisode> episodes = expandExperiment(spec);
+  // Runs counted by earlier invocations on this folder. A manifest that exists but does not
+  // parse is an error: reading on would silently reset every count.
+  std::map<std::string, int> previous_runs;
+  const std::filesystem::path manifest = out_dir / "sweep.json";
+  if (std::filesystem::exists(manifest)) {
+    try {
+      const auto j = nlohmann::json::parse(readFile(manifest));
+      for (const auto& e : j.at("episodes")) previous_runs[e.at("id")] = e.at("runs").get<int>();
+    } catch (const std::exception& e) {
+      throw std::invalid_argument(manifest.string() + ": not a sweep manifest (" + e.what() +
+                                  "); move it away to start the run counts afresh");
+    }
+  }
+
   ensureDirectory(out_dir / "episodes");
   writeFileAtomic(out_dir / "experiment.yaml", readFile(spec.file));
-
-  // Runs counted by earlier invocations on this folder.
-  std::map<std::string, int> previous_runs;
-  try {
-    const auto j = nlohmann::json::parse(readFile(out_dir / "sweep.json"));
-    for (const auto& e : j.at("episodes")) previous_runs[e.at("id")] = e.at("runs").get<int>();
-  } catch (const std::exception&) {
-  }
 
   SweepSummary summary;
   summary.total = int(episodes.size());

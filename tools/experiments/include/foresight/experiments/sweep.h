@@ -27,8 +27,10 @@ struct SweepSummary {
   std::vector<SweepEpisodeStatus> episodes;
 };
 
-/// True if `dir` holds a complete record (summary.json last written, parseable, with an
-/// outcome) whose config.yaml equals `config_yaml`.
+/// True if `dir` holds a complete record whose config.yaml equals `config_yaml`: summary.json
+/// (written last) parses and has an outcome, timing.json parses, and metrics.csv (with at least
+/// one row), decisions.csv and collisions.csv are whole (every row as wide as the header). Maps,
+/// snapshots and trajectory.csv are not required: committed study results do not keep them.
 bool validEpisodeRecord(const std::filesystem::path& dir, const std::string& config_yaml);
 
 /// Runs the sweep into `out_dir` (episodes/<id>/ with the record and log.txt, sweep.json,
