@@ -42,6 +42,16 @@ TEST(Experiment, FilesAreCheckedAndExpandToTheCrossProduct) {
   EXPECT_EQ(eps[0].config.ssc.network.weights, (tmp.path() / "w.pt").lexically_normal().string());
 
   EXPECT_NE(error(ok + "bogus: 1\n").find("e.yaml: bogus: unknown key"), std::string::npos);
+  // Episodes that would share a record folder (the sweep reported both done, report counted one
+  // record twice): a repeated seed, and scales equal to two decimals.
+  const std::string scenes = "approaches: [conventional]\ngain_sets: [conventional]\nduration_s: 30\n";
+  EXPECT_NE(error(scenes + "scenes: [{preset: house, seed: 2}]\nseeds: [1, 1]\n")
+                .find("two episodes would share the record folder 'conventional-conventional-house_2-s1'"),
+            std::string::npos);
+  EXPECT_NE(error(scenes + "scenes: [{preset: house, seed: 2, size_scale: 1.101},"
+                           " {preset: house, seed: 2, size_scale: 1.104}]\nseeds: [1]\n")
+                .find("house_2_x1.10-s1"),
+            std::string::npos);
   // Explicit groups instead of the cross product.
   writeFileAtomic(tmp.path() / "g.yaml",
                   "groups:\n  - {approach: conventional, gain_set: conventional}\n"

@@ -1,5 +1,7 @@
 #include "foresight/experiments/experiment.h"
 
+#include <map>
+
 #include <algorithm>
 
 #include <yaml-cpp/yaml.h>
@@ -241,6 +243,16 @@ std::vector<SweepEpisode> expandExperiment(const ExperimentSpec& spec) {
           out.push_back(std::move(e));
         }
       }
+    }
+  }
+  // Each episode writes the folder named by its id: two with one id would share a record.
+  std::map<std::string, size_t> first;
+  for (size_t i = 0; i < out.size(); ++i) {
+    if (!first.emplace(out[i].id, i).second) {
+      throw std::invalid_argument(
+          spec.file.string() + ": two episodes would share the record folder '" + out[i].id +
+          "': seeds, groups and variant names must be distinct, and scenes must differ in preset, "
+          "seed, size_scale (to two decimals) or file name");
     }
   }
   return out;
