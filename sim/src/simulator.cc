@@ -217,6 +217,27 @@ void Simulator::step() {
   in_contact_ = std::move(touching);
 }
 
+std::vector<int> Simulator::objectsTouchingVehicle() const {
+  struct Touching : btCollisionWorld::ContactResultCallback {
+    const btCollisionObject* vehicle = nullptr;
+    std::vector<int> ids;
+    btScalar addSingleResult(btManifoldPoint& p, const btCollisionObjectWrapper* a, int, int,
+                             const btCollisionObjectWrapper* b, int, int) override {
+      if (p.getDistance() < 0) {
+        const btCollisionObject* other =
+            a->getCollisionObject() == vehicle ? b->getCollisionObject() : a->getCollisionObject();
+        ids.push_back(other->getUserIndex());
+      }
+      return 0;
+    }
+  } cb;
+  cb.vehicle = world_->vehicle.get();
+  world_->world.contactTest(world_->vehicle.get(), cb);
+  std::sort(cb.ids.begin(), cb.ids.end());
+  cb.ids.erase(std::unique(cb.ids.begin(), cb.ids.end()), cb.ids.end());
+  return cb.ids;
+}
+
 void Simulator::advanceTo(double t) {
   while (!stopped_ && time_s_ + 0.5 * config_.physics_dt_s < t) step();
 }

@@ -5,9 +5,12 @@
 #include <cmath>
 
 #include "foresight/mapping/map_serialization.h"
+#include "foresight/io/scene_io.h"
+#include "foresight/pipeline/episode.h"
 #include "foresight/pipeline/perception.h"
 #include "foresight/pipeline/rate_schedule.h"
 #include "foresight/scenes/house_generator.h"
+#include "test_paths.h"
 
 namespace foresight {
 namespace {
@@ -61,6 +64,48 @@ TEST(Perception, EachStepRendersAndIntegratesExactlyAsAHandWrittenLoop) {
   EXPECT_GT(measured.layer().numBlocks(), 0u);
   EXPECT_EQ(serializeTsdfMap(measured), serializeTsdfMap(reference));
   EXPECT_EQ(perception.sscRuns(), 0);
+}
+
+TEST(Episode, AStartPoseTouchingGeometryIsRefusedBeforeItRuns) {
+  // Before: the episode ran, recorded "collision after 0.0 s" and exited 0.
+  ForesightConfig c;
+  c.scene.generator.preset = HousePreset::kApartment;
+  Scene scene = resolveScene(c.scene);
+  const SceneObject* wall = nullptr;
+  for (const auto& o : scene.objects) {
+    if (o.semantic_class == SemanticClass::kWall) wall = &o;
+  }
+  ASSERT_NE(wall, nullptr);
+  // 8.5 cm in front of a wall's long face at 1.2 m: outside every occupied voxel (the cube a
+  // surface passes through), inside the 0.1 m collision sphere.
+  Vec3d p = Vec3d::Constant(std::nan(""));
+  double best_area = 0;
+  const Aabb body = wall->mesh.bounds();
+  for (const auto& t : wall->mesh.triangles) {
+    const Vec3d a = wall->mesh.vertices[t[0]].cast<double>(), b = wall->mesh.vertices[t[1]].cast<double>(),
+                c3 = wall->mesh.vertices[t[2]].cast<double>();
+    const Vec3d cross = (b - a).cross(c3 - a);
+    const Vec3d n = cross.normalized();
+    if (std::abs(n.z()) > 1e-6 || cross.norm() <= best_area) continue;
+    Vec3d q = (a + b + c3) / 3.0 + 0.085 * n;
+    q.z() = 1.2;
+    if (body.contains(q)) q -= 2 * 0.085 * n;  // the side away from the wall's body
+    best_area = cross.norm();
+    p = q;
+  }
+  ASSERT_TRUE(p.allFinite());
+  scene.T_W_start.translation() = p;
+  test::TempDir tmp;
+  saveScene(scene, tmp.path() / "scene");
+  c.scene.file = (tmp.path() / "scene" / "scene.yaml").string();
+  const std::string message = test::invalidArgumentMessage([&] { Episode e(c); });
+  EXPECT_NE(message.find("the start pose"), std::string::npos) << message;
+  EXPECT_NE(message.find("touches '" + wall->name + "'"), std::string::npos) << message;
+  EXPECT_NE(message.find("simulator.vehicle.collision_radius_m"), std::string::npos) << message;
+  // The generated start is clear.
+  ForesightConfig ok;
+  ok.scene.generator.preset = HousePreset::kApartment;
+  EXPECT_NO_THROW(Episode e(ok));
 }
 
 }  // namespace

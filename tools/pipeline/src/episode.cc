@@ -14,6 +14,7 @@
 #include "foresight/io/image_io.h"
 #include "foresight/io/map_io.h"
 #include "foresight/io/map_snapshot.h"
+#include "foresight/io/record_text.h"
 #include "foresight/io/scene_io.h"
 #include "foresight/pipeline/coverage_curve.h"
 #include "foresight/pipeline/perception.h"
@@ -75,6 +76,19 @@ Episode::Episode(const ForesightConfig& config) : config_(config), s_(std::make_
   s.planner = std::make_unique<InformativePlanner>(config_.effectivePlanner(),
                                                    config_.camera.intrinsics, config_.seed);
   s.sim = std::make_unique<Simulator>(s.scene, config_.simulator, s.scene.T_W_start);
+  // An episode that would collide at t = 0 measures nothing: refuse it before it runs.
+  if (const std::vector<int> touching = s.sim->objectsTouchingVehicle(); !touching.empty()) {
+    const Vec3d p = s.scene.T_W_start.translation();
+    const int id = touching.front();
+    const std::string name = id >= 0 && size_t(id) < s.scene.objects.size()
+                                 ? "'" + s.scene.objects[size_t(id)].name + "'"
+                                 : "the scene";
+    throw std::invalid_argument(
+        "scene '" + s.scene.name + "': the start pose (" + io::fixed(p.x(), 2) + ", " +
+        io::fixed(p.y(), 2) + ", " + io::fixed(p.z(), 2) + ") touches " + name + " within " +
+        "simulator.vehicle.collision_radius_m = " + io::fixed(config_.simulator.vehicle.collision_radius_m, 2) +
+        " m: move the start or choose a smaller radius");
+  }
   std::vector<PredictedMap*> predicted;
   if (s.predicted) predicted.push_back(s.predicted.get());
   s.perception = std::make_unique<Perception>(s.scene, config_, s.measured.get(),

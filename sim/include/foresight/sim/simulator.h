@@ -71,6 +71,9 @@ class Simulator {
   Transform T_W_B() const;
   const Eigen::Vector4d& rotorSpeeds() const { return rotor_speeds_; }
   const std::vector<CollisionEvent>& collisions() const { return collisions_; }
+  /// Indices of the scene objects the vehicle's collision sphere penetrates where it stands now
+  /// (a contact test, no step): an episode whose start pose touches geometry is refused.
+  std::vector<int> objectsTouchingVehicle() const;
   /// Steps in which the controller or physics produced a non-finite value (then held level).
   int numericalWarnings() const { return numerical_warnings_; }
   const SimulatorConfig& config() const { return config_; }
