@@ -58,6 +58,10 @@ TEST(Config, WrongTypesAndRangesAreNamed) {
             std::string::npos);
   EXPECT_NE(errorOf("camera:\n  mount_position_m: [1, 2]\n").find("a list of 3 numbers"),
             std::string::npos);
+  EXPECT_NE(errorOf("camera:\n  mount_position_m: [0.3, 0, 1e308]\n")
+                .find("cfg.yaml: camera.mount_position_m[2]: got 1e+308, allowed [-1, 1]"),
+            std::string::npos)
+      << errorOf("camera:\n  mount_position_m: [0.3, 0, 1e308]\n");
   EXPECT_NE(errorOf("camera:\n  rate_hz: .nan\n").find("camera.rate_hz"), std::string::npos);
   EXPECT_NE(errorOf("camera: [1, 2]\n").find("camera: expected a mapping"), std::string::npos);
   EXPECT_NE(errorOf("camera:\n  width: [\n").find("cfg.yaml: not valid YAML"), std::string::npos);

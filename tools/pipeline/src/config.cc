@@ -145,6 +145,11 @@ void visitFields(A& a, RgbdCameraConfig& c) {
     requireInRange(r.file() + ": " + r.field("hfov_deg"), hfov_deg, 10.0, 170.0);
     requireInRange(r.file() + ": " + r.field("width"), width, 8, 8192);
     requireInRange(r.file() + ": " + r.field("height"), height, 8, 8192);
+    // On the vehicle: a mount metres away (or at 1e308) rendered from a point the body never is.
+    for (int k = 0; k < 3; ++k) {
+      requireInRange(r.file() + ": " + r.field("mount_position_m") + "[" + std::to_string(k) + "]",
+                     position[k], -1.0, 1.0);
+    }
     c.intrinsics = CameraIntrinsics::fromHorizontalFov(width, height, hfov_deg * kDeg);
     c.T_B_C = mountFrom(position, rpy_deg);
   }
