@@ -8,6 +8,7 @@
 #include <unordered_set>
 
 #include "foresight/common/check.h"
+#include "foresight/mapping/block_layer.h"
 #include "foresight/mapping/voxel_ray.h"
 
 namespace foresight {
@@ -84,9 +85,8 @@ std::optional<FrontierRoute> routeToFrontier(const MapView& view, const Vec3d& f
   const int start = grid.index(grid.nearest(from));
   grid.setFree(start);  // the vehicle is there; its first leg is checked from `from` itself
   // Frontier: a traversable cell that looks into unknown space (FrontierRouteConfig::sight_m).
-  // Probing fixed distances beside the checked sphere (an earlier rule) found nothing at real
-  // map boundaries: the free space a camera carves ends raggedly, ray by ray, and cells whose
-  // whole sphere is FREE stand back from it by more than the probe.
+  // An earlier rule probed fixed distances past the checked sphere, which called the unknown
+  // inside and behind every wall a frontier; a line of sight stops at the wall.
   MapViewReader reader(view);
   const double voxel = view.voxelSizeM();
   // Walks the 8 horizontal lines of sight from `p` until a surface or sight_m, calling
@@ -187,12 +187,9 @@ std::optional<FrontierRoute> routeToFrontier(const MapView& view, const Vec3d& f
     bool done_before = false;
     for (const Vec3d& r : reached) done_before |= (r - g).norm() < config.reached_radius_m;
     if (done_before) continue;
-    std::unordered_set<int64_t> unknown;
+    std::unordered_set<Vec3i, BlockIndexHash> unknown;
     for (int m : members) {
-      look(grid.center(grid.cellOf(m)), false, [&](const Vec3i& v) {
-        unknown.insert((int64_t(v.x() & 0x1fffff) << 42) | (int64_t(v.y() & 0x1fffff) << 21) |
-                       int64_t(v.z() & 0x1fffff));
-      });
+      look(grid.center(grid.cellOf(m)), false, [&](const Vec3i& v) { unknown.insert(v); });
     }
     const double score = double(unknown.size()) / (1.0 + dist[size_t(goal)]);
     if (score > best_score) {
