@@ -133,6 +133,20 @@ VoxelOccupancy voxelizeScene(const Scene& scene, double voxel_size_m) {
   VoxelOccupancy occ;
   occ.voxel_size_m = voxel_size_m;
   occ.box = VoxelBox::covering(scene.bounds, voxel_size_m);
+  // Dense boxes: their size is checked before they are allocated (a 400 m floor at 5 cm needed
+  // minutes and gigabytes).
+  auto refuseHuge = [&](const VoxelBox& b, const std::string& what) {
+    if ((b.dims.array() > 0).all() &&
+        double(b.dims.x()) * double(b.dims.y()) * double(b.dims.z()) <= double(kMaxGroundTruthVoxels)) {
+      return;
+    }
+    throwInvalid("scene '" + scene.name + "' " + what,
+                 "needs " + std::to_string(b.dims.x()) + " x " + std::to_string(b.dims.y()) + " x " +
+                     std::to_string(b.dims.z()) + " ground-truth voxels of " +
+                     std::to_string(voxel_size_m) + " m, more than the limit of " +
+                     std::to_string(kMaxGroundTruthVoxels));
+  };
+  refuseHuge(occ.box, "bounds");
   occ.occupied.assign(size_t(occ.box.count()), 0);
   occ.label.assign(size_t(occ.box.count()), uint8_t(SemanticClass::kEmpty));
   for (const auto& object : scene.objects) {
@@ -140,6 +154,7 @@ VoxelOccupancy voxelizeScene(const Scene& scene, double voxel_size_m) {
     VoxelBox ob = VoxelBox::covering(object.mesh.bounds(), voxel_size_m);
     ob.origin -= Vec3i::Ones();
     ob.dims += Vec3i::Constant(2);
+    refuseHuge(ob, "object '" + object.name + "'");
     std::vector<uint8_t> mask(size_t(ob.count()), 0);
     rasterizeSurface(object.mesh, ob, voxel_size_m, &mask);
     if (object.closed) {

@@ -46,6 +46,16 @@ void Scene::validate() const {
       if (!o.mesh.vertices[i].allFinite()) {
         throwInvalid(field, "vertex " + std::to_string(i) + " is not finite");
       }
+      if ((o.mesh.vertices[i].array().abs() > float(kMaxSceneCoordinateM)).any()) {
+        throwInvalid(field, "vertex " + std::to_string(i) + " lies farther than " +
+                                std::to_string(int(kMaxSceneCoordinateM)) + " m from the origin on an axis (the limit)");
+      }
+    }
+    const Aabb mesh_bounds = o.mesh.bounds();
+    const Vec3d extent = mesh_bounds.max - mesh_bounds.min;
+    if ((extent.array() > kMaxSceneExtentM).any()) {
+      throwInvalid(field, "spans more than " + std::to_string(int(kMaxSceneExtentM)) +
+                              " m on an axis (the limit of a scene)");
     }
     const int n = int(o.mesh.vertices.size());
     for (size_t i = 0; i < o.mesh.triangles.size(); ++i) {
@@ -68,6 +78,16 @@ void Scene::validate() const {
     }
   }
   if (bounds.empty()) throwInvalid("scene '" + name + "' bounds", "are empty");
+  if (!bounds.min.allFinite() || !bounds.max.allFinite() ||
+      ((bounds.max - bounds.min).array() > kMaxSceneExtentM).any()) {
+    throwInvalid("scene '" + name + "' bounds", "span more than " + std::to_string(int(kMaxSceneExtentM)) +
+                                                 " m on an axis (the limit) or are not finite");
+  }
+  if (triangleCount() > kMaxSceneTriangles) {
+    throwInvalid("scene '" + name + "'", "has " + std::to_string(triangleCount()) +
+                                         " triangles, more than the limit of " +
+                                         std::to_string(kMaxSceneTriangles));
+  }
   if (!T_W_start.matrix().allFinite()) throwInvalid("scene '" + name + "' start", "is not finite");
   if (!bounds.contains(T_W_start.translation())) {
     throwInvalid("scene '" + name + "' start", "lies outside the scene bounds");

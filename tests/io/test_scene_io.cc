@@ -98,6 +98,43 @@ TEST(SceneIo, ImportsPlyAsOneObject) {
   EXPECT_EQ(s.objects[0].semantic_class, SemanticClass::kChair);
 }
 
+// Each of these crashed (segfault) or hung inside assimp's PLY reader; through the scene files
+// they must be errors naming the file.
+TEST(SceneIo, MalformedPlyScenesAreErrorsNotCrashesOrHangs) {
+  test::TempDir tmp;
+  const Scene a = generateHouse(HouseGeneratorConfig{HousePreset::kApartment}, 3);
+  saveScene(a, tmp.path() / "s");
+  std::string yaml = readFile(tmp.path() / "s" / "scene.yaml");
+  yaml.replace(yaml.find("mesh: scene.obj"), 15, "mesh: one.ply");
+  write(tmp.path() / "s" / "scene.yaml", yaml);
+  std::string header = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+                       "property float y\nproperty float z\nelement face 1\n"
+                       "property list uchar int vertex_indices\nend_header\n";
+  auto binary = [](std::vector<float> v, std::vector<int> f) {
+    std::string s;
+    s.append(reinterpret_cast<const char*>(v.data()), v.size() * 4);
+    s.push_back(char(f.size()));
+    s.append(reinterpret_cast<const char*>(f.data()), f.size() * 4);
+    return s;
+  };
+  const std::string body = binary({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 2});
+  std::string many = header;
+  many.replace(many.find("vertex 3"), 8, "vertex 3000000");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"ply\nformat binary_little_endian 1.0\nelem", "no 'end_header' line"},
+      {header + body.substr(0, 20), "(truncated"},
+      {many + body, "the header's element counts need at least"},
+      {header + binary({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, -7, 2}), "face 0 indexes vertex -7"},
+      {header + binary({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 99999999}), "indexes vertex 99999999"},
+  };
+  for (const auto& [bytes, expected] : cases) {
+    write(tmp.path() / "s" / "one.ply", bytes);
+    const std::string e = errorOf([&] { loadScene(tmp.path() / "s"); });
+    EXPECT_NE(e.find("one.ply: "), std::string::npos) << e;
+    EXPECT_NE(e.find(expected), std::string::npos) << "expected '" << expected << "' in: " << e;
+  }
+}
+
 TEST(SceneIo, BadMeshesAndLabelsAreReportedByName) {
   test::TempDir tmp;
   const fs::path obj = tmp.path() / "m.obj", labels = tmp.path() / "l.json";
@@ -128,6 +165,16 @@ TEST(SceneIo, BadMeshesAndLabelsAreReportedByName) {
   write(labels, R"({"objects": {"bad": "table"}})");
   e = errorOf(import);
   EXPECT_NE(e.find("m.obj: object 'bad': vertex 2 is not finite"), std::string::npos) << e;
+
+  // Documented limits: a 1e30 coordinate (once a signed overflow and bad_alloc in the ground
+  // truth) and a 400 m floor (140 s of voxelising) are refused.
+  write(obj, "o bad\nv 0 0 0\nv 1 0 0\nv 1e30 1 0\nf 1 2 3\n");
+  e = errorOf(import);
+  EXPECT_NE(e.find("m.obj: object 'bad': vertex 2 lies farther than 10000 m from the origin"),
+            std::string::npos) << e;
+  write(obj, "o bad\nv 0 0 0\nv 400 0 0\nv 400 400 0\nf 1 2 3\n");
+  e = errorOf(import);
+  EXPECT_NE(e.find("m.obj: object 'bad': spans more than 200 m on an axis"), std::string::npos) << e;
 
   // assimp reads "nan" as 0: the triangle collapses, which validation reports.
   write(obj, "o bad\nv 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n");

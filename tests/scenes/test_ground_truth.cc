@@ -7,6 +7,7 @@
 #include "foresight/common/random.h"
 #include "foresight/scenes/ground_truth.h"
 #include "foresight/scenes/primitives.h"
+#include "test_paths.h"
 
 namespace foresight {
 namespace {
@@ -58,6 +59,18 @@ TEST(Voxelize, GridAlignedBoxGivesExactCount) {
   EXPECT_FALSE(occ.isOccupied(Vec3i(6, 4, 2))) << "a face on a voxel boundary occupies one side only";
   EXPECT_FALSE(occ.isOccupied(Vec3i(1, 1, 0)));
   EXPECT_EQ(occ.label[occ.box.linear(Vec3i(3, 2, 1))], uint8_t(SemanticClass::kFurniture));
+}
+
+TEST(Voxelize, ABoxTooLargeToVoxeliseIsRefusedBeforeItIsAllocated) {
+  // 150 m cubes pass the scene's extent limit but need 2.7e10 voxels of 5 cm.
+  const Aabb big = box(Vec3d::Zero(), Vec3d::Constant(150));
+  std::string e = test::invalidArgumentMessage(
+      [&] { voxelizeScene(sceneOf({object("box", makeBox(box(Vec3d::Zero(), Vec3d::Ones())))}, big), 0.05); });
+  EXPECT_NE(e.find("scene 'analytic' bounds: needs 3001 x 3001 x 3001 ground-truth voxels"), std::string::npos) << e;
+  e = test::invalidArgumentMessage([&] {
+    voxelizeScene(sceneOf({object("slab", makeBox(big))}, box(Vec3d::Zero(), Vec3d::Ones())), 0.05);
+  });
+  EXPECT_NE(e.find("object 'slab': needs"), std::string::npos) << e;
 }
 
 TEST(Voxelize, RandomOffGridBoxesGiveExactSolidAndShellCounts) {

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "foresight/common/atomic_file.h"
+#include "foresight/io/ply_reader.h"
 #include "foresight/io/yaml_reader.h"
 
 namespace foresight {
@@ -214,6 +215,11 @@ std::vector<std::pair<std::string, TriangleMesh>> readMeshes(const fs::path& pat
                                 "', allowed: .obj, .ply");
   }
   if (!fs::exists(path)) throw std::invalid_argument(where + ": file does not exist");
+  if (ext == ".ply" || ext == ".PLY") {
+    // assimp's PLY reader trusts the header's counts (crashes and a hang on malformed files):
+    // PLY goes through the project's strict, size-bounded reader. One file = one object.
+    return {{path.stem().string(), io::readPly(path)}};
+  }
   Assimp::Importer importer;
   const aiScene* ai = importer.ReadFile(path.string(), aiProcess_Triangulate |
                                                            aiProcess_JoinIdenticalVertices);

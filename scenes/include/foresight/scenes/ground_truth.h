@@ -30,7 +30,10 @@ struct VoxelOccupancy {
 /// Voxelises every object of `scene` inside the voxels covering `scene.bounds`. Where objects
 /// share a voxel, the one listed later in the scene wins the label (generated scenes list
 /// structure first, then furniture, then small objects on it).
+/// Throws std::invalid_argument naming the scene when its box, or an object's, needs more than
+/// kMaxGroundTruthVoxels voxels (a documented limit: ~2 bytes each).
 VoxelOccupancy voxelizeScene(const Scene& scene, double voxel_size_m);
+inline constexpr int64_t kMaxGroundTruthVoxels = 400'000'000;
 
 enum class Explorable : uint8_t { kNo = 0, kFree = 1, kOccupied = 2 };
 

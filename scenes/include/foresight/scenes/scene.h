@@ -53,6 +53,13 @@ struct Door {
   int room_b = -1;
 };
 
+/// Documented limits of a scene (generated homes stay far inside them: large_flat is ~32 x 22 x
+/// 3 m with ~60k triangles). They bound the ground truth's dense voxel boxes and keep float
+/// coordinates at millimetre precision.
+inline constexpr double kMaxSceneExtentM = 200.0;      ///< per axis, of the bounds and each mesh
+inline constexpr double kMaxSceneCoordinateM = 10000.0;  ///< |x|, |y|, |z| of every vertex
+inline constexpr size_t kMaxSceneTriangles = 20'000'000;
+
 struct Scene {
   std::string name;
   std::vector<SceneObject> objects;
@@ -68,7 +75,7 @@ struct Scene {
   Aabb meshBounds() const;
   /// Throws std::invalid_argument naming the object and the problem: no objects, an empty mesh,
   /// a non-finite vertex, a triangle index out of range, only zero-area triangles, a
-  /// start outside the bounds.
+  /// start outside the bounds, or a limit above exceeded.
   void validate() const;
 };
 

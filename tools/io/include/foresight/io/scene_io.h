@@ -1,7 +1,7 @@
 #pragma once
 /// Scene files: a folder with scene.yaml (bounds, start, rooms, doors), the mesh as OBJ (one
 /// `o` group per object), labels.json (object name -> class, colour, closed) and a coloured PLY
-/// for viewers. Meshes are read through assimp (OBJ and PLY).
+/// for viewers. OBJ is read through assimp, PLY by the project's strict reader (io/ply_reader.h).
 #include <filesystem>
 #include <optional>
 
