@@ -156,6 +156,17 @@ TEST(SceneIo, BadMeshesAndLabelsAreReportedByName) {
   e = errorOf(import);
   EXPECT_NE(e.find("objects.sofa: no object of that name"), std::string::npos) << e;
 
+  write(labels, R"({"objects": {"table_top": "table", "lamp": "objects", "lamp": "sofa"}})");
+  e = errorOf(import);
+  EXPECT_NE(e.find("l.json: objects.lamp: the key is written twice"), std::string::npos) << e;
+  write(labels, R"({"objects": {"table_top": {"class": "table", "class": "sofa"}, "lamp": "objects"}})");
+  e = errorOf(import);
+  EXPECT_NE(e.find("l.json: objects.table_top.class: the key is written twice"), std::string::npos) << e;
+  write(labels, R"({"objects": {"table_top": {"class": "table", "color": [1, 2, 256]}, "lamp": "objects"}})");
+  e = errorOf(import);
+  EXPECT_NE(e.find("l.json: objects.table_top.color: expected [r, g, b] integers in [0, 255]"),
+            std::string::npos) << e;
+
   write(labels, R"({"objects": )");
   e = errorOf(import);
   EXPECT_NE(e.find("l.json: not valid JSON"), std::string::npos) << e;

@@ -109,12 +109,15 @@ TEST(Config, SceneCompletionSectionIsReadAndChecked) {
             std::string::npos);
 }
 
-TEST(Config, RelativeWeightsAreFoundNextToTheConfigFile) {
+TEST(Config, RelativeWeightsAndSceneFilesAreFoundNextToTheConfigFile) {
   test::TempDir dir;
   std::filesystem::create_directories(dir.path() / "exp");
-  std::ofstream(dir.path() / "exp" / "c.yaml") << "ssc:\n  model: palnet\n  weights: ../models/w.pt\n";
+  std::ofstream(dir.path() / "exp" / "c.yaml")
+      << "ssc:\n  model: palnet\n  weights: ../models/w.pt\nscene:\n  file: homes/a/scene.yaml\n";
   const ForesightConfig c = loadConfig(dir.path() / "exp" / "c.yaml");
   EXPECT_EQ(c.ssc.network.weights, (dir.path() / "models" / "w.pt").string());
+  // Once resolved against the working folder, unlike the weights beside it.
+  EXPECT_EQ(c.scene.file, (dir.path() / "exp" / "homes" / "a" / "scene.yaml").string());
 }
 
 TEST(Config, WithoutAModelNoNetworkIsEverLoaded) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -147,11 +148,40 @@ struct LabelEntry {
   bool closed = true;
 };
 
+// nlohmann's parser keeps the last of a key written twice; a labels file that names one object
+// twice is refused instead, naming the key (the parse callback sees every key of every object).
+nlohmann::json parseWithoutDuplicateKeys(const std::string& text, const std::string& where) {
+  std::vector<std::set<std::string>> keys;
+  std::vector<std::string> path;
+  std::string last_key;
+  const nlohmann::json::parser_callback_t refuse = [&](int, nlohmann::json::parse_event_t event,
+                                                        nlohmann::json& parsed) {
+    using E = nlohmann::json::parse_event_t;
+    if (event == E::object_start) {
+      path.push_back(keys.empty() ? std::string() : last_key);
+      keys.emplace_back();
+    } else if (event == E::object_end) {
+      keys.pop_back();
+      path.pop_back();
+    } else if (event == E::key) {
+      last_key = parsed.get<std::string>();
+      if (!keys.back().insert(last_key).second) {
+        std::string field;
+        for (size_t i = 1; i < path.size(); ++i) field += path[i] + ".";
+        throw std::invalid_argument(where + ": " + field + last_key +
+                                    ": the key is written twice (each key may appear once)");
+      }
+    }
+    return true;
+  };
+  return nlohmann::json::parse(text, refuse);
+}
+
 std::map<std::string, LabelEntry> readLabels(const fs::path& path) {
   const std::string where = path.string();
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(readFile(path));
+    j = parseWithoutDuplicateKeys(readFile(path), where);
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(where + ": not valid JSON: " + e.what());
   } catch (const std::runtime_error& e) {

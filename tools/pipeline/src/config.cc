@@ -390,8 +390,11 @@ ForesightConfig parseConfig(const std::string& yaml_text, const std::string& sou
 
 ForesightConfig loadConfig(const std::filesystem::path& path) {
   ForesightConfig c = parseConfig(io::readConfigText(path), path.string());
-  // A weight file named relative to the config is found next to it, wherever the run starts.
-  c.ssc.network.weights = io::resolveAgainst(path.parent_path(), c.ssc.network.weights);
+  // A weight file or a scene named relative to the config is found next to it, wherever the
+  // run starts; made absolute, so that the config a record keeps still names the same files.
+  const std::filesystem::path dir = std::filesystem::absolute(path).parent_path();
+  c.ssc.network.weights = io::resolveAgainst(dir, c.ssc.network.weights);
+  c.scene.file = io::resolveAgainst(dir, c.scene.file);
   return c;
 }
 
