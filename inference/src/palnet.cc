@@ -13,6 +13,7 @@
 #include "foresight/inference/scene_completion_model.h"
 #include "model_factories.h"
 #include "palnet_module.h"
+#include "weight_archive.h"
 
 namespace foresight {
 namespace palnet {
@@ -114,6 +115,7 @@ c10::Dict<c10::IValue, c10::IValue> readTensorDict(const std::filesystem::path& 
   if (!in) throw std::invalid_argument(file.string() + ": cannot open the weight file");
   const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
                                 std::istreambuf_iterator<char>());
+  verifyZipArchive(std::string_view(bytes.data(), bytes.size()), file.string());
   c10::IValue value;
   try {
     value = torch::pickle_load(bytes);
@@ -162,6 +164,11 @@ void copyTensorsStrictly(const std::map<std::string, at::Tensor>& given,
     if (it->second.sizes() != target.sizes()) {
       throw std::invalid_argument(f + ": tensor '" + name + "' has shape " + shapeOf(it->second) +
                                   ", " + network + " expects " + shapeOf(target));
+    }
+    if (!torch::isfinite(it->second).all().item<bool>()) {
+      const int64_t bad = (~torch::isfinite(it->second)).sum().item<int64_t>();
+      throw std::invalid_argument(f + ": tensor '" + name + "' holds " + std::to_string(bad) +
+                                  " non-finite values (NaN or infinity)");
     }
     at::Tensor t = target;  // shares storage with the module's tensor
     t.copy_(it->second);

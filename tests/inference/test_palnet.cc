@@ -256,6 +256,43 @@ TEST(PalnetWeights, WrongArchitectureNamesTheTensor) {
       << shape;
   const std::string dtype = variant("", "fc12.bias", torch::zeros({12}, torch::kFloat64));
   EXPECT_NE(dtype.find("'fc12.bias' is Double, expected float32"), std::string::npos) << dtype;
+  // A NaN in one weight loaded and scored 0 with exit 0; now the tensor is named.
+  torch::Tensor bias = original.at("fc12.bias").toTensor().clone();
+  bias[3] = std::nan("");
+  const std::string nan = variant("fc12.bias", "fc12.bias", bias);
+  EXPECT_NE(nan.find("tensor 'fc12.bias' holds 1 non-finite values"), std::string::npos) << nan;
+}
+
+TEST(PalnetWeights, ADamagedArchiveIsCaughtByItsChecksums) {
+  test::TempDir dir;
+  c10::impl::GenericDict d(c10::StringType::get(), c10::TensorType::get());
+  d.insert("a", torch::full({4}, 1.0f));
+  std::vector<char> bytes = torch::pickle_save(d);
+  auto writeBytes = [&](const std::filesystem::path& p, const std::string& b) {
+    std::ofstream(p, std::ios::binary).write(b.data(), std::streamsize(b.size()));
+    return p;
+  };
+  const std::string good(bytes.begin(), bytes.end());
+  // libtorch itself reads a changed tensor byte without a word (the entry is stored raw).
+  std::string changed = good;
+  const std::string one("\x00\x00\x80\x3f", 4);
+  const size_t at = changed.find(one);
+  ASSERT_NE(at, std::string::npos);
+  changed[at + 3] = '\x40';  // 1.0f -> 2.0f
+  std::string e = loadError(writeBytes(dir.path() / "changed.pt", changed));
+  EXPECT_NE(e.find("changed.pt: damaged weight file (zip archive): entry '"), std::string::npos) << e;
+  EXPECT_NE(e.find("fails its CRC-32 check"), std::string::npos) << e;
+  e = loadError(writeBytes(dir.path() / "cut.pt", good.substr(0, good.size() - 30)));
+  EXPECT_NE(e.find("cut.pt: damaged weight file (zip archive): no end-of-central-directory"),
+            std::string::npos) << e;
+  // Every truncation is an error, never a crash.
+  for (size_t n = 4; n < good.size(); n += 7) {
+    EXPECT_NE(loadError(writeBytes(dir.path() / "t.pt", good.substr(0, n))).find("t.pt: "),
+              std::string::npos) << n;
+  }
+  // The untouched file passes the check and reaches the architecture check.
+  e = loadError(writeBytes(dir.path() / "good.pt", good));
+  EXPECT_NE(e.find("missing tensor"), std::string::npos) << e;
 }
 
 TEST(EvalSscCommand, ScoresPalnetOnAGeneratedHouseAndWritesItsTables) {
