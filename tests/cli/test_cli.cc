@@ -97,7 +97,7 @@ TEST(Cli, EvalSscNeedsAModelAndReadableWeights) {
       << r.output;
   // 'none' is a model for an episode, not for commands that score or time one: a user message,
   // not the internal check that aborted before.
-  for (const std::string cmd : {"eval-ssc --model none --weights x.pt --out " + out.string(),
+  for (const std::string& cmd : {"eval-ssc --model none --weights x.pt --out " + out.string(),
                                 std::string("bench ssc --model none --weights x.pt")}) {
     r = run(cmd);
     EXPECT_EQ(r.code, 2) << cmd;
@@ -160,6 +160,20 @@ TEST(Cli, MapBuildWritesTheMapAndMapInfoRejectsACorruptFile) {
   for (const char* f : {"config.yaml", "measured_map.fsmap", "measured_surface.ply", "map_metrics.json"}) {
     EXPECT_TRUE(std::filesystem::exists(tmp.path() / f)) << f;
   }
+  // A scene without rooms (an imported mesh) is refused before anything is written.
+  std::ofstream(tmp.path() / "box.obj") << "o crate\nv 0 0 0\nv 4 0 0\nv 0 4 0\nv 0 0 3\n"
+                                           "f 1 2 3\nf 1 2 4\nf 1 3 4\nf 2 3 4\n";
+  std::ofstream(tmp.path() / "box.json") << R"({"objects": {"crate": "objects"}})";
+  r = run("scene import " + (tmp.path() / "box.obj").string() + " --labels " +
+          (tmp.path() / "box.json").string() + " --start 3.5 3.5 2.5 --out " + (tmp.path() / "box").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = run("map build --scene " + (tmp.path() / "box").string() + " --frames 3 --out " +
+          (tmp.path() / "box_map").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("box: has no rooms, and map build loops the camera"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(tmp.path() / "box_map"));
+
   const auto map = tmp.path() / "measured_map.fsmap";
   r = run("map info " + map.string());
   EXPECT_EQ(r.code, 0) << r.output;

@@ -52,6 +52,14 @@ void registerMapCommands(CLI::App& app, Action* run) {
       *run = [=] {
         const ForesightConfig c = resolveConfig(*opts);
         const Scene scene = resolveScene(c.scene);
+        if (scene.rooms.empty()) {
+          // The loop circles the first room; without one it circled the bounds and usually saw
+          // nothing (an empty map and NaN metrics, exit 0).
+          throw std::invalid_argument(
+              (c.scene.file.empty() ? "scene '" + scene.name + "'" : c.scene.file) +
+              ": has no rooms, and map build loops the camera through the first room (an "
+              "imported mesh has none: use explore, which flies from the start pose)");
+        }
         const GroundTruth gt = computeGroundTruth(scene, c.ground_truth);
         const RgbdCamera camera(scene, c.camera);
         TsdfMap tsdf(c.mapping.mapConfig(c.ground_truth.voxel_size_m));
@@ -61,6 +69,11 @@ void registerMapCommands(CLI::App& app, Action* run) {
         for (size_t i = 0; i < poses.size(); ++i) {
           camera.renderInto(poses[i], c.seed, i, &frame);
           integrator.integrate(frame, &tsdf);
+        }
+        if (tsdf.observedVoxelCount() == 0) {
+          throw std::invalid_argument("map build: the " + std::to_string(*frames) +
+                                      " frames observed no voxel (the first room's loop sees "
+                                      "nothing within camera.max_depth_m); nothing written");
         }
         // Scored with the ground truth's occupied rule (the planner's is one voxel thick).
         const MapMetrics m = computeMapMetrics(
