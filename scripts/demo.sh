@@ -13,4 +13,4 @@ cli="$root/build/tools/cli/foresight"
 "$cli" scene generate --config "$root/config/default.yaml" --out "$out/scene"
 "$cli" render --config "$root/config/default.yaml" --scene "$out/scene" --out "$out"
 "$cli" explore --config "$root/config/approaches/conservative_ssc_gain.yaml" --scene "$out/scene" \
-  --out "$out/episode"
+  --out "$out/episode" --force

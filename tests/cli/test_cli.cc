@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <set>
 
 #include "foresight/common/atomic_file.h"
 #include "cli/cli_runner.h"
@@ -140,6 +141,42 @@ TEST(Cli, ExploreWritesTheRecord) {
     EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
   }
   EXPECT_NE(readFile(out / "summary.json").find("\"outcome\": \"completed\""), std::string::npos);
+  const std::string summary = readFile(out / "summary.json");
+
+  // A second run into the same folder is refused before it simulates, the record intact.
+  auto again = run("explore --preset apartment --duration 3 --seed 2 --out " + out.string());
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.output.find("--out: " + out.string() + " already holds a record (summary.json); "
+                              "pass --force"),
+            std::string::npos) << again.output;
+  EXPECT_EQ(readFile(out / "summary.json"), summary);
+  // With --force the old run's files go, even those the new run does not write (no predictor
+  // here: an old predicted map would have stayed); files that are not the record's stay.
+  writeFileAtomic(out / "predicted_map.ply", "old");
+  writeFileAtomic(out / "snapshot_predicted.png", "old");
+  writeFileAtomic(out / "notes.txt", "mine");
+  again = run("explore --preset apartment --duration 3 --seed 2 --force --out " + out.string());
+  ASSERT_EQ(again.code, 0) << again.output;
+  EXPECT_FALSE(std::filesystem::exists(out / "predicted_map.ply"));
+  EXPECT_FALSE(std::filesystem::exists(out / "snapshot_predicted.png"));
+  EXPECT_EQ(readFile(out / "notes.txt"), "mine");
+  EXPECT_NE(readFile(out / "summary.json"), summary);
+  std::set<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(out)) files.insert(e.path().filename());
+  const std::set<std::string> expected = {
+      "notes.txt", "config.yaml", "summary.json", "metrics.csv", "trajectory.csv",
+      "collisions.csv", "decisions.csv", "timing.json", "measured_map.fsmap",
+      "measured_surface.ply", "snapshot_explorable.png", "snapshot_scene.png",
+      "snapshot_measured.png"};
+  EXPECT_EQ(files, expected);
+
+  // An --out that cannot be written is found before 900 simulated seconds, not after.
+  const auto blocked = out / "notes.txt" / "ep";
+  again = run("explore --preset apartment --duration 900 --out " + blocked.string());
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.output.find("--out: " + blocked.string() + " cannot take the record"),
+            std::string::npos) << again.output;
+  EXPECT_EQ(again.output.find("real-time factor"), std::string::npos) << "it must not simulate";
 }
 
 TEST(Cli, RenderWritesFrameAndSnapshots) {

@@ -53,11 +53,14 @@ void registerExploreCommands(CLI::App& app, Action* run) {
     auto o = std::make_shared<ExploreOptions>();
     auto out = std::make_shared<std::string>();
     addExploreOptions(cmd, o.get());
+    auto force = std::make_shared<bool>(false);
     cmd->add_option("--out", *out, "record folder")->required();
+    cmd->add_flag("--force", *force, "replace a record already in --out (its files only)");
     cmd->callback([=] {
       *run = [=] {
         const ForesightConfig c = resolveExplore(*o);
         Episode episode(c);
+        prepareRecordFolder(*out, *force, "--out");
         const EpisodeResult r = episode.run(printLine);
         episode.writeRecord(*out, r);
         std::printf("%s after %.1f s simulated (%.1f s wall, %.1fx real time): coverage %.3f, "

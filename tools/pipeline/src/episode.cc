@@ -281,9 +281,45 @@ std::string episodeSummaryJson(const ForesightConfig& c, const EpisodeResult& r,
   return j.dump(2) + "\n";
 }
 
+const std::vector<std::string>& recordFileNames() {
+  static const std::vector<std::string> names = {
+      "summary.json",  // first: without it the folder holds no complete record
+      "config.yaml", "metrics.csv", "trajectory.csv", "collisions.csv", "decisions.csv",
+      "timing.json", "measured_map.fsmap", "measured_surface.ply", "predicted_map.ply",
+      "snapshot_explorable.png", "snapshot_scene.png", "snapshot_measured.png",
+      "snapshot_predicted.png"};
+  return names;
+}
+
+void prepareRecordFolder(const std::filesystem::path& dir, bool replace, const std::string& option) {
+  namespace fs = std::filesystem;
+  const std::string where = option + ": " + dir.string();
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+    throw std::invalid_argument(where + " exists and is not a folder");
+  }
+  if (!replace) {
+    for (const std::string& name : recordFileNames()) {
+      if (fs::exists(dir / name, ec)) {
+        throw std::invalid_argument(where + " already holds a record (" + name +
+                                    "); pass --force to replace it, or choose another folder");
+      }
+    }
+  }
+  try {
+    ensureDirectory(dir);
+    // A probe written and removed now, not an hour of simulation that cannot be saved.
+    writeFileAtomic(dir / ".foresight-write-probe", "");
+    fs::remove(dir / ".foresight-write-probe");
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument(where + " cannot take the record: " + e.what());
+  }
+}
+
 void Episode::writeRecord(const std::filesystem::path& dir, const EpisodeResult& r) const {
   const State& s = *s_;
   ensureDirectory(dir);
+  for (const std::string& name : recordFileNames()) std::filesystem::remove(dir / name);
   writeFileAtomic(dir / "config.yaml", configToYaml(config_));
   std::ostringstream m;
   m << "time_s,map," << io::metricsCsvColumns() << '\n';

@@ -74,7 +74,9 @@ class Episode {
   EpisodeResult run(const std::function<void(const std::string&)>& progress = {});
 
   /// Writes the record of DESIGN.md §11 into `dir`: config.yaml, summary.json, metrics.csv,
-  /// trajectory.csv, collisions.csv, timing.json, the final maps and the snapshots.
+  /// trajectory.csv, collisions.csv, timing.json, the final maps and the snapshots. Record
+  /// files of an earlier run in `dir` are removed first (summary.json first of all), so the
+  /// folder never mixes two runs; other files are kept.
   void writeRecord(const std::filesystem::path& dir, const EpisodeResult& result) const;
 
   const ForesightConfig& config() const { return config_; }
@@ -84,6 +86,17 @@ class Episode {
   ForesightConfig config_;
   std::unique_ptr<State> s_;
 };
+
+/// The names of the files a record may hold (writeRecord writes a subset: the predicted map
+/// and its snapshot only with a predictor). The folder may hold others (a sweep's episode.yaml
+/// and log.txt), which are never touched.
+const std::vector<std::string>& recordFileNames();
+
+/// Checks, before an episode runs, that `dir` can take its record: `dir` is a folder or can be
+/// created as one, a file can be written in it, and it holds no record file of an earlier run
+/// unless `replace` (then writeRecord removes the old run's files, so none stays stale).
+/// Throws std::invalid_argument naming `option` and `dir`. Creates `dir` if it is missing.
+void prepareRecordFolder(const std::filesystem::path& dir, bool replace, const std::string& option);
 
 /// summary.json's content (deterministic: no wall-clock figures).
 std::string episodeSummaryJson(const ForesightConfig& config, const EpisodeResult& r,
