@@ -1,5 +1,6 @@
 #include "foresight/mapping/map_serialization.h"
 
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -101,18 +102,35 @@ TsdfMap deserializeTsdfMap(const std::string& bytes) {
     throw std::invalid_argument("block count exceeds the file size");
   }
   TsdfMap map(c);
+  // A valid checksum says the bytes are the writer's, not that the writer was sane: the content
+  // is checked as well (a hand-edited or foreign-built file).
+  const double block_m = c.voxel_size_m * kBlockSizeVoxels;
   for (uint64_t i = 0; i < n; ++i) {
     Vec3i b;
     b.x() = r.get<int32_t>("block index");
     b.y() = r.get<int32_t>("block index");
     b.z() = r.get<int32_t>("block index");
+    const std::string name = "block " + std::to_string(i) + " (" + std::to_string(b.x()) + ", " +
+                             std::to_string(b.y()) + ", " + std::to_string(b.z()) + ")";
+    if ((b.cast<double>().array().abs() * block_m > kMaxMapCoordinateM).any()) {
+      throw std::invalid_argument(name + " lies farther than " +
+                                  std::to_string(int(kMaxMapCoordinateM)) + " m from the origin");
+    }
+    if (map.layer().block(b)) throw std::invalid_argument(name + " appears twice");
     auto* block = map.layer().allocateBlock(b);
-    for (TsdfVoxel& v : block->voxels) {
+    for (int l = 0; l < kVoxelsPerBlock; ++l) {
+      TsdfVoxel& v = block->voxels[size_t(l)];
       v.distance = r.get<float>("voxels");
       v.weight = r.get<float>("voxels");
       v.color.r = r.get<uint8_t>("voxels");
       v.color.g = r.get<uint8_t>("voxels");
       v.color.b = r.get<uint8_t>("voxels");
+      if (!std::isfinite(v.distance) || !std::isfinite(v.weight) || v.weight < 0.0f) {
+        throw std::invalid_argument(name + " voxel " + std::to_string(l) + ": distance " +
+                                    std::to_string(v.distance) + ", weight " +
+                                    std::to_string(v.weight) +
+                                    " (both must be finite, the weight not negative)");
+      }
     }
   }
   if (r.pos() != body) throw std::invalid_argument("trailing bytes after the last block");

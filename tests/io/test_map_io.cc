@@ -42,7 +42,59 @@ TEST(MapIo, MapFileRoundTripsAndDamageIsNamed) {
             std::string::npos);
 }
 
-TEST(MapIo, SurfacePlyIsReadableByAssimp) {
+// The checksum over edited bytes, computed as the format's spec says (FNV-1a 64).
+void resum(std::string* bytes) {
+  uint64_t h = 0xcbf29ce484222325ull;
+  for (size_t i = 0; i + 8 < bytes->size(); ++i) {
+    h ^= uint8_t((*bytes)[i]);
+    h *= 0x100000001b3ull;
+  }
+  std::memcpy(bytes->data() + bytes->size() - 8, &h, 8);
+}
+
+TEST(MapIo, AFileWithAValidChecksumButImpossibleContentIsRefused) {
+  const TsdfMap m = handMap();
+  const std::string good = serializeTsdfMap(m);
+  std::string same = good;
+  resum(&same);
+  ASSERT_EQ(same, good) << "the test's checksum is the format's";
+  // Header: magic 8, version 4, four doubles 32, block count 8; then per block 3 int32 and
+  // kVoxelsPerBlock voxels of (float distance, float weight, 3 colour bytes).
+  const size_t first_block = 8 + 4 + 32 + 8, block_bytes = 12 + size_t(kVoxelsPerBlock) * 11;
+  ASSERT_GE(m.layer().numBlocks(), 2u);
+  auto edited = [&](const std::function<void(std::string*)>& edit) {
+    std::string b = good;
+    edit(&b);
+    resum(&b);
+    return test::invalidArgumentMessage([&] { deserializeTsdfMap(b); });
+  };
+  std::string e = edited([&](std::string* b) {  // block 1 gets block 0's index
+    std::memcpy(b->data() + first_block + block_bytes, b->data() + first_block, 12);
+  });
+  EXPECT_NE(e.find("block 1 ("), std::string::npos) << e;
+  EXPECT_NE(e.find(") appears twice"), std::string::npos) << e;
+  e = edited([&](std::string* b) {
+    const int32_t far = 2000000000;
+    std::memcpy(b->data() + first_block, &far, 4);
+  });
+  EXPECT_NE(e.find("block 0 (2000000000, "), std::string::npos) << e;
+  EXPECT_NE(e.find("lies farther than 10000 m from the origin"), std::string::npos) << e;
+  for (const float bad : {std::nanf(""), INFINITY, -1.0f}) {
+    e = edited([&](std::string* b) {  // voxel 5 of block 0: its weight (a negative distance is fine)
+      std::memcpy(b->data() + first_block + 12 + 5 * 11 + 4, &bad, 4);
+    });
+    EXPECT_NE(e.find("block 0 ("), std::string::npos) << e;
+    EXPECT_NE(e.find("voxel 5: distance"), std::string::npos) << e;
+    EXPECT_NE(e.find("(both must be finite, the weight not negative)"), std::string::npos) << e;
+  }
+  e = edited([&](std::string* b) {
+    const float nan = std::nanf("");
+    std::memcpy(b->data() + first_block + 12, &nan, 4);
+  });
+  EXPECT_NE(e.find("voxel 0: distance nan"), std::string::npos) << e;
+}
+
+TEST(MapIo, SurfacePlyIsReadableAsAScene) {
   test::TempDir tmp;
   ColoredTriangleMesh mesh;
   mesh.vertices = {Vec3f(0, 0, 0), Vec3f(1, 0, 0), Vec3f(0, 1, 0), Vec3f(1, 1, 0.5f)};

@@ -13,7 +13,12 @@ inline constexpr uint32_t kTsdfFormatVersion = 1;
 /// in sorted order, and an FNV-1a 64 checksum of everything before it.
 std::string serializeTsdfMap(const TsdfMap& map);
 
-/// Throws std::invalid_argument("<what is wrong>") for a wrong magic, version, size or checksum.
+/// Blocks of a map file lie within this distance of the origin on every axis.
+inline constexpr double kMaxMapCoordinateM = 10000.0;
+
+/// Throws std::invalid_argument("<what is wrong>") for a wrong magic, version, size or checksum,
+/// and for content no integrator writes: a block twice, a block beyond kMaxMapCoordinateM, a
+/// non-finite distance or weight, a negative weight.
 TsdfMap deserializeTsdfMap(const std::string& bytes);
 
 }  // namespace foresight
