@@ -22,7 +22,7 @@ foresight_test(test_render SOURCES render/test_offscreen_renderer.cc
                DEPS foresight::render foresight::sim)
 # The tools layer, one executable per target (tests/io, pipeline, experiments, studies, cli).
 foresight_test(test_io SOURCES io/test_scene_io.cc io/test_map_io.cc io/test_yaml_reader.cc
-               io/test_ply_reader.cc
+               io/test_ply_reader.cc io/test_plot.cc
                DEPS foresight::io)
 foresight_test(test_pipeline SOURCES pipeline/test_config.cc pipeline/test_perception.cc
                pipeline/test_coverage_curve.cc

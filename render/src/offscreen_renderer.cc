@@ -1,5 +1,7 @@
 #include "foresight/render/offscreen_renderer.h"
 
+#include <cstdlib>
+
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/osmesa.h>
 #include <GL/gl.h>
@@ -130,6 +132,10 @@ struct OffscreenRenderer::Impl {
 };
 
 OffscreenRenderer::OffscreenRenderer() : impl_(std::make_unique<Impl>()) {
+  // Mesa keeps compiled shaders in ~/.cache/mesa_shader_cache: a write outside every output
+  // folder, for a few shaders that compile in milliseconds. Off, unless the user chose.
+  setenv("MESA_SHADER_CACHE_DISABLE", "true", /*overwrite=*/0);
+  setenv("MESA_GLSL_CACHE_DISABLE", "true", /*overwrite=*/0);  // the name before Mesa 22
   const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
                          OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
                          OSMESA_CONTEXT_MINOR_VERSION, 3, 0};

@@ -52,6 +52,12 @@ TEST(Experiment, FilesAreCheckedAndExpandToTheCrossProduct) {
                            " {preset: house, seed: 2, size_scale: 1.104}]\nseeds: [1]\n")
                 .find("house_2_x1.10-s1"),
             std::string::npos);
+  // A variant name becomes a folder name and a plot label: a line break or a path is refused.
+  for (const std::string bad : {"\"a\\nsystem('x')\"", "\"../up\"", "\"..\"", "\"a b\""}) {
+    EXPECT_NE(error(scenes + "scenes: [{preset: house}]\nseeds: [1]\nvariants:\n  - {name: " + bad + "}\n")
+                  .find("variants[0].name: got '"),
+              std::string::npos) << bad;
+  }
   // Explicit groups instead of the cross product.
   writeFileAtomic(tmp.path() / "g.yaml",
                   "groups:\n  - {approach: conventional, gain_set: conventional}\n"

@@ -20,9 +20,9 @@ nlohmann::json sweepManifest(const std::filesystem::path& dir) {
   return nlohmann::json::parse(readFile(dir / "sweep.json"));
 }
 
-int run(const std::string& args, const std::filesystem::path& log) {
-  const std::string cmd = std::string(FORESIGHT_CLI_PATH) + " " + args + " > " + log.string() +
-                          " 2>&1";
+int run(const std::string& args, const std::filesystem::path& log, const std::string& env = "") {
+  const std::string cmd = env + std::string(FORESIGHT_CLI_PATH) + " " + args + " > " +
+                          log.string() + " 2>&1";
   return std::system(cmd.c_str());
 }
 
@@ -31,7 +31,14 @@ std::string smoke() { return (test::sourceDir() / "config/experiments/smoke.yaml
 TEST(Sweep, SmokeExperimentRunsEveryEpisodeAndReports) {
   test::TempDir tmp;
   const auto out = tmp.path() / "sweep";
-  ASSERT_EQ(run("sweep " + smoke() + " --jobs 2 --out " + out.string(), tmp.path() / "sweep.log"), 0)
+  // Nothing is written outside --out: a home and a temporary folder of their own stay empty
+  // (Mesa's shader cache went to ~/.cache, the report's gnuplot scripts to a shared /tmp).
+  const auto home = tmp.path() / "home", tmpdir = tmp.path() / "tmpdir";
+  std::filesystem::create_directories(home);
+  std::filesystem::create_directories(tmpdir);
+  const std::string env = "env -u XDG_CACHE_HOME -u MESA_SHADER_CACHE_DISABLE HOME=" +
+                          home.string() + " TMPDIR=" + tmpdir.string() + " ";
+  ASSERT_EQ(run("sweep " + smoke() + " --jobs 2 --out " + out.string(), tmp.path() / "sweep.log", env), 0)
       << readFile(tmp.path() / "sweep.log");
   const auto m = sweepManifest(out);
   ASSERT_EQ(m["episodes"].size(), 4u);
@@ -48,8 +55,13 @@ TEST(Sweep, SmokeExperimentRunsEveryEpisodeAndReports) {
             std::string::npos);
   const auto again = sweepManifest(out);
   for (const auto& e : again["episodes"]) EXPECT_EQ(e["runs"], 1) << e.dump();
-  ASSERT_EQ(run("report " + out.string(), tmp.path() / "report.log"), 0)
+  ASSERT_EQ(run("report " + out.string(), tmp.path() / "report.log", env), 0)
       << readFile(tmp.path() / "report.log");
+  for (const auto& dir : {home, tmpdir}) {
+    for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+      ADD_FAILURE() << "written outside --out: " << e.path();
+    }
+  }
   const std::string md = readFile(out / "report" / "report.md");
   EXPECT_NE(md.find("| conventional+conventional | 2 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| conservative+conventional | 2 |"), std::string::npos) << md;

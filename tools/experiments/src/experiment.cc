@@ -162,8 +162,11 @@ ExperimentSpec loadExperiment(const std::filesystem::path& file) {
     ExperimentVariant x;
     x.name.clear();
     v.read("name", &x.name);
-    if (x.name.empty() || x.name.find_first_of("/ ") != std::string::npos) {
-      v.fail("name", "a non-empty name without '/' or spaces");
+    // The name becomes part of folder names and plot labels: letters, digits, '_', '-', '.'.
+    if (x.name.empty() || x.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                                    "0123456789_-.") != std::string::npos ||
+        x.name == "." || x.name == "..") {
+      v.fail("name", "got '" + x.name + "', allowed: a non-empty name of letters, digits, '_', '-', '.'");
     }
     // A variant's overrides: its base_config file (a regime, config/regimes/), then its config.
     std::string variant_base;

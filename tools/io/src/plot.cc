@@ -5,18 +5,53 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include "foresight/common/atomic_file.h"
 
 namespace foresight {
 namespace {
 
-// gnuplot strings in single quotes: a quote is doubled.
+// gnuplot strings in single quotes: a quote is doubled, and a line break (which would end the
+// string and start a gnuplot command, `system(...)` included) becomes a space. Titles and
+// labels come from experiment files.
 std::string quoted(const std::string& s) {
   std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  for (char c : s) {
+    if (c == '\'') {
+      out += "''";
+    } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      out += ' ';
+    } else {
+      out += c;
+    }
+  }
   return out + "'";
+}
+
+// Runs gnuplot on `script` (an argument vector, no shell), its output into `log`; returns its
+// exit status, or -1 if it could not be started.
+int runGnuplot(const std::filesystem::path& script, const std::filesystem::path& log) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  std::string program = "gnuplot", path = script.string();
+  char* argv[] = {program.data(), path.data(), nullptr};
+  pid_t pid = 0;
+  const int started = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (started != 0) return -1;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return -1;
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 }  // namespace
@@ -99,26 +134,26 @@ void writePlotPng(const std::filesystem::path& png, const std::vector<PlotPanel>
   }
   s << "unset multiplot\nset output\n";
   ensureDirectory(png.parent_path().empty() ? std::filesystem::path(".") : png.parent_path());
-  const std::filesystem::path script =
-      std::filesystem::temp_directory_path() /
-      ("foresight_plot_" + std::to_string(getpid()) + ".gp");
-  writeFileAtomic(script, s.str());
-  const std::string log = script.string() + ".log";
-  auto shellQuoted = [](const std::string& x) {
-    std::string q = "'";
-    for (char c : x) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-  };
-  const std::string cmd =
-      "gnuplot " + shellQuoted(script.string()) + " > " + shellQuoted(log) + " 2>&1";
-  const int rc = std::system(cmd.c_str());
+  // The script and gnuplot's messages go in a private folder (mkdtemp: mode 0700, a name
+  // nobody can predict), removed after; nothing else is written outside the PNG's folder.
+  std::string work_name = (std::filesystem::temp_directory_path() / "foresight_plot_XXXXXX").string();
+  if (!mkdtemp(work_name.data())) {
+    throw std::runtime_error(png.string() + ": cannot create a temporary folder for gnuplot");
+  }
+  const std::filesystem::path work(work_name);
+  const std::filesystem::path script = work / "plot.gp", log = work / "gnuplot.log";
+  int rc = -1;
   std::string err;
-  {
+  try {
+    writeFileAtomic(script, s.str());
+    rc = runGnuplot(script, log);
     std::ifstream f(log);
     err.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+  } catch (...) {
+    std::filesystem::remove_all(work);
+    throw;
   }
-  std::filesystem::remove(script);
-  std::filesystem::remove(log);
+  std::filesystem::remove_all(work);
   if (rc != 0 || !std::filesystem::exists(tmp_png)) {
     std::filesystem::remove(tmp_png);
     throw std::runtime_error(png.string() + ": gnuplot failed (is gnuplot-nox installed? " +
