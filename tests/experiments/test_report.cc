@@ -133,6 +133,44 @@ TEST(ReportStatistics, SyntheticSweepGivesTheHandComputedTables) {
   const std::string cot = readFile(d / "report" / "coverage_over_time.csv");
   EXPECT_NE(cot.find("conventional+conventional,30.000,3,0.500000,"), std::string::npos) << cot;
 }
+// Damaged sweep folders: each is an error naming the file and the field, not a bare "stod",
+// a JSON type error, or a read outside the sweep folder.
+TEST(ReportStatistics, DamagedRecordsAreErrorsNamingTheFileAndField) {
+  test::TempDir tmp;
+  const auto& d = tmp.path();
+  auto sweep = [&](const std::string& extra, const std::string& folder = "episodes/a1") {
+    writeFileAtomic(d / "sweep.json",
+                    "{\"episodes\": [{\"id\": \"a1\", \"approach\": \"conventional\", "
+                    "\"gain_set\": \"conventional\", \"scene\": \"house_1\", \"seed\": 1, "
+                    "\"status\": \"done\", \"folder\": \"" + folder + "\"" + extra + "}]}\n");
+  };
+  auto error = [&] { return test::invalidArgumentMessage([&] { loadSweepRuns(d); }); };
+  writeRun(d / "episodes/a1", {0.1, 0.4, 0.5}, 0, 10);
+  sweep("");
+  ASSERT_EQ(loadSweepRuns(d).size(), 1u);
+
+  sweep("", "../../etc");
+  EXPECT_NE(error().find("sweep.json: episodes[0].folder: got '../../etc', expected 'episodes/a1'"),
+            std::string::npos) << error();
+  sweep(", \"seed\": \"one\"");
+  EXPECT_NE(error().find("sweep.json: episodes[0]: [json.exception"), std::string::npos) << error();
+
+  sweep("");
+  std::string metrics = readFile(d / "episodes/a1/metrics.csv");
+  const std::string original = metrics;
+  metrics.replace(metrics.find(",0.99,"), 6, ",0.9x,");
+  writeFileAtomic(d / "episodes/a1/metrics.csv", metrics);
+  EXPECT_NE(error().find("metrics.csv: row 2, column precision_free: '0.9x' is not a number"),
+            std::string::npos) << error();
+  writeFileAtomic(d / "episodes/a1/metrics.csv", original);
+
+  std::string summary = readFile(d / "episodes/a1/summary.json");
+  summary.replace(summary.find("\"path_length_m\": "), 17, "\"path_length_m\": \"far\", \"x\": ");
+  writeFileAtomic(d / "episodes/a1/summary.json", summary);
+  EXPECT_NE(error().find("summary.json: path_length_m: expected a number, found \"far\""),
+            std::string::npos) << error();
+}
+
 TEST(ReportStatistics, PairedComparisonAgainstTheDeclaredBaseline) {
   test::TempDir tmp;
   const auto& d = tmp.path();

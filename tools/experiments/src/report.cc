@@ -1,5 +1,7 @@
 #include "foresight/experiments/report.h"
 
+#include <charconv>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -32,7 +34,27 @@ nlohmann::json readJson(const std::filesystem::path& file) {
   }
 }
 
-double number(const nlohmann::json& v) { return v.is_number() ? v.get<double>() : kNaN; }
+// A number of a record (null: a NaN the writer could not write as JSON); else an error naming
+// the file and the field.
+double number(const nlohmann::json& v, const std::string& where) {
+  if (v.is_null()) return kNaN;
+  if (!v.is_number()) throw std::invalid_argument(where + ": expected a number, found " + v.dump());
+  return v.get<double>();
+}
+
+// A cell of metrics.csv ("nan" for no value); else an error naming file, row and column.
+double cellNumber(const std::string& cell, const std::filesystem::path& file, int row,
+                  const std::string& column) {
+  if (cell == "nan") return kNaN;
+  double v = 0.0;
+  const char* end = cell.data() + cell.size();
+  const auto r = std::from_chars(cell.data(), end, v);
+  if (cell.empty() || r.ec != std::errc() || r.ptr != end) {
+    throw std::invalid_argument(file.string() + ": row " + std::to_string(row) + ", column " +
+                                column + ": '" + cell + "' is not a number");
+  }
+  return v;
+}
 
 struct Vec3dPlain {
   double x = 0, y = 0, z = 0;
@@ -65,9 +87,9 @@ void readMetrics(const std::filesystem::path& file, ReportRun* run) {
                                   std::to_string(cells.size()) + " fields, the header " +
                                   std::to_string(columns.size()));
     }
-    const double t = std::stod(cells[0]);
+    const double t = cellNumber(cells[0], file, row, columns[0]);
     for (size_t k = 2; k < cells.size(); ++k) {
-      const double v = cells[k] == "nan" ? kNaN : std::stod(cells[k]);
+      const double v = cellNumber(cells[k], file, row, columns[k]);
       run->series[cells[1]][columns[k]].emplace_back(t, v);
     }
   }
@@ -156,23 +178,43 @@ std::vector<ReportRun> loadSweepRuns(const std::filesystem::path& dir) {
   std::set<std::string> variants;
   for (const auto& e : sweep["episodes"]) variants.insert(e.value("variant", "default"));
   std::vector<ReportRun> runs;
-  for (const auto& e : sweep["episodes"]) {
-    if (e.value("status", "") != "done") continue;
+  for (size_t i = 0; i < sweep["episodes"].size(); ++i) {
+    const auto& e = sweep["episodes"][i];
+    const std::string entry = file + ": episodes[" + std::to_string(i) + "]";
     ReportRun r;
-    r.id = e.at("id");
-    r.approach = e.at("approach");
-    r.gain_set = e.at("gain_set");
-    r.variant = e.value("variant", "default");
-    r.scene = e.at("scene");
-    r.seed = e.at("seed");
-    r.dir = dir / e.at("folder").get<std::string>();
+    try {
+      if (!e.is_object()) throw std::invalid_argument(entry + ": expected an object");
+      if (e.value("status", "") != "done") continue;
+      r.id = e.at("id");
+      r.approach = e.at("approach");
+      r.gain_set = e.at("gain_set");
+      r.variant = e.value("variant", "default");
+      r.scene = e.at("scene");
+      r.seed = e.at("seed");
+      const std::string folder = e.at("folder");
+      // A record folder of this sweep, never a path out of it.
+      if (folder != "episodes/" + r.id || r.id.find_first_of("/\\") != std::string::npos ||
+          r.id == "." || r.id == "..") {
+        throw std::invalid_argument(entry + ".folder: got '" + folder + "', expected 'episodes/" +
+                                    r.id + "' (a folder of this sweep)");
+      }
+      r.dir = dir / folder;
+    } catch (const nlohmann::json::exception& x) {
+      throw std::invalid_argument(entry + ": " + x.what());
+    }
     r.group = r.approach + "+" + r.gain_set + (variants.size() > 1 ? "/" + r.variant : "");
-    const nlohmann::json s = readJson(r.dir / "summary.json");
-    r.collisions = s.at("collisions");
-    r.path_length_m = number(s.at("path_length_m"));
-    r.sim_time_s = number(s.at("sim_time_s"));
-    for (const auto& c : s.at("coverage_over_time")) {
-      r.coverage.emplace_back(number(c.at("time_s")), number(c.at("coverage")));
+    const std::filesystem::path summary = r.dir / "summary.json";
+    const nlohmann::json s = readJson(summary);
+    try {
+      r.collisions = s.at("collisions");
+      r.path_length_m = number(s.at("path_length_m"), summary.string() + ": path_length_m");
+      r.sim_time_s = number(s.at("sim_time_s"), summary.string() + ": sim_time_s");
+      for (const auto& c : s.at("coverage_over_time")) {
+        r.coverage.emplace_back(number(c.at("time_s"), summary.string() + ": coverage_over_time"),
+                                number(c.at("coverage"), summary.string() + ": coverage_over_time"));
+      }
+    } catch (const nlohmann::json::exception& x) {
+      throw std::invalid_argument(summary.string() + ": " + x.what());
     }
     readMetrics(r.dir / "metrics.csv", &r);
     runs.push_back(std::move(r));
