@@ -32,10 +32,16 @@ void writeFileAtomic(const std::filesystem::path& path, const std::string& conte
 }
 
 std::string readFile(const std::filesystem::path& path) {
+  std::error_code ec;
+  // A folder opens as a stream on Linux and reads as empty (or fails with libstdc++'s own text).
+  if (std::filesystem::is_directory(path, ec)) {
+    throw std::runtime_error(path.string() + ": is a folder, expected a file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path.string() + ": cannot open for reading");
   std::ostringstream s;
   s << in.rdbuf();
+  if (in.bad()) throw std::runtime_error(path.string() + ": read error");
   return s.str();
 }
 

@@ -111,10 +111,18 @@ torch::Tensor PalnetImpl::forward(const torch::Tensor& depth, const torch::Tenso
 }
 
 c10::Dict<c10::IValue, c10::IValue> readTensorDict(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) {
+    throw std::invalid_argument(file.string() + ": is a folder, expected a weight file");
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw std::invalid_argument(file.string() + ": cannot open the weight file");
-  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
-                                std::istreambuf_iterator<char>());
+  std::vector<char> bytes;
+  try {
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(file.string() + ": cannot read the weight file (" + e.what() + ")");
+  }
   verifyZipArchive(std::string_view(bytes.data(), bytes.size()), file.string());
   c10::IValue value;
   try {

@@ -89,6 +89,15 @@ void Scene::validate() const {
                                          std::to_string(kMaxSceneTriangles));
   }
   if (!T_W_start.matrix().allFinite()) throwInvalid("scene '" + name + "' start", "is not finite");
+  for (size_t i = 0; i < doors.size(); ++i) {
+    for (const int r : {doors[i].room_a, doors[i].room_b}) {
+      if (r < -1 || r >= int(rooms.size())) {
+        throwInvalid("scene '" + name + "' doors[" + std::to_string(i) + "]",
+                     "joins room " + std::to_string(r) + ", allowed: -1 (outside) to " +
+                         std::to_string(int(rooms.size()) - 1));
+      }
+    }
+  }
   if (!bounds.contains(T_W_start.translation())) {
     throwInvalid("scene '" + name + "' start", "lies outside the scene bounds");
   }

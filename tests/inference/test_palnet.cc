@@ -221,6 +221,8 @@ TEST(PalnetWeights, MissingAndCorruptFilesAreClearErrors) {
   const auto missing = dir.path() / "none.pt";
   EXPECT_NE(loadError(missing).find(missing.string() + ": cannot open"), std::string::npos)
       << loadError(missing);
+  EXPECT_NE(loadError(dir.path()).find(": is a folder, expected a weight file"), std::string::npos)
+      << loadError(dir.path());  // was libstdc++'s "basic_filebuf::underflow error"
   const auto corrupt = dir.path() / "corrupt.pt";
   std::ofstream(corrupt) << "this is not a weight file";
   EXPECT_NE(loadError(corrupt).find("corrupt.pt: not a readable torch weight file"),

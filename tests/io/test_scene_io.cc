@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "foresight/common/atomic_file.h"
+#include "foresight/io/map_io.h"
 #include "foresight/io/scene_io.h"
 #include "foresight/scenes/house_generator.h"
 #include "test_paths.h"
@@ -209,6 +210,20 @@ TEST(SceneIo, SceneYamlErrorsNameTheField) {
   const Scene a = generateHouse(HouseGeneratorConfig{HousePreset::kApartment}, 3);
   saveScene(a, tmp.path());
   std::string yaml = readFile(tmp.path() / "scene.yaml");
+  {  // A door joining a room that does not exist was accepted.
+    std::string bad = yaml;
+    const size_t at = bad.find("room_a: ");
+    ASSERT_NE(at, std::string::npos);
+    bad.replace(at, bad.find('\n', at) - at, "room_a: 99");
+    write(tmp.path() / "scene.yaml", bad);
+    const std::string e = errorOf([&] { loadScene(tmp.path()); });
+    EXPECT_NE(e.find("scene.yaml: scene 'apartment_3' doors[0]: joins room 99, allowed: -1 (outside) to"),
+              std::string::npos) << e;
+    write(tmp.path() / "scene.yaml", yaml);
+  }
+  // A folder where a file belongs.
+  EXPECT_NE(errorOf([&] { readTsdfMapFile(tmp.path()); }).find(": is a folder, expected a file"),
+            std::string::npos) << errorOf([&] { readTsdfMapFile(tmp.path()); });
   write(tmp.path() / "scene.yaml", yaml + "colour: red\n");
   EXPECT_NE(errorOf([&] { loadScene(tmp.path()); }).find("scene.yaml: colour: unknown key"),
             std::string::npos);
