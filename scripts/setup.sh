@@ -17,6 +17,7 @@ packages=(
   libassimp-dev
   libopen3d-dev liboctomap-dev
   gnuplot-nox
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # One command from a fresh Debian 12 machine to a passing test suite: installs the packages,
-# builds (Release), runs every test, then builds again with ASan+UBSan and reruns the unit tests.
-# FORESIGHT_SKIP_SANITIZERS=1 skips the second build.
+# builds (Release), runs every test, then builds again with ASan+UBSan and reruns the unit tests,
+# then fuzzes every input file format for a bounded time (scripts/fuzz.sh, clang + libFuzzer).
+# FORESIGHT_SKIP_SANITIZERS=1 skips the second build, FORESIGHT_SKIP_FUZZ=1 the fuzzing.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bash "$root/scripts/setup.sh"
@@ -23,4 +24,8 @@ if [ "${FORESIGHT_SKIP_SANITIZERS:-0}" != 1 ]; then
   export LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
   (cd "$root/build-asan" && ctest --output-on-failure -L unit -j2)
+fi
+
+if [ "${FORESIGHT_SKIP_FUZZ:-0}" != 1 ]; then
+  bash "$root/scripts/fuzz.sh"
 fi
