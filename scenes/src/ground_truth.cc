@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 
 #include "foresight/common/check.h"
@@ -175,8 +176,13 @@ VoxelOccupancy voxelizeScene(const Scene& scene, double voxel_size_m) {
 std::vector<Explorable> floodFillExplorable(const VoxelOccupancy& occ, const Vec3d& start_W) {
   const VoxelBox& box = occ.box;
   const Vec3i start = voxelIndexOf(start_W, occ.voxel_size_m);
-  if (!box.contains(start)) throwInvalid("start", "lies outside the scene's voxel box");
-  if (occ.occupied[box.linear(start)]) throwInvalid("start", "lies in an occupied voxel");
+  char where[96];
+  std::snprintf(where, sizeof(where), "start position (%.3f, %.3f, %.3f) m", start_W.x(),
+                start_W.y(), start_W.z());
+  if (!box.contains(start)) throwInvalid(where, "lies outside the scene's voxel box");
+  if (occ.occupied[box.linear(start)]) {
+    throwInvalid(where, "lies in an occupied voxel (inside furniture or a wall); move the start");
+  }
   std::vector<Explorable> out(occ.occupied.size(), Explorable::kNo);
   std::deque<int64_t> queue{box.linear(start)};
   out[box.linear(start)] = Explorable::kFree;

@@ -187,7 +187,7 @@ TEST_F(BadInputs, EachClassExitsTwoNamingFileAndFieldAndLeavesOutUntouched) {
          write(s / "scene.yaml", yaml);
          return "explore --duration 1 --scene " + s.string() + " --out " + o.string();
        },
-       {"start"}},
+       {"scene: start position (", ") m: lies in an occupied voxel"}},
       {"map build on a scene without rooms",
        [&](const fs::path& d, const fs::path& o) {
          write(d / "box.obj", "o crate\nv 0 0 0\nv 4 0 0\nv 0 4 0\nv 0 0 3\nf 1 2 3\nf 1 2 4\nf 1 3 4\nf 2 3 4\n");

@@ -62,7 +62,13 @@ Episode::Episode(const ForesightConfig& config) : config_(config), s_(std::make_
   State& s = *s_;
   s.approach = approachByName(config_.approach, "approach");
   s.scene = resolveScene(config_.scene);
-  s.gt = computeGroundTruth(s.scene, config_.ground_truth);
+  try {
+    s.gt = computeGroundTruth(s.scene, config_.ground_truth);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument((config_.scene.file.empty() ? "scene '" + s.scene.name + "'"
+                                                             : config_.scene.file) +
+                                ": " + e.what());
+  }
   const double v = config_.ground_truth.voxel_size_m;
   s.measured = std::make_unique<TsdfMap>(config_.mapping.mapConfig(v));
   if (config_.needsPrediction()) {
