@@ -1,5 +1,6 @@
 // Regression episodes (ctest label `episode`): short closed-loop runs on a small generated house
-// that must stay collision-free, reach a coverage floor and reproduce their summary exactly.
+// (and one on a large_flat home) that must stay collision-free, reach a coverage floor and
+// reproduce their summary exactly.
 #include <gtest/gtest.h>
 
 #include "foresight/common/atomic_file.h"
@@ -9,13 +10,15 @@
 namespace foresight {
 namespace {
 
-ForesightConfig regressionConfig(const std::string& approach, GainSet gain = GainSet::kConventional) {
+ForesightConfig regressionConfig(const std::string& approach, GainSet gain = GainSet::kConventional,
+                                 HousePreset preset = HousePreset::kApartment, uint64_t scene_seed = 1,
+                                 double duration_s = 60.0) {
   ForesightConfig c;
-  c.scene.generator.preset = HousePreset::kApartment;
-  c.scene.seed = 1;
+  c.scene.generator.preset = preset;
+  c.scene.seed = scene_seed;
   c.seed = 1;
   c.approach = approach;
-  c.episode.duration_s = 60.0;
+  c.episode.duration_s = duration_s;
   c.episode.eval_period_s = 30.0;
   c.planner.gain.set = gain;
   if (c.needsPrediction()) {
@@ -34,8 +37,9 @@ ForesightConfig regressionConfig(const std::string& approach, GainSet gain = Gai
 // noise draw alone: the new depth-noise generator moved conventional from 0.878 to 0.783 and the
 // SSC gain from 0.814 to 0.867 (same model, another realisation).
 void checkEpisode(const std::string& approach, double coverage_floor,
-                  GainSet gain = GainSet::kConventional) {
-  const ForesightConfig c = regressionConfig(approach, gain);
+                  GainSet gain = GainSet::kConventional, HousePreset preset = HousePreset::kApartment,
+                  uint64_t scene_seed = 1, double duration_s = 60.0) {
+  const ForesightConfig c = regressionConfig(approach, gain, preset, scene_seed, duration_s);
   Episode first(c);
   const EpisodeResult a = first.run();
   EXPECT_EQ(a.outcome, "completed");
@@ -77,6 +81,13 @@ TEST(RegressionEpisode, ConservativeWithTheSscGain) {
 
 TEST(RegressionEpisode, ConservativeWithTheScxGain) {
   checkEpisode("conservative", 0.75, GainSet::kScx);
+}
+
+// The thesis-scale testbed: 90 s of the conventional planner on large_flat 101 (a tuning scene,
+// never a reported one), where a 900 s episode is the study's unit. Measured 0.309 at 90 s in
+// session 9 (0.256 at 30 s); the floor leaves the same kind of margin as the apartment's.
+TEST(RegressionEpisode, ConventionalOnALargeFlat) {
+  checkEpisode("conventional", 0.26, GainSet::kConventional, HousePreset::kLargeFlat, 101, 90.0);
 }
 
 }  // namespace

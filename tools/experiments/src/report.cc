@@ -633,11 +633,11 @@ std::string writeReport(const std::filesystem::path& sweep_dir, const std::files
       }
       std::sort(div.begin(), div.end());
       md << "### " << pc.group << " vs " << pc.baseline << "\n\n" << pc.pairs
-         << " pairs; collisions " << pc.collisions_group << " (group) vs " << pc.collisions_baseline
+         << (pc.pairs == 1 ? " pair" : " pairs") << "; collisions " << pc.collisions_group << " (group) vs " << pc.collisions_baseline
          << " (baseline)";
       if (!div.empty()) {
         md << "; trajectories diverge (> 0.1 m apart) after " << fixed(div[div.size() / 2], 1)
-           << " s (median of " << div.size() << " pairs; range " << fixed(div.front(), 1) << "–"
+           << " s (median of " << div.size() << (div.size() == 1 ? " pair" : " pairs") << "; range " << fixed(div.front(), 1) << "–"
            << fixed(div.back(), 1) << " s)";
       }
       md << ".\n\n| map | metric | pairs | baseline | group | difference [95 % CI] | relative [95 % CI] |\n"
