@@ -13,15 +13,6 @@
 
 namespace {
 
-uint64_t fnv1a(const std::string& b, size_t n) {
-  uint64_t h = 0xcbf29ce484222325ull;
-  for (size_t i = 0; i < n; ++i) {
-    h ^= uint8_t(b[i]);
-    h *= 0x100000001b3ull;
-  }
-  return h;
-}
-
 const std::string& validMap() {
   static const std::string bytes = [] {
     foresight::TsdfMap m{foresight::TsdfMapConfig{}};
@@ -52,7 +43,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       const size_t at = (offset & 1u) ? (offset >> 1) % 256 : (offset >> 1) % body;
       if (at < body) bytes[at] = char(data[i + 4]);
     }
-    const uint64_t h = fnv1a(bytes, body);
+    const uint64_t h = foresight::fnv1a64(bytes.data(), body);
     std::memcpy(bytes.data() + body, &h, 8);
   }
   try {

@@ -34,7 +34,7 @@ foresight_test(test_studies SOURCES studies/test_fusion_study.cc studies/test_tr
                DEPS foresight::studies)
 # Runs the `foresight` executable as a user does; links no library of its own.
 foresight_test(test_cli SOURCES cli/test_cli.cc cli/test_yaml_errors.cc cli/test_bad_inputs.cc
-               DEPS foresight::common)
+               DEPS foresight::common foresight::mapping)
 target_compile_definitions(test_cli PRIVATE FORESIGHT_CLI_PATH="$<TARGET_FILE:foresight>")
 add_dependencies(test_cli foresight)
 foresight_test(test_mapping SOURCES mapping/test_tsdf.cc mapping/test_map_metrics.cc

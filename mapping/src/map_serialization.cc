@@ -10,15 +10,6 @@ namespace {
 constexpr char kMagic[8] = {'F', 'S', 'T', 'S', 'D', 'F', '\0', '\1'};
 constexpr size_t kVoxelBytes = 4 + 4 + 3;
 
-uint64_t fnv1a(const char* data, size_t n) {
-  uint64_t h = 0xcbf29ce484222325ull;
-  for (size_t i = 0; i < n; ++i) {
-    h ^= uint8_t(data[i]);
-    h *= 0x100000001b3ull;
-  }
-  return h;
-}
-
 template <typename T>
 void put(std::string* out, const T& v) {
   out->append(reinterpret_cast<const char*>(&v), sizeof(T));
@@ -44,6 +35,15 @@ class Reader {
 
 }  // namespace
 
+uint64_t fnv1a64(const char* data, size_t n) {
+  uint64_t h = 0xcbf29ce484222325ull;
+  for (size_t i = 0; i < n; ++i) {
+    h ^= uint8_t(data[i]);
+    h *= 0x100000001b3ull;
+  }
+  return h;
+}
+
 std::string serializeTsdfMap(const TsdfMap& map) {
   std::string out(kMagic, sizeof(kMagic));
   put(&out, kTsdfFormatVersion);
@@ -66,7 +66,7 @@ std::string serializeTsdfMap(const TsdfMap& map) {
       put(&out, v.color.b);
     }
   }
-  put(&out, fnv1a(out.data(), out.size()));
+  put(&out, fnv1a64(out.data(), out.size()));
   return out;
 }
 
@@ -84,7 +84,7 @@ TsdfMap deserializeTsdfMap(const std::string& bytes) {
     throw std::invalid_argument("format version " + std::to_string(version) +
                                 ", this build reads version " + std::to_string(kTsdfFormatVersion));
   }
-  if (fnv1a(bytes.data(), body) != stored) {
+  if (fnv1a64(bytes.data(), body) != stored) {
     throw std::invalid_argument("checksum mismatch (corrupt or truncated file)");
   }
   TsdfMapConfig c;

@@ -12,6 +12,7 @@
 
 #include "cli/cli_runner.h"
 #include "foresight/common/atomic_file.h"
+#include "foresight/mapping/map_serialization.h"
 #include "test_paths.h"
 
 namespace foresight {
@@ -78,15 +79,6 @@ fs::path sceneWithMesh(const fs::path& scene, const std::string& mesh, const std
   write(scene / "scene.yaml", replaced(readFile(scene / "scene.yaml"), "mesh: scene.obj", "mesh: " + mesh));
   write(scene / mesh, bytes);
   return scene;
-}
-
-uint64_t fnv1a(const std::string& b, size_t n) {
-  uint64_t h = 0xcbf29ce484222325ull;
-  for (size_t i = 0; i < n; ++i) {
-    h ^= uint8_t(b[i]);
-    h *= 0x100000001b3ull;
-  }
-  return h;
 }
 
 TEST_F(BadInputs, EachClassExitsTwoNamingFileAndFieldAndLeavesOutUntouched) {
@@ -224,7 +216,7 @@ TEST_F(BadInputs, EachClassExitsTwoNamingFileAndFieldAndLeavesOutUntouched) {
          std::string b = readFile(d / "m" / "measured_map.fsmap");
          const float nan = std::nanf("");
          std::memcpy(b.data() + 8 + 4 + 32 + 8 + 12, &nan, 4);  // block 0, voxel 0: distance
-         const uint64_t h = fnv1a(b, b.size() - 8);
+         const uint64_t h = fnv1a64(b.data(), b.size() - 8);
          std::memcpy(b.data() + b.size() - 8, &h, 8);
          write(d / "nan.fsmap", b);
          return "map info " + (d / "nan.fsmap").string();

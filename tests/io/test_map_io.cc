@@ -42,22 +42,15 @@ TEST(MapIo, MapFileRoundTripsAndDamageIsNamed) {
             std::string::npos);
 }
 
-// The checksum over edited bytes, computed as the format's spec says (FNV-1a 64).
+// Edited bytes re-signed with the format's checksum, so the content checks behind it are reached.
 void resum(std::string* bytes) {
-  uint64_t h = 0xcbf29ce484222325ull;
-  for (size_t i = 0; i + 8 < bytes->size(); ++i) {
-    h ^= uint8_t((*bytes)[i]);
-    h *= 0x100000001b3ull;
-  }
+  const uint64_t h = fnv1a64(bytes->data(), bytes->size() - 8);
   std::memcpy(bytes->data() + bytes->size() - 8, &h, 8);
 }
 
 TEST(MapIo, AFileWithAValidChecksumButImpossibleContentIsRefused) {
   const TsdfMap m = handMap();
   const std::string good = serializeTsdfMap(m);
-  std::string same = good;
-  resum(&same);
-  ASSERT_EQ(same, good) << "the test's checksum is the format's";
   // Header: magic 8, version 4, four doubles 32, block count 8; then per block 3 int32 and
   // kVoxelsPerBlock voxels of (float distance, float weight, 3 colour bytes).
   const size_t first_block = 8 + 4 + 32 + 8, block_bytes = 12 + size_t(kVoxelsPerBlock) * 11;

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 /// The measured map as bytes: a versioned little-endian format with a checksum, so a corrupt or
 /// truncated file is an error, not a crash. (The pipeline writes and reads the files.)
 #include <string>
@@ -12,6 +13,10 @@ inline constexpr uint32_t kTsdfFormatVersion = 1;
 /// Header (magic "FSTSDF", version, voxel size, truncation, min weight, block count), the blocks
 /// in sorted order, and an FNV-1a 64 checksum of everything before it.
 std::string serializeTsdfMap(const TsdfMap& map);
+
+/// The file's checksum: FNV-1a 64 of `n` bytes (tests and the fuzz harness re-sign edited files
+/// with it, to reach the content checks behind it).
+uint64_t fnv1a64(const char* data, size_t n);
 
 /// Blocks of a map file lie within this distance of the origin on every axis.
 inline constexpr double kMaxMapCoordinateM = 10000.0;
