@@ -1,5 +1,7 @@
 #include "foresight/studies/ssc_eval.h"
 
+#include <algorithm>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -109,24 +111,33 @@ SscEvalResult runSscEvaluation(const SscEvalSpec& spec, const std::vector<SscEva
       t.model = m.label;
       t.forward_offset_m = offset;
       int iou_frames = 0, miou_frames = 0;
+      std::vector<double> encode_ms, forward_ms;
       for (const SscFrameResult& r : result.frames) {
         if (r.model != m.label || r.forward_offset_m != offset) continue;
         ++t.frames;
         t.confusion.add(r.confusion);
-        t.mean_encode_ms += r.encode_ms;
-        t.mean_forward_ms += r.forward_ms;
+        encode_ms.push_back(r.encode_ms);
+        forward_ms.push_back(r.forward_ms);
         if (!std::isnan(r.scores.sc_iou)) t.mean_frame_sc_iou += r.scores.sc_iou, ++iou_frames;
         if (!std::isnan(r.scores.miou)) t.mean_frame_miou += r.scores.miou, ++miou_frames;
       }
       t.scores = scoreSsc(t.confusion);
-      t.mean_encode_ms /= std::max(1, t.frames);
-      t.mean_forward_ms /= std::max(1, t.frames);
+      t.median_encode_ms = warmMedianMs(encode_ms);
+      t.median_forward_ms = warmMedianMs(forward_ms);
       t.mean_frame_sc_iou = iou_frames ? t.mean_frame_sc_iou / iou_frames : std::nan("");
       t.mean_frame_miou = miou_frames ? t.mean_frame_miou / miou_frames : std::nan("");
       result.totals.push_back(std::move(t));
     }
   }
   return result;
+}
+
+double warmMedianMs(std::vector<double> ms) {
+  if (ms.empty()) return std::nan("");
+  if (ms.size() > 1) ms.erase(ms.begin());
+  std::sort(ms.begin(), ms.end());
+  const size_t n = ms.size();
+  return n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
 }
 
 void writeSscEvalCsv(const std::filesystem::path& dir, const SscEvalResult& result) {
@@ -144,7 +155,7 @@ void writeSscEvalCsv(const std::filesystem::path& dir, const SscEvalResult& resu
   writeFileAtomic(dir / "frames.csv", f.str());
   std::ostringstream s;
   s << "model,forward_offset_m,frames,evaluated_voxels,sc_precision,sc_recall,sc_iou,miou,"
-       "mean_frame_sc_iou,mean_frame_miou,mean_encode_ms,mean_forward_ms";
+       "mean_frame_sc_iou,mean_frame_miou,median_encode_ms,median_forward_ms";
   for (int c = 0; c < kNumSemanticClasses; ++c) {
     s << ",iou_" << semanticClassName(SemanticClass(c));
   }
@@ -154,7 +165,7 @@ void writeSscEvalCsv(const std::filesystem::path& dir, const SscEvalResult& resu
       << ',' << fixed(t.scores.sc_precision, 6) << ',' << fixed(t.scores.sc_recall, 6) << ','
       << fixed(t.scores.sc_iou, 6) << ',' << fixed(t.scores.miou, 6) << ','
       << fixed(t.mean_frame_sc_iou, 6) << ',' << fixed(t.mean_frame_miou, 6) << ','
-      << fixed(t.mean_encode_ms, 2) << ',' << fixed(t.mean_forward_ms, 2);
+      << fixed(t.median_encode_ms, 2) << ',' << fixed(t.median_forward_ms, 2);
     for (double v : t.scores.class_iou) s << ',' << fixed(v, 6);
     s << '\n';
   }
@@ -164,14 +175,14 @@ void writeSscEvalCsv(const std::filesystem::path& dir, const SscEvalResult& resu
 std::string formatSscEvalTable(const SscEvalResult& result) {
   std::ostringstream s;
   s << "| model | offset m | frames | SC precision | SC recall | SC IoU | mIoU | frame-mean SC "
-       "IoU | frame-mean mIoU | encode ms | forward ms |\n";
+       "IoU | frame-mean mIoU | encode ms (median, warm) | forward ms (median, warm) |\n";
   s << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const SscEvalTotal& t : result.totals) {
     s << "| " << t.model << " | " << fixed(t.forward_offset_m, 2) << " | " << t.frames << " | "
       << fixed(100 * t.scores.sc_precision, 1) << " | " << fixed(100 * t.scores.sc_recall, 1)
       << " | " << fixed(100 * t.scores.sc_iou, 1) << " | " << fixed(100 * t.scores.miou, 1) << " | "
       << fixed(100 * t.mean_frame_sc_iou, 1) << " | " << fixed(100 * t.mean_frame_miou, 1) << " | "
-      << fixed(t.mean_encode_ms, 0) << " | " << fixed(t.mean_forward_ms, 0) << " |\n";
+      << fixed(t.median_encode_ms, 0) << " | " << fixed(t.median_forward_ms, 0) << " |\n";
   }
   s << "\nPer-class IoU (%, summed over frames; nan = class absent):\n\n| model | offset m |";
   for (int c = 1; c < kNumSemanticClasses; ++c) s << ' ' << semanticClassName(SemanticClass(c)) << " |";

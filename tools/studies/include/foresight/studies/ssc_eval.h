@@ -51,8 +51,14 @@ struct SscEvalTotal {
   SscScores scores;                 ///< of the summed confusion
   double mean_frame_sc_iou = 0;     ///< mean over frames (frames with a NaN are skipped)
   double mean_frame_miou = 0;
-  double mean_encode_ms = 0, mean_forward_ms = 0;
+  /// Per-frame timings: the median over the frames after the first (the first call of a
+  /// network allocates: ~540 ms for UNet2d against ~10 ms after). With one frame, that frame.
+  double median_encode_ms = 0, median_forward_ms = 0;
 };
+
+/// The median of `ms` without its first element (the warm-up call); NaN if `ms` is empty, the
+/// one value if it has one.
+double warmMedianMs(std::vector<double> ms);
 
 struct SscEvalResult {
   std::vector<SscFrameResult> frames;
