@@ -24,6 +24,14 @@ if [ "${FORESIGHT_SKIP_SANITIZERS:-0}" != 1 ]; then
   export LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
   (cd "$root/build-asan" && ctest --output-on-failure -L unit -j2)
+  # Of the `torch` and `episode` labels, the tests that drive Foresight's own code through the
+  # network and the closed loop (weight loading and checks, PALNet's golden forward, UNet2d,
+  # dataset labels; one SC-Explorer-gain episode and the crashed/hung sweep): ~4 min here. The
+  # rest (training runs, long tours, sweeps of several episodes) would add an estimated 25-30 min
+  # under ASan (about 3x their Release time)
+  # and exercise the same code again.
+  (cd "$root/build-asan" && ctest --output-on-failure -j2 -R \
+    'PalnetWeights|Unet2d\.|PalnetTest\.Golden|SscDatasetGeneration|RegressionEpisode\.ConservativeWithTheScxGain|Sweep\.Crashed')
 fi
 
 if [ "${FORESIGHT_SKIP_FUZZ:-0}" != 1 ]; then
