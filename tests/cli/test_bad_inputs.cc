@@ -129,6 +129,17 @@ TEST_F(BadInputs, EachClassExitsTwoNamingFileAndFieldAndLeavesOutUntouched) {
          return "scene info " + s.string();
        },
        {"labels.json: objects.floor: the key is written twice"}},
+      {"labels colour out of range",
+       [&](const fs::path& d, const fs::path&) {
+         const fs::path s = sceneCopy(d);
+         const std::string labels = readFile(s / "labels.json");
+         const size_t at = labels.find("\"color\": [");
+         std::string bad = labels;
+         bad.replace(at, bad.find(']', at) + 1 - at, "\"color\": [12, 256, 0]");
+         write(s / "labels.json", bad);
+         return "scene info " + s.string();
+       },
+       {"labels.json: objects.", ".color: expected [r, g, b] integers in [0, 255]"}},
       {"door joining no room",
        [&](const fs::path& d, const fs::path&) {
          const fs::path s = sceneCopy(d);
@@ -236,6 +247,13 @@ TEST_F(BadInputs, EachClassExitsTwoNamingFileAndFieldAndLeavesOutUntouched) {
          return "sweep " + (d / "e.yaml").string() + " --out " + o.string();
        },
        {"e.yaml: variants[0].name: got '"}},
+      {"sweep folder with a corrupted sweep.json",
+       [&](const fs::path& d, const fs::path& o) {
+         write(d / "e.yaml", experiment_head + "scenes: [{preset: apartment}]\nseeds: [1]\n");
+         write(o / "sweep.json", "{\"episodes\": [{\"id\": ");  // a sweep cut off mid-write
+         return "sweep " + (d / "e.yaml").string() + " --out " + o.string();
+       },
+       {"sweep.json: "}},
       {"report on a record with a damaged metrics.csv",
        [&](const fs::path& d, const fs::path& o) {
          write(d / "s" / "sweep.json",
@@ -260,9 +278,9 @@ TEST_F(BadInputs, EachClassExitsTwoNamingFileAndFieldAndLeavesOutUntouched) {
     test::TempDir tmp;
     const fs::path out = tmp.path() / "out";
     write(out / "keep.txt", "an earlier result");
-    const auto before = snapshot(out);
     fs::create_directories(tmp.path() / "fixture");
-    const std::string args = c.make(tmp.path() / "fixture", out);
+    const std::string args = c.make(tmp.path() / "fixture", out);  // may leave old results in out
+    const auto before = snapshot(out);
     const auto r = test::runCli(args);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
     for (const std::string& s : c.expected) {
