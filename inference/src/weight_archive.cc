@@ -14,6 +14,36 @@ uint32_t le(std::string_view b, size_t at, int n) {
   return v;
 }
 
+// The CRC-32 of a deflated entry's data, inflated through a fixed buffer (never more than the
+// `raw_size` the directory declares).
+template <typename Fail>
+uint32_t inflatedCrc(std::string_view deflated, uint64_t raw_size, const Fail& fail) {
+  z_stream z{};
+  if (inflateInit2(&z, -MAX_WBITS) != Z_OK) fail("cannot start zlib");
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(deflated.data()));
+  z.avail_in = uInt(deflated.size());
+  unsigned char buffer[1 << 15];
+  uLong crc = ::crc32(0L, Z_NULL, 0);
+  uint64_t out = 0;
+  int rc = Z_OK;
+  while (rc != Z_STREAM_END) {
+    z.next_out = buffer;
+    z.avail_out = sizeof(buffer);
+    rc = inflate(&z, Z_NO_FLUSH);
+    const size_t n = sizeof(buffer) - z.avail_out;
+    out += n;
+    if ((rc != Z_OK && rc != Z_STREAM_END) || (rc == Z_OK && n == 0 && z.avail_in == 0) ||
+        out > raw_size) {
+      inflateEnd(&z);
+      fail("its deflated data are damaged");
+    }
+    crc = ::crc32(crc, buffer, uInt(n));
+  }
+  inflateEnd(&z);
+  if (out != raw_size) fail("inflates to " + std::to_string(out) + " bytes, the directory says " + std::to_string(raw_size));
+  return uint32_t(crc);
+}
+
 }  // namespace
 
 void verifyZipArchive(std::string_view bytes, const std::string& where) {
@@ -53,17 +83,21 @@ void verifyZipArchive(std::string_view bytes, const std::string& where) {
     const uint64_t local = le(bytes, at + 42, 4);
     if (at + 46 + name_len > eocd) fail("central directory entry " + std::to_string(i) + " is damaged");
     const std::string name(bytes.substr(at + 46, name_len));
-    if (method != 0 || size != raw_size) {
-      fail("entry '" + name + "' is compressed (method " + std::to_string(method) +
-           "); PyTorch stores entries uncompressed");
+    if (method != 0 && method != 8) {
+      fail("entry '" + name + "' uses compression method " + std::to_string(method) +
+           ", allowed: 0 (stored, what PyTorch writes) or 8 (deflate)");
+    }
+    if (method == 0 && size != raw_size) {
+      fail("entry '" + name + "' is stored but its sizes differ");
     }
     if (local + 30 > bytes.size() || le(bytes, size_t(local), 4) != 0x04034b50u) {
       fail("entry '" + name + "': its local header is missing or damaged");
     }
     const uint64_t data = local + 30 + le(bytes, size_t(local) + 26, 2) + le(bytes, size_t(local) + 28, 2);
     if (data + size > bytes.size()) fail("entry '" + name + "' runs past the end of the file (truncated?)");
-    const uint32_t actual = uint32_t(::crc32(0L, reinterpret_cast<const Bytef*>(bytes.data() + data),
-                                             uInt(size)));
+    const uint32_t actual = method == 0 ? uint32_t(::crc32(0L, reinterpret_cast<const Bytef*>(bytes.data() + data), uInt(size)))
+                                        : inflatedCrc(bytes.substr(size_t(data), size_t(size)), raw_size,
+                                                      [&](const std::string& what) { fail("entry '" + name + "': " + what); });
     if (actual != crc) fail("entry '" + name + "' fails its CRC-32 check (the bytes changed)");
     at += 46 + name_len + extra_len + comment_len;
   }

@@ -1,5 +1,6 @@
 #pragma once
-// Weight files are zip archives (PyTorch's format: entries stored, uncompressed). libtorch's
+// Weight files are zip archives (PyTorch's format: entries stored; other writers deflate them,
+// as the thesis golden files are). libtorch's
 // reader does not check the entries' CRC-32s, so a damaged file loads and predicts garbage;
 // this check runs first, on the bytes, without libtorch.
 #include <string>

@@ -265,6 +265,25 @@ TEST(PalnetWeights, WrongArchitectureNamesTheTensor) {
   EXPECT_NE(nan.find("tensor 'fc12.bias' holds 1 non-finite values"), std::string::npos) << nan;
 }
 
+// The thesis's golden files deflate their entries (PyTorch itself stores them): the check
+// inflates an entry to test its CRC, and damaged deflated data are caught too.
+TEST(PalnetWeights, ADeflatedArchiveIsInflatedToCheckItsChecksums) {
+  FORESIGHT_REQUIRE_SHARED_DIR();
+  const auto golden = models() / "nyu0001" / "reference_encoding.pt";
+  std::ifstream in(golden, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_NO_THROW(palnet::readTensorDict(golden));  // deflated and intact: read
+  test::TempDir dir;
+  // A byte inside the first entry's deflated data (after its 30-byte header and name).
+  const size_t name_len = size_t(uint8_t(bytes[26])) | size_t(uint8_t(bytes[27])) << 8;
+  ASSERT_EQ(bytes[8], '\x08') << "the golden file's first entry is deflated";
+  bytes[30 + name_len + 5] ^= 0x20;
+  const auto damaged = dir.path() / "damaged.pt";
+  std::ofstream(damaged, std::ios::binary) << bytes;
+  const std::string e = loadError(damaged);
+  EXPECT_NE(e.find("damaged.pt: damaged weight file (zip archive): entry '"), std::string::npos) << e;
+}
+
 TEST(PalnetWeights, ADamagedArchiveIsCaughtByItsChecksums) {
   test::TempDir dir;
   c10::impl::GenericDict d(c10::StringType::get(), c10::TensorType::get());
