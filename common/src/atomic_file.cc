@@ -45,6 +45,14 @@ std::string readFile(const std::filesystem::path& path) {
   return s.str();
 }
 
+std::string readInputFile(const std::filesystem::path& path) {
+  try {
+    return readFile(path);
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument(e.what());
+  }
+}
+
 void ensureDirectory(const std::filesystem::path& dir) {
   std::error_code ec;
   if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec)) {

@@ -12,12 +12,7 @@ void writeTsdfMapFile(const std::filesystem::path& path, const TsdfMap& map) {
 }
 
 TsdfMap readTsdfMapFile(const std::filesystem::path& path) {
-  std::string bytes;
-  try {
-    bytes = readFile(path);
-  } catch (const std::runtime_error& e) {
-    throw std::invalid_argument(e.what());
-  }
+  const std::string bytes = readInputFile(path);
   try {
     return deserializeTsdfMap(bytes);
   } catch (const std::invalid_argument& e) {

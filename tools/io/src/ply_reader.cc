@@ -418,13 +418,7 @@ TriangleMesh parsePly(std::string_view bytes, const std::string& where) {
 }
 
 TriangleMesh readPly(const std::filesystem::path& path) {
-  std::string bytes;
-  try {
-    bytes = readFile(path);
-  } catch (const std::runtime_error& e) {
-    throw std::invalid_argument(e.what());
-  }
-  return parsePly(bytes, path.string());
+  return parsePly(readInputFile(path), path.string());
 }
 
 }  // namespace foresight::io

@@ -145,13 +145,7 @@ std::string toSceneYaml(const Scene& scene) {
 }
 
 std::map<std::string, LabelEntry> readLabels(const fs::path& path) {
-  std::string text;
-  try {
-    text = readFile(path);
-  } catch (const std::runtime_error& e) {
-    throw std::invalid_argument(e.what());
-  }
-  return io::parseLabels(text, path.string());
+  return io::parseLabels(readInputFile(path), path.string());
 }
 
 // Meshes of the file grouped by the name of the node holding them, in file order.

@@ -56,13 +56,7 @@ YAML::Node parseYaml(const std::string& text, const std::string& source) {
   return root;
 }
 
-std::string readConfigText(const std::filesystem::path& file) {
-  try {
-    return readFile(file);
-  } catch (const std::runtime_error& e) {
-    throw std::invalid_argument(e.what());
-  }
-}
+std::string readConfigText(const std::filesystem::path& file) { return readInputFile(file); }
 
 std::string resolveAgainst(const std::filesystem::path& dir, const std::string& path) {
   const std::filesystem::path p(path);
