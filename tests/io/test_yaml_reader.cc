@@ -83,6 +83,13 @@ TEST(YamlReader, AKeyWrittenTwiceIsAnErrorNamingItsPathAndLines) {
   EXPECT_EQ(test::invalidArgumentMessage(
                 [] { io::parseYaml("items:\n  - {a: 1}\n  - {a: 1, a: 2}\n", "d.yaml"); }),
             "d.yaml: items[1].a: key written twice (lines 3 and 3)");
+  // A mapping used as a key (the fuzzer's find: yaml-cpp's bare "bad conversion" before).
+  EXPECT_EQ(test::invalidArgumentMessage(
+                [] { io::parseYaml("scenes:\n  - {preset: apartment, seed: 1}: 20\n", "d.yaml"); }),
+            "d.yaml: scenes[0]: a key that is a mapping or a list (line 2); keys are plain names");
+  EXPECT_NE(test::invalidArgumentMessage([] { io::parseYaml("[a, b]: 1\n", "d.yaml"); })
+                .find("d.yaml: top level: a key that is a mapping or a list (line 1)"),
+            std::string::npos);
   // Equal keys in different mappings, and aliases, are fine.
   EXPECT_NO_THROW(io::parseYaml("x: &v {a: 1}\ny: *v\nz: {a: 2}\n", "d.yaml"));
   // Nested aliases that would expand to 10^9 nodes are refused, not walked.

@@ -22,10 +22,17 @@ void refuseDuplicateKeys(const YAML::Node& n, const std::string& path, const std
   if (n.IsMap()) {
     std::map<std::string, int> line_of;
     for (const auto& kv : n) {
-      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
-      const std::string where = path.empty() ? key : path + "." + key;
       const int line = kv.first.Mark().line + 1;
-      if (kv.first.IsScalar()) {
+      // Every reader takes keys as names; a mapping or list used as a key (legal YAML) ended
+      // in yaml-cpp's bare "bad conversion" (found by fuzz/fuzz_yaml.cc).
+      if (!kv.first.IsScalar()) {
+        throw std::invalid_argument(source + ": " + (path.empty() ? std::string("top level") : path) +
+                                    ": a key that is a mapping or a list (line " +
+                                    std::to_string(line) + "); keys are plain names");
+      }
+      const std::string key = kv.first.Scalar();
+      const std::string where = path.empty() ? key : path + "." + key;
+      {
         const auto [it, inserted] = line_of.emplace(key, line);
         if (!inserted) {
           throw std::invalid_argument(source + ": " + where + ": key written twice (lines " +
