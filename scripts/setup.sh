@@ -18,6 +18,7 @@ packages=(
   libopen3d-dev liboctomap-dev
   gnuplot-nox
   clang libclang-rt-14-dev
+  slurm-wlm munge
 )
 
 missing=()

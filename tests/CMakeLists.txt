@@ -29,6 +29,7 @@ foresight_test(test_pipeline SOURCES pipeline/test_config.cc pipeline/test_perce
                DEPS foresight::pipeline)
 foresight_test(test_experiments SOURCES experiments/test_experiment.cc
                experiments/test_process_pool.cc experiments/test_report.cc
+               experiments/test_slurm.cc
                DEPS foresight::experiments)
 foresight_test(test_studies SOURCES studies/test_fusion_study.cc studies/test_train_config.cc
                studies/test_ssc_eval.cc
@@ -72,3 +73,15 @@ add_dependencies(test_episodes foresight)
 foresight_configure_target(test_episodes)
 gtest_discover_tests(test_episodes PROPERTIES LABELS episode DISCOVERY_TIMEOUT 60
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# The sweep's Slurm back end against a real single-node Slurm that each test starts and stops
+# (scripts/slurm_local.sh), labelled `slurm`; one at a time (the cluster's ports).
+add_executable(test_slurm_sweep experiments/test_slurm_sweep.cc)
+target_link_libraries(test_slurm_sweep PRIVATE foresight::common GTest::gtest_main
+                      nlohmann_json::nlohmann_json)
+target_include_directories(test_slurm_sweep PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_slurm_sweep PRIVATE FORESIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           FORESIGHT_CLI_PATH="$<TARGET_FILE:foresight>")
+add_dependencies(test_slurm_sweep foresight)
+foresight_configure_target(test_slurm_sweep)
+gtest_discover_tests(test_slurm_sweep PROPERTIES LABELS slurm RESOURCE_LOCK slurm
+                     DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

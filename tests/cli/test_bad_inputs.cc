@@ -265,6 +265,26 @@ TEST_F(BadInputs, EachClassExitsTwoNamingFileAndFieldAndLeavesOutUntouched) {
          return "report " + (d / "s").string() + " --out " + o.string();
        },
        {"metrics.csv: row 2, column coverage: 'zero' is not a number"}},
+      // ---- the Slurm back end
+      {"experiment with a time limit Slurm cannot read",
+       [&](const fs::path& d, const fs::path& o) {
+         write(d / "e.yaml", experiment_head + "scenes:\n  - {preset: apartment, seed: 1}\n"
+                             "seeds: [1]\nslurm: {time_limit: 2h}\n");
+         return "sweep " + (d / "e.yaml").string() + " --backend slurm --out " + o.string();
+       },
+       {"e.yaml: slurm.time_limit: got '2h'", "Slurm duration"}},
+      {"a Slurm option with the local back end",
+       [&](const fs::path& d, const fs::path& o) {
+         write(d / "e.yaml", experiment_head + "scenes:\n  - {preset: apartment, seed: 1}\nseeds: [1]\n");
+         return "sweep " + (d / "e.yaml").string() + " --wait --out " + o.string();
+       },
+       {"--wait", "only with --backend slurm"}},
+      {"sweep-task outside a Slurm array task",
+       [&](const fs::path& d, const fs::path& o) {
+         write(d / "tasks.txt", "a\n");
+         return "sweep-task --out " + o.string() + " --tasks " + (d / "tasks.txt").string();
+       },
+       {"SLURM_ARRAY_TASK_ID is not set"}},
       // ---- outputs
       {"--out under a file",
        [&](const fs::path& d, const fs::path&) {

@@ -13,34 +13,112 @@ namespace foresight::cli {
 void registerSweepCommands(CLI::App& app, Action* run) {
   {
     auto* cmd = app.add_subcommand(
-        "sweep", "run an experiment's episodes (approaches x gains x scenes x seeds) in parallel");
+        "sweep", "run an experiment's episodes (approaches x gains x scenes x seeds) in parallel, "
+                 "on this machine or as a Slurm job array");
     auto experiment = std::make_shared<std::string>();
     auto out = std::make_shared<std::string>();
     auto jobs = std::make_shared<int>(1);
+    auto backend = std::make_shared<std::string>("local");
+    auto wait = std::make_shared<bool>(false);
+    auto status = std::make_shared<bool>(false);
+    auto poll = std::make_shared<double>(5.0);
+    auto slurm = std::make_shared<SlurmOptions>();
     cmd->add_option("experiment", *experiment, "experiment file (config/experiments/*.yaml)")
         ->required();
-    cmd->add_option("--jobs,-j", *jobs, "episodes run at the same time (worker processes)")
-        ->check(CLI::Range(1, 256));
     cmd->add_option("--out", *out, "sweep folder; rerunning on it resumes")->required();
+    cmd->add_option("--backend", *backend,
+                    "local: worker processes here; slurm: one job array (sbatch), states from "
+                    "Slurm, sweep.json refreshed by --status or --wait")
+        ->check(CLI::IsMember({"local", "slurm"}));
+    auto* jobs_opt = cmd->add_option("--jobs,-j", *jobs,
+                                     "local: episodes run at the same time (worker processes)")
+                         ->check(CLI::Range(1, 256));
+    auto* g = cmd->add_option_group("slurm", "with --backend slurm (over the experiment's slurm: section)");
+    auto* wait_opt = g->add_flag("--wait", *wait, "follow the array until every task has ended");
+    auto* status_opt = g->add_flag("--status", *status, "refresh sweep.json from Slurm; submit nothing");
+    auto* poll_opt = g->add_option("--poll", *poll, "seconds between refreshes with --wait")
+                         ->check(CLI::Range(0.1, 3600.0));
+    std::vector<CLI::Option*> slurm_only = {wait_opt, status_opt, poll_opt};
+    slurm_only.push_back(g->add_option("--partition", slurm->partition, "sbatch --partition"));
+    slurm_only.push_back(g->add_option("--account", slurm->account, "sbatch --account"));
+    slurm_only.push_back(g->add_option("--time", slurm->time_limit,
+                                       "time limit per episode (sbatch --time; default: the "
+                                       "experiment's timeout_s)"));
+    slurm_only.push_back(g->add_option("--cpus-per-task", slurm->cpus_per_task, "sbatch --cpus-per-task")
+                             ->check(CLI::Range(1, 1024)));
+    slurm_only.push_back(g->add_option("--mem", slurm->mem, "memory per episode (sbatch --mem)"));
+    slurm_only.push_back(g->add_option("--max-running", slurm->max_running,
+                                       "at most this many tasks at once (--array=...%N)")
+                             ->check(CLI::Range(1, 100000)));
+    slurm_only.push_back(g->add_option("--sbatch-arg", slurm->extra_args,
+                                       "a further sbatch option, one per flag (--sbatch-arg=--qos=short)")
+                             ->allow_extra_args(false));
     cmd->callback([=] {
+      for (CLI::Option* o : slurm_only) {
+        if (*backend != "slurm" && o->count() > 0) {
+          throw CLI::ValidationError(o->get_name(), "only with --backend slurm");
+        }
+      }
+      if (*backend == "slurm" && jobs_opt->count() > 0) {
+        throw CLI::ValidationError("--jobs", "only with --backend local (Slurm decides how many "
+                                             "tasks run at once; see --max-running)");
+      }
       *run = [=] {
         const ExperimentSpec spec = loadExperiment(*experiment);
         const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe");
         const bool tty = isatty(fileno(stdout));
-        const SweepSummary s = runSweep(spec, *out, *jobs, self, [tty](const std::string& line) {
+        auto print = [tty](const std::string& line) {
           if (tty && line.front() == '[') {
             std::printf("\r%s\033[K", line.c_str());
           } else {
             std::printf("%s%s\n", tty ? "\r" : "", line.c_str());
           }
           std::fflush(stdout);
-        });
+        };
+        if (*backend == "slurm") {
+          SlurmSweepRequest request;
+          request.options = *slurm;
+          request.wait = *wait;
+          request.status_only = *status;
+          request.poll_s = *poll;
+          const SweepSummary s = runSlurmSweep(spec, *out, self, request, print);
+          std::printf("%s%d episodes: %d done, %d failed, %d running, %d queued; manifest %s/sweep.json\n",
+                      tty ? "\n" : "", s.total, s.done, s.failed, s.running, s.queued, out->c_str());
+          for (const SweepEpisodeStatus& e : s.episodes) {
+            if (e.status == "failed") std::printf("  failed %s: %s\n", e.id.c_str(), e.reason.c_str());
+          }
+          if (!*wait && s.running + s.queued > 0) {
+            std::printf("follow with: foresight sweep %s --backend slurm --out %s --wait\n",
+                        experiment->c_str(), out->c_str());
+          }
+          if (*wait && s.failed > 0) {
+            throw std::runtime_error(std::to_string(s.failed) +
+                                     " episodes failed (see sweep.json and their log.txt); rerun "
+                                     "to resubmit them");
+          }
+          return;
+        }
+        const SweepSummary s = runSweep(spec, *out, *jobs, self, print);
         std::printf("%s%d episodes: %d done (%d already), %d failed; manifest %s/sweep.json\n",
                     tty ? "\n" : "", s.total, s.done, s.skipped, s.failed, out->c_str());
         if (s.failed > 0) {
           throw std::runtime_error(std::to_string(s.failed) +
                                    " episodes failed (see their log.txt); rerun to retry them");
         }
+      };
+    });
+  }
+  {
+    // Inside a Slurm array task (the batch script written by sweep --backend slurm).
+    auto* cmd = app.add_subcommand("sweep-task", "(internal) run one array task of a Slurm sweep");
+    cmd->group("");  // not listed in --help
+    auto out = std::make_shared<std::string>();
+    auto tasks = std::make_shared<std::string>();
+    cmd->add_option("--out", *out, "sweep folder")->required();
+    cmd->add_option("--tasks", *tasks, "the submission's task list")->required();
+    cmd->callback([=] {
+      *run = [=] {
+        execSweepTask(*out, *tasks, std::filesystem::read_symlink("/proc/self/exe"));
       };
     });
   }

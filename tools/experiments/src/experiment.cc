@@ -206,6 +206,22 @@ ExperimentSpec loadExperiment(const std::filesystem::path& file) {
     }
     if (k.resamples < 100 || k.resamples > 1000000) c.fail("resamples", "must be in [100, 1000000]");
   }
+  if (r.has("slurm")) {
+    YamlReader c = r.child("slurm");
+    SlurmOptions& o = spec.slurm;
+    c.read("partition", &o.partition);
+    c.read("account", &o.account);
+    c.read("time_limit", &o.time_limit);
+    c.read("mem", &o.mem);
+    c.read("cpus_per_task", &o.cpus_per_task);
+    c.read("max_running", &o.max_running);
+    o.extra_args.resize(c.listSize("extra_args", false));
+    for (size_t i = 0; i < o.extra_args.size(); ++i) c.readElement("extra_args", i, &o.extra_args[i]);
+    c.finish();
+    if (r.raw("slurm")["cpus_per_task"] && o.cpus_per_task < 1) c.fail("cpus_per_task", "must be >= 1");
+    if (r.raw("slurm")["max_running"] && o.max_running < 1) c.fail("max_running", "must be >= 1");
+    o.validate(r.file());
+  }
   r.finish();
   if (!(spec.duration_s > 0)) r.fail("duration_s", "must be > 0");
   if (!(spec.timeout_s > 0)) r.fail("timeout_s", "must be > 0");

@@ -9,9 +9,10 @@
 
 #include "foresight/common/atomic_file.h"
 #include "foresight/experiments/process_pool.h"
+#include "sweep_internal.h"
 
 namespace foresight {
-namespace {
+namespace sweep_detail {
 
 std::string lastLine(const std::filesystem::path& log) {
   std::string text;
@@ -26,7 +27,7 @@ std::string lastLine(const std::filesystem::path& log) {
   return line.substr(0, 300);
 }
 
-}  // namespace
+}  // namespace sweep_detail
 
 namespace {
 
@@ -64,19 +65,31 @@ bool validEpisodeRecord(const std::filesystem::path& dir, const std::string& con
   }
 }
 
-SweepSummary runSweep(const ExperimentSpec& spec, const std::filesystem::path& out_dir, int jobs,
-                      const std::filesystem::path& foresight_exe,
-                      const std::function<void(const std::string&)>& progress) {
-  if (jobs < 1) throw std::invalid_argument("--jobs: must be at least 1");
-  const std::vector<SweepEpisode> episodes = expandExperiment(spec);
-  // Runs counted by earlier invocations on this folder. A manifest that exists but does not
+namespace sweep_detail {
+
+SweepPlan planSweep(const ExperimentSpec& spec, const std::filesystem::path& out_dir) {
+  SweepPlan plan;
+  plan.out_dir = out_dir;
+  plan.episodes = expandExperiment(spec);
+  // What earlier invocations on this folder recorded. A manifest that exists but does not
   // parse is an error: reading on would silently reset every count.
-  std::map<std::string, int> previous_runs;
+  std::map<std::string, SweepEpisodeStatus> previous;
   const std::filesystem::path manifest = out_dir / "sweep.json";
   if (std::filesystem::exists(manifest)) {
     try {
       const auto j = nlohmann::json::parse(readFile(manifest));
-      for (const auto& e : j.at("episodes")) previous_runs[e.at("id")] = e.at("runs").get<int>();
+      plan.previous_backend = j.value("backend", "local");
+      for (const auto& e : j.at("episodes")) {
+        SweepEpisodeStatus st;
+        st.id = e.at("id");
+        st.runs = e.at("runs").get<int>();
+        st.status = e.value("status", "pending");
+        st.reason = e.value("reason", "");
+        st.wall_s = e.value("wall_s", 0.0);
+        st.slurm_job = e.value("slurm_job", "");
+        st.slurm_state = e.value("slurm_state", "");
+        previous[st.id] = st;
+      }
     } catch (const std::exception& e) {
       throw std::invalid_argument(manifest.string() + ": not a sweep manifest (" + e.what() +
                                   "); move it away to start the run counts afresh");
@@ -86,36 +99,133 @@ SweepSummary runSweep(const ExperimentSpec& spec, const std::filesystem::path& o
   ensureDirectory(out_dir / "episodes");
   writeFileAtomic(out_dir / "experiment.yaml", readFile(spec.file));
 
-  SweepSummary summary;
-  summary.total = int(episodes.size());
-  std::vector<std::string> yaml(episodes.size());
-  std::vector<size_t> pending;
-  for (size_t i = 0; i < episodes.size(); ++i) {
-    const SweepEpisode& e = episodes[i];
-    yaml[i] = configToYaml(e.config);
-    SweepEpisodeStatus st{e.id, "pending", "", 0.0, previous_runs[e.id]};
-    const std::filesystem::path dir = out_dir / "episodes" / e.id;
-    if (validEpisodeRecord(dir, yaml[i])) {
+  SweepSummary& summary = plan.summary;
+  summary.total = int(plan.episodes.size());
+  plan.yaml.resize(plan.episodes.size());
+  for (size_t i = 0; i < plan.episodes.size(); ++i) {
+    const SweepEpisode& e = plan.episodes[i];
+    plan.yaml[i] = configToYaml(e.config);
+    SweepEpisodeStatus st;
+    const auto prev = previous.find(e.id);
+    if (prev != previous.end()) st = prev->second;
+    st.id = e.id;
+    if (st.status.empty()) st.status = "pending";
+    if (validEpisodeRecord(out_dir / "episodes" / e.id, plan.yaml[i])) {
       st.status = "done";
+      st.reason.clear();
       ++summary.done;
       ++summary.skipped;
     } else {
-      pending.push_back(i);
+      if (st.status == "done") st.status = "pending";  // its record went away or broke
+      plan.pending.push_back(i);
     }
     summary.episodes.push_back(st);
   }
   // Run pairs first: seed by seed, scene by scene, every variant and group of one (scene,
   // seed) before the next, so that an interrupted study holds complete pairs. The episode
   // list is group-major (expandExperiment): index = ((group·V + variant)·S + scene)·N + seed.
-  {
-    const size_t N = spec.seeds.size(), S = spec.scenes.size(), V = spec.variants.size();
-    auto key = [&](size_t i) {
-      const size_t seed = i % N, scene = (i / N) % S, variant = (i / (N * S)) % V,
-                   group = i / (N * S * V);
-      return std::make_tuple(seed, scene, variant, group);
-    };
-    std::stable_sort(pending.begin(), pending.end(),
-                     [&](size_t a, size_t b) { return key(a) < key(b); });
+  const size_t N = spec.seeds.size(), S = spec.scenes.size(), V = spec.variants.size();
+  auto key = [&](size_t i) {
+    const size_t seed = i % N, scene = (i / N) % S, variant = (i / (N * S)) % V,
+                 group = i / (N * S * V);
+    return std::make_tuple(seed, scene, variant, group);
+  };
+  std::stable_sort(plan.pending.begin(), plan.pending.end(),
+                   [&](size_t a, size_t b) { return key(a) < key(b); });
+  return plan;
+}
+
+void prepareEpisodeFolder(const std::filesystem::path& dir, const std::string& yaml) {
+  std::filesystem::remove_all(dir);  // a broken or stale record is rerun from scratch
+  ensureDirectory(dir);
+  writeFileAtomic(dir / "episode.yaml", yaml);
+}
+
+void writeManifest(const ExperimentSpec& spec, const SweepPlan& plan, const std::string& backend,
+                   int jobs) {
+  const SweepSummary& summary = plan.summary;
+  nlohmann::ordered_json j;
+  j["experiment"] = spec.name;
+  j["experiment_file"] = spec.file.string();
+  j["backend"] = backend;
+  if (backend == "local") j["jobs"] = jobs;
+  j["total"] = summary.total;
+  j["done"] = summary.done;
+  j["failed"] = summary.failed;
+  if (backend == "slurm") {
+    j["queued"] = summary.queued;
+    j["running"] = summary.running;
+  }
+  if (spec.comparison.declared()) {
+    const ExperimentComparison& c = spec.comparison;
+    j["comparison"] = {{"baseline", {{"approach", c.baseline_approach},
+                                     {"gain_set", c.baseline_gain_set}}},
+                       {"times_s", c.times_s},
+                       {"resamples", c.resamples},
+                       {"seed", c.seed}};
+  }
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (size_t i = 0; i < plan.episodes.size(); ++i) {
+    const SweepEpisode& e = plan.episodes[i];
+    const SweepEpisodeStatus& s = summary.episodes[i];
+    nlohmann::ordered_json x = {{"id", e.id},          {"approach", e.approach},
+                                {"gain_set", e.gain_set}, {"variant", e.variant},
+                                {"scene", e.scene},    {"seed", e.seed},
+                                {"status", s.status},  {"reason", s.reason},
+                                {"wall_s", s.wall_s},  {"runs", s.runs},
+                                {"folder", "episodes/" + e.id},
+                                {"log", "episodes/" + e.id + "/log.txt"}};
+    if (!s.slurm_job.empty()) {
+      x["slurm_job"] = s.slurm_job;
+      x["slurm_state"] = s.slurm_state;
+    }
+    list.push_back(x);
+  }
+  j["episodes"] = list;
+  writeFileAtomic(plan.out_dir / "sweep.json", j.dump(2) + "\n");
+}
+
+std::string progressLine(const SweepSummary& s, size_t running, const std::string& extra,
+                         double elapsed_s, int finished_now) {
+  const int total = s.total;
+  const int finished = s.done + s.failed;
+  const int width = 30;
+  const int filled = total ? width * finished / total : width;
+  std::ostringstream line;
+  line << "[" << std::string(size_t(filled), '#') << std::string(size_t(width - filled), '-')
+       << "] " << finished << "/" << total << " (" << s.failed << " failed, " << running
+       << " running" << extra << "), " << formatDuration(elapsed_s) << " elapsed";
+  const int left = total - finished;
+  if (finished_now > 0 && left > 0) {
+    line << ", ETA " << formatDuration(elapsed_s / finished_now * left);
+  }
+  return line.str();
+}
+
+}  // namespace sweep_detail
+
+using namespace sweep_detail;
+
+SweepSummary runSweep(const ExperimentSpec& spec, const std::filesystem::path& out_dir, int jobs,
+                      const std::filesystem::path& foresight_exe,
+                      const std::function<void(const std::string&)>& progress) {
+  if (jobs < 1) throw std::invalid_argument("--jobs: must be at least 1");
+  SweepPlan plan = planSweep(spec, out_dir);
+  SweepSummary& summary = plan.summary;
+  // Two back ends writing one folder would run an episode twice and interleave its record.
+  if (plan.previous_backend == "slurm") {
+    for (const SweepEpisodeStatus& st : summary.episodes) {
+      if (st.status == "queued" || st.status == "running") {
+        throw std::runtime_error(
+            (out_dir / "sweep.json").string() + ": episode " + st.id + " is " + st.status +
+            " on Slurm (task " + st.slurm_job + "); refresh with `foresight sweep ... --backend "
+            "slurm --status`, or cancel the array (scancel) before running the sweep here");
+      }
+    }
+  }
+  for (size_t i : plan.pending) {
+    summary.episodes[i].status = "pending";
+    summary.episodes[i].reason.clear();
   }
 
   const auto t0 = std::chrono::steady_clock::now();
@@ -124,84 +234,42 @@ SweepSummary runSweep(const ExperimentSpec& spec, const std::filesystem::path& o
   };
   ProcessPool pool(jobs);
   int finished_now = 0;
-
-  auto writeManifest = [&] {
-    nlohmann::ordered_json j;
-    j["experiment"] = spec.name;
-    j["experiment_file"] = spec.file.string();
-    j["jobs"] = jobs;
-    j["total"] = summary.total;
-    j["done"] = summary.done;
-    j["failed"] = summary.failed;
-    if (spec.comparison.declared()) {
-      const ExperimentComparison& c = spec.comparison;
-      j["comparison"] = {{"baseline", {{"approach", c.baseline_approach},
-                                       {"gain_set", c.baseline_gain_set}}},
-                         {"times_s", c.times_s},
-                         {"resamples", c.resamples},
-                         {"seed", c.seed}};
-    }
-    nlohmann::ordered_json list = nlohmann::ordered_json::array();
-    for (size_t i = 0; i < episodes.size(); ++i) {
-      const SweepEpisode& e = episodes[i];
-      const SweepEpisodeStatus& s = summary.episodes[i];
-      list.push_back({{"id", e.id},          {"approach", e.approach}, {"gain_set", e.gain_set},
-                      {"variant", e.variant}, {"scene", e.scene},       {"seed", e.seed},
-                      {"status", s.status},  {"reason", s.reason},     {"wall_s", s.wall_s},
-                      {"runs", s.runs},      {"folder", "episodes/" + e.id},
-                      {"log", "episodes/" + e.id + "/log.txt"}});
-    }
-    j["episodes"] = list;
-    writeFileAtomic(out_dir / "sweep.json", j.dump(2) + "\n");
-  };
   auto report = [&] {
-    if (!progress) return;
-    const int total = summary.total;
-    const int finished = summary.done + summary.failed;
-    const int width = 30;
-    const int filled = total ? width * finished / total : width;
-    std::ostringstream line;
-    line << "[" << std::string(size_t(filled), '#') << std::string(size_t(width - filled), '-')
-         << "] " << finished << "/" << total << " (" << summary.failed << " failed, "
-         << pool.running() << " running), " << formatDuration(elapsed()) << " elapsed";
-    const int left = total - finished;
-    if (finished_now > 0 && left > 0) {
-      line << ", ETA " << formatDuration(elapsed() / finished_now * left);
-    }
-    progress(line.str());
+    if (progress) progress(progressLine(summary, pool.running(), "", elapsed(), finished_now));
   };
-  writeManifest();
+  writeManifest(spec, plan, "local", jobs);
   if (summary.skipped > 0 && progress) {
     progress(std::to_string(summary.skipped) + " of " + std::to_string(summary.total) +
-             " episodes already have valid records; " + std::to_string(pending.size()) +
+             " episodes already have valid records; " + std::to_string(plan.pending.size()) +
              " to run");
   }
   report();
 
   size_t next = 0;
-  while (next < pending.size() || pool.running() > 0) {
+  while (next < plan.pending.size() || pool.running() > 0) {
     bool spawned = false;
-    while (next < pending.size() && !pool.full()) {
-      const size_t i = pending[next++];
-      const std::filesystem::path dir = out_dir / "episodes" / episodes[i].id;
-      std::filesystem::remove_all(dir);  // a broken or stale record is rerun from scratch
-      ensureDirectory(dir);
-      writeFileAtomic(dir / "episode.yaml", yaml[i]);
+    while (next < plan.pending.size() && !pool.full()) {
+      const size_t i = plan.pending[next++];
+      const std::filesystem::path dir = out_dir / "episodes" / plan.episodes[i].id;
+      prepareEpisodeFolder(dir, plan.yaml[i]);
       pool.start(i,
                  {foresight_exe.string(), "explore", "--config", (dir / "episode.yaml").string(),
                   "--out", dir.string()},
                  dir / "log.txt", spec.timeout_s);
-      ++summary.episodes[i].runs;
-      summary.episodes[i].status = "running";
+      SweepEpisodeStatus& st = summary.episodes[i];
+      ++st.runs;
+      st.status = "running";
+      st.slurm_job.clear();
+      st.slurm_state.clear();
       spawned = true;
     }
-    if (spawned) writeManifest();
+    if (spawned) writeManifest(spec, plan, "local", jobs);
     const ProcessExit exit = pool.waitAny();
     const size_t i = exit.tag;
     SweepEpisodeStatus& st = summary.episodes[i];
     st.wall_s = exit.wall_s;
-    const std::filesystem::path dir = out_dir / "episodes" / episodes[i].id;
-    if (exit.ok && validEpisodeRecord(dir, yaml[i])) {
+    const std::filesystem::path dir = out_dir / "episodes" / plan.episodes[i].id;
+    if (exit.ok && validEpisodeRecord(dir, plan.yaml[i])) {
       st.status = "done";
       st.reason.clear();
       ++summary.done;
@@ -211,10 +279,10 @@ SweepSummary runSweep(const ExperimentSpec& spec, const std::filesystem::path& o
       const std::string last = lastLine(dir / "log.txt");
       if (!last.empty()) st.reason += ": " + last;
       ++summary.failed;
-      if (progress) progress("episode " + episodes[i].id + " failed (" + st.reason + ")");
+      if (progress) progress("episode " + plan.episodes[i].id + " failed (" + st.reason + ")");
     }
     ++finished_now;
-    writeManifest();
+    writeManifest(spec, plan, "local", jobs);
     report();
   }
   return summary;

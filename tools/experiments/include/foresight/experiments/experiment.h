@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "foresight/experiments/slurm.h"
 #include "foresight/pipeline/config.h"
 
 namespace foresight {
@@ -52,6 +53,9 @@ struct ExperimentSpec {
   /// Wall-clock limit of one episode; a hung episode is killed and recorded as failed.
   double timeout_s = 3600;
   ExperimentComparison comparison;
+  /// Resources per episode for `sweep --backend slurm` (the `slurm:` section; the local back
+  /// end ignores it).
+  SlurmOptions slurm;
 };
 
 /// Reads an experiment file (config/experiments/*.yaml). Unknown keys, empty lists, unknown

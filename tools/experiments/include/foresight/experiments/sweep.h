@@ -1,9 +1,10 @@
 #pragma once
 /// `foresight sweep` (thesis chapter 5 as a command): an experiment's episodes (experiment.h)
-/// each run as their own `foresight explore` process, J at a time (process_pool.h), with a log
-/// and a wall-clock limit. Resumable:
-/// an episode whose folder holds a valid record for the same config is not run again; a missing
-/// or broken one is. The sweep manifest (sweep.json) says what ran, how it ended and where.
+/// each run as their own `foresight explore` process with a log and a wall-clock limit — J at a
+/// time on this machine (the local back end, process_pool.h), or as one Slurm job array (the
+/// slurm back end, slurm.h), the sweep folder being the only state they share. Resumable either
+/// way: an episode whose folder holds a valid record for the same config is not run again; a
+/// missing or broken one is. The sweep manifest (sweep.json) says what ran, how it ended and where.
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -11,19 +12,25 @@
 #include <vector>
 
 #include "foresight/experiments/experiment.h"
+#include "foresight/experiments/slurm.h"
 
 namespace foresight {
 
 struct SweepEpisodeStatus {
   std::string id;
-  std::string status;  ///< "done", "failed", "pending"
-  std::string reason;  ///< why it failed (exit status, signal, timeout, invalid record)
+  /// "done", "failed", "pending" (not started), "running"; on Slurm also "queued".
+  std::string status;
+  std::string reason;  ///< why it failed (exit status, signal, timeout, Slurm state, invalid record)
   double wall_s = 0;
-  int runs = 0;        ///< times this sweep folder started it
+  int runs = 0;        ///< times this sweep folder started (or submitted) it
+  std::string slurm_job;    ///< its array task, "<array job id>_<index>" (slurm back end)
+  std::string slurm_state;  ///< Slurm's last reported state of it
 };
 
 struct SweepSummary {
   int total = 0, done = 0, failed = 0, skipped = 0;
+  int queued = 0, running = 0;  ///< slurm back end: tasks Slurm still holds
+  std::string submitted_job;    ///< slurm back end: the array job this call submitted, if any
   std::vector<SweepEpisodeStatus> episodes;
 };
 
@@ -37,8 +44,38 @@ bool validEpisodeRecord(const std::filesystem::path& dir, const std::string& con
 /// experiment.yaml) with `jobs` worker processes of the executable `foresight_exe`. Episodes
 /// with a valid record are skipped; the others are (re)run. `progress` gets a progress line
 /// (done / failed / running, elapsed, ETA) after every change.
+/// The local back end refuses a folder whose manifest has episodes queued or running on Slurm.
 SweepSummary runSweep(const ExperimentSpec& spec, const std::filesystem::path& out_dir, int jobs,
                       const std::filesystem::path& foresight_exe,
                       const std::function<void(const std::string&)>& progress);
+
+/// What `foresight sweep --backend slurm` is asked to do.
+struct SlurmSweepRequest {
+  SlurmOptions options;   ///< the command line's resources, over the experiment's `slurm:`
+  bool wait = false;      ///< follow the array until every task has ended
+  bool status_only = false;  ///< refresh sweep.json from Slurm; submit nothing
+  double poll_s = 5;      ///< seconds between refreshes while following
+};
+
+/// The slurm back end. Refreshes every episode's state from Slurm (scontrol, sacct) and the
+/// folder (a valid record is done, whatever Slurm says). Then, unless `status_only`: if tasks of
+/// an earlier submission are still queued or running, nothing is submitted — with `wait` they
+/// are followed, without it std::runtime_error says so —; otherwise the missing and failed
+/// episodes are submitted as one job array (`sbatch`, one task per episode running
+/// `foresight sweep-task`, which runs `foresight explore` into the episode's folder). A task
+/// that failed, was cancelled, ran out of time or lost its node is recorded failed with Slurm's
+/// state and reason and its log's last line. `foresight_exe` and `out_dir` must be reachable
+/// at the same paths on the cluster's nodes (a shared filesystem).
+SweepSummary runSlurmSweep(const ExperimentSpec& spec, const std::filesystem::path& out_dir,
+                           const std::filesystem::path& foresight_exe,
+                           const SlurmSweepRequest& request,
+                           const std::function<void(const std::string&)>& progress);
+
+/// `foresight sweep-task` (inside a Slurm array task): the episode at index SLURM_ARRAY_TASK_ID
+/// of `task_list` (one episode id per line, written at submission) — its stdout and stderr to
+/// episodes/<id>/log.txt, then exec'd as `foresight explore`. Returns only by throwing.
+[[noreturn]] void execSweepTask(const std::filesystem::path& out_dir,
+                                const std::filesystem::path& task_list,
+                                const std::filesystem::path& foresight_exe);
 
 }  // namespace foresight
