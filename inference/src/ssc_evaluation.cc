@@ -69,6 +69,8 @@ SscScores scoreSsc(const SscConfusion& c) {
   s.sc_precision = ratio(c.sc_tp, c.sc_tp + c.sc_fp);
   s.sc_recall = ratio(c.sc_tp, c.sc_tp + c.sc_fn);
   s.sc_iou = ratio(c.sc_tp, c.sc_tp + c.sc_fp + c.sc_fn);
+  const int64_t true_empty = c.evaluated - c.sc_tp - c.sc_fp - c.sc_fn;
+  s.free_precision = ratio(true_empty, true_empty + c.sc_fn);
   double sum = 0.0;
   for (size_t k = 0; k < size_t(kNumSemanticClasses); ++k) {
     s.class_iou[k] = c.truth[k] > 0 ? ratio(c.tp[k], c.tp[k] + c.fp[k] + c.fn[k]) : nan;

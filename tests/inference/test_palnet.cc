@@ -2,6 +2,9 @@
 // NYU frame), and the weight loader's errors. Needs ../shared; skips without it (CI fails).
 #include <gtest/gtest.h>
 
+#include <map>
+#include <sstream>
+
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -329,8 +332,22 @@ TEST(EvalSscCommand, ScoresPalnetOnAGeneratedHouseAndWritesItsTables) {
   std::string header, row;
   std::getline(summary, header);
   std::getline(summary, row);
-  EXPECT_EQ(header.rfind("model,forward_offset_m,frames,evaluated_voxels,sc_precision", 0), 0u);
-  EXPECT_EQ(row.rfind("palnet,0,1,", 0), 0u) << row;
+  EXPECT_EQ(header.rfind("model,forward_offset_m,region,frames,evaluated_voxels,sc_precision", 0), 0u);
+  EXPECT_EQ(row.rfind("palnet,0,evaluated,1,", 0), 0u) << row;
+  // Every region is scored; the thesis's voxels lie in view, so they and the voxels out of view
+  // are disjoint parts of the volume, and the volume reaches past the camera's view.
+  std::map<std::string, long> voxels;
+  for (std::string line = row; !line.empty(); line.clear(), std::getline(summary, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    ASSERT_GE(f.size(), 5u) << line;
+    voxels[f[2]] = std::stol(f[4]);
+  }
+  ASSERT_EQ(voxels.size(), 3u);
+  EXPECT_GT(voxels["evaluated"], 0);
+  EXPECT_GT(voxels["out_of_view"], 0);
+  EXPECT_GE(voxels["volume"], voxels["evaluated"] + voxels["out_of_view"]);
   for (const char* f : {"frames.csv", "summary.md", "config.yaml"}) {
     EXPECT_TRUE(std::filesystem::exists(tmp.path() / f)) << f;
   }

@@ -29,6 +29,8 @@ TEST(SscEvaluation, CountsAndScoresFollowTheirDefinitions) {
   EXPECT_DOUBLE_EQ(s.sc_precision, 0.75);
   EXPECT_DOUBLE_EQ(s.sc_recall, 0.75);
   EXPECT_DOUBLE_EQ(s.sc_iou, 3.0 / 5.0);
+  // Predicted empty {0, 2}: truly empty 0, occupied 2 → free precision 1/2.
+  EXPECT_DOUBLE_EQ(s.free_precision, 0.5);
   // wall (3): truth at 1,2,5; predicted at 1,6 → tp 1, fp 1, fn 2 → 1/4.
   EXPECT_DOUBLE_EQ(s.class_iou[3], 0.25);
   // chair (5): truth at 3; predicted at 3,5 → tp 1, fp 1 → 1/2.
@@ -61,6 +63,7 @@ TEST(SscEvaluation, EmptyDenominatorsAreNaN) {
   const SscScores s = scoreSsc(SscConfusion{});
   EXPECT_TRUE(std::isnan(s.sc_iou));
   EXPECT_TRUE(std::isnan(s.sc_precision));
+  EXPECT_TRUE(std::isnan(s.free_precision));
   EXPECT_TRUE(std::isnan(s.miou));
 }
 

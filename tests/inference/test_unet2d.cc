@@ -424,8 +424,9 @@ TEST(LearnCommands, DatasetTrainExportAndEvalSscSideBySide) {
                    tmp.path() / "eval.log"), 0)
       << readFile(tmp.path() / "eval.log");
   const std::string summary = readFile(tmp.path() / "eval" / "summary.csv");
-  EXPECT_NE(summary.find("\nunet2d,0,1,"), std::string::npos) << summary;
-  EXPECT_NE(summary.find("\nunet2d#2,0,1,"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\nunet2d,0,evaluated,1,"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\nunet2d#2,0,evaluated,1,"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\nunet2d,0,out_of_view,1,"), std::string::npos) << summary;
 }
 
 }  // namespace

@@ -34,6 +34,9 @@ struct SscConfusion {
 /// Scores of one confusion. Undefined ratios (empty denominators) are NaN.
 struct SscScores {
   double sc_precision = 0, sc_recall = 0, sc_iou = 0;
+  /// Of the voxels predicted empty, the share that is empty: what a planner that trusts
+  /// predicted-free space relies on.
+  double free_precision = 0;
   /// Per class; NaN for classes absent from the truth.
   std::array<double, kNumSemanticClasses> class_iou{};
   /// Mean over the object classes 1..11 present in the truth (the reference's rule).

@@ -30,11 +30,21 @@ struct SscEvalModel {
   SceneCompletionModelConfig config;
 };
 
-/// One (model, placement, frame) evaluation on the thesis's voxels: occluded or surface voxels
-/// in view (SscCoarseMasks::nonempty) with a known label.
+/// Where in the volume a prediction is scored (voxels with a known label only):
+/// - evaluated: the thesis's voxels, occluded or surface voxels in view (SscCoarseMasks::nonempty);
+/// - out_of_view: voxels whose centre does not project into the image within the predictor's
+///   view ranges (coarseViewMask == 0) — what whole-volume fusion (fusion.region: volume) adds
+///   to the map and the camera has not seen;
+/// - volume: every voxel.
+enum class SscEvalRegion { kEvaluated, kOutOfView, kVolume };
+constexpr int kNumSscEvalRegions = 3;
+const char* sscEvalRegionName(SscEvalRegion r);
+
+/// One (model, placement, frame, region) evaluation.
 struct SscFrameResult {
   std::string model;
   double forward_offset_m = 0;
+  SscEvalRegion region = SscEvalRegion::kEvaluated;
   uint64_t scene_seed = 0;
   int frame = 0;
   SscConfusion confusion;
@@ -42,10 +52,11 @@ struct SscFrameResult {
   double encode_ms = 0, forward_ms = 0;
 };
 
-/// Confusions summed over all frames of one (model, placement), plus per-frame means.
+/// Confusions summed over all frames of one (model, placement, region), plus per-frame means.
 struct SscEvalTotal {
   std::string model;
   double forward_offset_m = 0;
+  SscEvalRegion region = SscEvalRegion::kEvaluated;
   int frames = 0;
   SscConfusion confusion;
   SscScores scores;                 ///< of the summed confusion
@@ -65,7 +76,8 @@ struct SscEvalResult {
   std::vector<SscEvalTotal> totals;
 };
 
-/// Runs every model on every frame and placement. `progress` receives one line per frame.
+/// Runs every model on every frame and placement, scoring every region. `progress` receives one
+/// line per frame and model (the evaluated region's scores).
 /// Throws std::invalid_argument for a bad spec or model file.
 SscEvalResult runSscEvaluation(const SscEvalSpec& spec, const std::vector<SscEvalModel>& models,
                                const std::function<void(const std::string&)>& progress);
