@@ -9,7 +9,8 @@
 #   scripts/slurm_local.sh stop DIR    # stops the three daemons by their pid files
 #
 # Needs root (slurmd runs jobs as their user) and Debian's slurm-wlm and munge (setup.sh).
-# Environment: FORESIGHT_SLURM_PORT (slurmctld's port; slurmd uses the next one; default 16817),
+# Environment: FORESIGHT_SLURM_PORT (slurmctld's port; slurmd uses the next one; default: the
+# first free pair from 16817),
 # FORESIGHT_SLURM_CPUS (the node's CPUs; default: nproc).
 set -euo pipefail
 
@@ -48,7 +49,18 @@ for tool in munged mungekey slurmctld slurmd sinfo; do
 done
 [ "$(id -u)" -eq 0 ] || { echo "$0: must run as root (slurmd starts jobs as their user)" >&2; exit 3; }
 
-port=${FORESIGHT_SLURM_PORT:-16817}
+# Ports: FORESIGHT_SLURM_PORT, or the first pair from 16817 on where nothing listens (two test
+# runs on one machine, or a cluster of this script already running, get a pair each).
+in_use() { (exec 3<>"/dev/tcp/127.0.0.1/$1") 2>/dev/null; }
+if [ -n "${FORESIGHT_SLURM_PORT:-}" ]; then
+  port=$FORESIGHT_SLURM_PORT
+else
+  port=16817
+  while in_use "$port" || in_use $((port + 1)); do
+    port=$((port + 2))
+    [ "$port" -lt 16917 ] || { echo "$0: no free port pair in 16817-16916" >&2; exit 1; }
+  done
+fi
 cpus=${FORESIGHT_SLURM_CPUS:-$(nproc)}
 host=$(hostname -s)
 mkdir -p "$dir/state" "$dir/spool"

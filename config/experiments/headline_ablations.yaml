@@ -1,0 +1,48 @@
+# Ablations of the headline study (issue: scene completion that can change a decision), on a
+# subset of its pairs: what changes when the completion is fused only inside the camera's view
+# (fusion.region: view; the headline fuses the whole volume) and when the network runs on every
+# frame (10 Hz; the headline runs it at 1 Hz). Same regime, scenes, seeds, duration and network as
+# config/experiments/headline.yaml; the headline's own records are the `volume, 1 Hz` arm (same
+# config, same seed: the same episode). 3 groups x 2 variants x 3 scenes x 2 seeds = 36 episodes
+# (~6 h on 2 cores; the conventional group does not use the completion, so its two variants fly
+# the headline's conventional trajectory and serve as the pairs' baseline in each variant).
+#
+# Why (session 10 traces, results/headline/README.md): cautiously optimistic + scx collided at
+# 1.2 s in large_flat 1 seed 2 after trusting voxels that a single out-of-view prediction had
+# marked free (log-odds logit(0.45) = -0.2007, exactly hierarchical2's trust bound |L| >= 0.2007);
+# with fusion.region: view the same episode flew 10 s without collision. The shipped UNet2d's
+# free precision out of view on these homes is 95.4 % (eval-ssc, scene seeds 1-3, 24 views).
+#
+# Seeds: as the headline (reported scenes large_flat 1-3, nothing tuned on them; tuning scenes
+# 101-103). Comparison times declared before any episode of this file ran (none has): 150, 300,
+# 600 and 900 s, the headline's.
+name: headline_ablations
+base_config: ../regimes/thesis.yaml
+config:
+  ssc:
+    model: unet2d
+    weights: ../../models/unet2d.pt
+    num_threads: 1                 # two episodes side by side on two cores (sweep --jobs 2)
+groups:
+  - {approach: conventional, gain_set: conventional}
+  - {approach: conservative, gain_set: scx}
+  - {approach: cautiously_optimistic, gain_set: scx}
+variants:
+  - name: view_1hz
+    config:
+      fusion: {region: view}
+  - name: volume_10hz
+    config:
+      ssc: {rate_hz: 10}
+scenes:
+  - {preset: large_flat, seed: 1}
+  - {preset: large_flat, seed: 2}
+  - {preset: large_flat, seed: 3}
+seeds: [1, 2]
+duration_s: 900
+timeout_s: 10800
+comparison:
+  baseline: {approach: conventional, gain_set: conventional}
+  times_s: [150, 300, 600, 900]
+  resamples: 2000
+  seed: 1
