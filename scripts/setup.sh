@@ -19,6 +19,7 @@ packages=(
   gnuplot-nox
   clang libclang-rt-14-dev
   slurm-wlm munge
+  chromium libjs-three
 )
 
 missing=()

@@ -25,7 +25,7 @@ foresight_test(test_io SOURCES io/test_scene_io.cc io/test_map_io.cc io/test_yam
                io/test_ply_reader.cc io/test_plot.cc
                DEPS foresight::io)
 foresight_test(test_pipeline SOURCES pipeline/test_config.cc pipeline/test_perception.cc
-               pipeline/test_coverage_curve.cc
+               pipeline/test_coverage_curve.cc pipeline/test_replay.cc
                DEPS foresight::pipeline)
 foresight_test(test_experiments SOURCES experiments/test_experiment.cc
                experiments/test_process_pool.cc experiments/test_report.cc
@@ -63,7 +63,7 @@ gtest_discover_tests(test_palnet PROPERTIES LABELS torch DISCOVERY_TIMEOUT 60
 foresight_test(test_planning SOURCES planning/test_planner.cc DEPS foresight::planning)
 # Closed-loop regression episodes: a minute of simulated flight each, labelled `episode`.
 add_executable(test_episodes episode/test_episodes.cc experiments/test_sweep.cc
-               studies/test_tour_coverage.cc allocator_main.cc)
+               studies/test_tour_coverage.cc cli/test_view.cc allocator_main.cc)
 target_link_libraries(test_episodes PRIVATE foresight::experiments foresight::studies GTest::gtest
                       nlohmann_json::nlohmann_json)
 target_include_directories(test_episodes PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "commands.h"
+#include "foresight/pipeline/replay.h"
 #include "common_options.h"
 #include "foresight/pipeline/episode.h"
 
@@ -56,18 +57,44 @@ void registerExploreCommands(CLI::App& app, Action* run) {
     auto force = std::make_shared<bool>(false);
     cmd->add_option("--out", *out, "record folder")->required();
     cmd->add_flag("--force", *force, "replace a record already in --out (its files only)");
+    auto view = std::make_shared<bool>(false);
+    cmd->add_flag("--view", *view, "also write the record's 3D replay (OUT/view/index.html)");
     cmd->callback([=] {
       *run = [=] {
         const ForesightConfig c = resolveExplore(*o);
         Episode episode(c);
         prepareRecordFolder(*out, *force, "--out");
+        if (*view) threeJsOrThrow();  // before an hour of simulation, not after
         const EpisodeResult r = episode.run(printLine);
         episode.writeRecord(*out, r);
+        if (*view) {
+          const ReplayViewSummary v = writeReplayView(*out, std::filesystem::path(*out) / "view");
+          std::printf("replay: %s\n", v.index_html.string().c_str());
+        }
         std::printf("%s after %.1f s simulated (%.1f s wall, %.1fx real time): coverage %.3f, "
                     "%zu collisions, path %.1f m, %d decisions; record in %s\n",
                     r.outcome.c_str(), r.sim_time_s, r.timing.total,
                     r.sim_time_s / std::max(1e-9, r.timing.total), r.coverage.back().second,
                     r.collisions.size(), r.path_length_m, r.decisions, out->c_str());
+      };
+    });
+  }
+  {
+    auto* cmd = app.add_subcommand(
+        "view", "write a record's 3D replay: one page that opens offline (file://), no server");
+    auto record = std::make_shared<std::string>();
+    auto out = std::make_shared<std::string>();
+    cmd->add_option("record", *record, "record folder (from explore or a sweep)")->required();
+    cmd->add_option("--out", *out, "folder of the page (default: RECORD/view)");
+    cmd->callback([=] {
+      *run = [=] {
+        const std::filesystem::path o =
+            out->empty() ? std::filesystem::path(*record) / "view" : std::filesystem::path(*out);
+        const ReplayViewSummary v = writeReplayView(*record, o);
+        std::printf("%zu path points, %zu measured and %zu predicted voxels, %zu scene triangles; "
+                    "%.1f MB of data\nreplay: %s\n",
+                    v.path_points, v.measured_voxels, v.predicted_voxels, v.scene_triangles,
+                    v.data_bytes / 1e6, v.index_html.string().c_str());
       };
     });
   }

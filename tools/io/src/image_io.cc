@@ -83,4 +83,17 @@ DepthImage readDepthPng16(const std::filesystem::path& path, double metres_per_u
   return depth;
 }
 
+ColorImage readPng(const std::filesystem::path& path) {
+  const cv::Mat m = cv::imread(path.string(), cv::IMREAD_COLOR);
+  if (m.empty()) throw std::invalid_argument(path.string() + ": not a readable PNG image");
+  ColorImage image(m.cols, m.rows);
+  for (int v = 0; v < m.rows; ++v) {
+    for (int u = 0; u < m.cols; ++u) {
+      const cv::Vec3b bgr = m.at<cv::Vec3b>(v, u);
+      image.at(u, v) = Rgb{bgr[2], bgr[1], bgr[0]};
+    }
+  }
+  return image;
+}
+
 }  // namespace foresight

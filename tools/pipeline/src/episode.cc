@@ -19,6 +19,7 @@
 #include "foresight/pipeline/coverage_curve.h"
 #include "foresight/pipeline/perception.h"
 #include "foresight/pipeline/rate_schedule.h"
+#include "foresight/pipeline/replay.h"
 #include "foresight/pipeline/ssc_setup.h"
 #include "foresight/render/scene_snapshot.h"
 #include "foresight/io/record_text.h"
@@ -54,6 +55,8 @@ struct Episode::State {
   std::unique_ptr<InformativePlanner> planner;
   std::unique_ptr<Simulator> sim;
   std::unique_ptr<Perception> perception;
+  /// When each voxel was first measured and first predicted (the replay's map growth).
+  std::unique_ptr<ObservationTimes> observation_times;
   Approach approach;
 };
 
@@ -99,6 +102,7 @@ Episode::Episode(const ForesightConfig& config) : config_(config), s_(std::make_
   if (s.predicted) predicted.push_back(s.predicted.get());
   s.perception = std::make_unique<Perception>(s.scene, config_, s.measured.get(),
                                               s.predictor.get(), std::move(predicted));
+  s.observation_times = std::make_unique<ObservationTimes>(s.gt.occupancy.box);
 }
 
 Episode::~Episode() = default;
@@ -110,6 +114,9 @@ EpisodeResult Episode::run(const std::function<void(const std::string&)>& progre
   const double duration = config_.episode.duration_s;
   const double camera_dt = 1.0 / config_.camera.rate_hz;
   RateSchedule eval_schedule(config_.episode.eval_period_s);
+  // Stamps first-observed times once a simulated second (a replay slider's resolution); reads
+  // the maps only.
+  RateSchedule stamp_schedule(1.0);
   const PlanningMaps maps{s.measured.get(), s.predicted.get(), s.traversability.get(),
                           s.information.get()};
 
@@ -183,6 +190,11 @@ EpisodeResult Episode::run(const std::function<void(const std::string&)>& progre
     if (!r.trajectory.empty()) r.path_length_m += (vs.position_W - r.trajectory.back().position_W).norm();
     r.trajectory.push_back({t, vs.position_W, vs.velocity_W, yawOf(T_W_B)});
     s.perception->step(T_W_B, t, k);
+    if (stamp_schedule.due(t)) {
+      t0 = Clock::now();
+      s.observation_times->update(t, *s.measured, s.predicted.get());
+      r.timing.evaluation += since(t0);
+    }
     if (eval_schedule.due(t)) evaluate(t);
     // Decide when the current segment has been flown.
     if (!have_segment || t + 1e-9 >= segment_t0 + segment.duration()) {
@@ -215,6 +227,7 @@ EpisodeResult Episode::run(const std::function<void(const std::string&)>& progre
   r.timing.ssc = pt.ssc;
   r.timing.fusion = pt.fusion;
   r.outcome = s.sim->stopped() ? "collision" : "completed";
+  s.observation_times->update(r.sim_time_s, *s.measured, s.predicted.get());
   if (r.samples.empty() || r.samples.back().time_s < r.sim_time_s - 1e-9) evaluate(r.sim_time_s);
   r.timing.total = since(wall0);
   return r;
@@ -293,7 +306,7 @@ const std::vector<std::string>& recordFileNames() {
       "config.yaml", "metrics.csv", "trajectory.csv", "collisions.csv", "decisions.csv",
       "timing.json", "measured_map.fsmap", "measured_surface.ply", "predicted_map.ply",
       "snapshot_explorable.png", "snapshot_scene.png", "snapshot_measured.png",
-      "snapshot_predicted.png"};
+      "snapshot_predicted.png", "replay_voxels.bin"};
   return names;
 }
 
@@ -370,6 +383,9 @@ void Episode::writeRecord(const std::filesystem::path& dir, const EpisodeResult&
   writeTsdfMapFile(dir / "measured_map.fsmap", *s.measured);
   writeColoredMeshPly(dir / "measured_surface.ply", extractSurfaceMesh(*s.measured));
   if (s.predicted) writePredictedMapPly(dir / "predicted_map.ply", *s.predicted);
+  writeFileAtomic(dir / "replay_voxels.bin",
+                  serializeReplayVoxels(collectReplayVoxels(*s.measured, s.predicted.get(),
+                                                            *s.observation_times, r.sim_time_s)));
   // Snapshots with the flown path.
   OffscreenRenderer renderer;
   const int width = config_.snapshot.top_down_width_px;

@@ -16,5 +16,7 @@ void writeDepthPng16(const std::filesystem::path& path, const DepthImage& depth)
 /// Reads a single-channel 16-bit depth PNG; each unit is `metres_per_unit` (0 stays invalid).
 /// Throws std::invalid_argument naming the file if it is not one.
 DepthImage readDepthPng16(const std::filesystem::path& path, double metres_per_unit = 0.001);
+/// Reads a colour (or grey) PNG as RGB; throws std::invalid_argument naming the file if it is not one.
+ColorImage readPng(const std::filesystem::path& path);
 
 }  // namespace foresight

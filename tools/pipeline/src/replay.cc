@@ -1,0 +1,440 @@
+#include "foresight/pipeline/replay.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "foresight/common/atomic_file.h"
+#include "foresight/common/semantic_class.h"
+#include "foresight/mapping/block_layer.h"
+#include "foresight/pipeline/config.h"
+#include "foresight/planning/gain.h"
+#include "replay_page.h"  // kReplayPageHtml, generated from tools/pipeline/replay/index.html
+
+namespace foresight {
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+constexpr char kMagic[4] = {'F', 'S', 'R', 'V'};
+constexpr uint32_t kVersion = 1;
+
+template <typename T>
+void put(std::string* out, const T& v) {
+  out->append(reinterpret_cast<const char*>(&v), sizeof(T));
+}
+
+struct Reader {
+  const std::string& bytes;
+  const std::string& file;
+  size_t at = 0;
+  template <typename T>
+  T get(const char* what) {
+    if (bytes.size() - at < sizeof(T)) {
+      throw std::invalid_argument(file + ": truncated at byte " + std::to_string(at) + " (" +
+                                  what + ")");
+    }
+    T v;
+    std::memcpy(&v, bytes.data() + at, sizeof(T));
+    at += sizeof(T);
+    return v;
+  }
+};
+
+std::string base64(const void* data, size_t n) {
+  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  const auto* p = static_cast<const unsigned char*>(data);
+  std::string out;
+  out.reserve((n + 2) / 3 * 4);
+  for (size_t i = 0; i < n; i += 3) {
+    const uint32_t a = p[i], b = i + 1 < n ? p[i + 1] : 0, c = i + 2 < n ? p[i + 2] : 0;
+    const uint32_t w = (a << 16) | (b << 8) | c;
+    out += k[(w >> 18) & 63];
+    out += k[(w >> 12) & 63];
+    out += i + 1 < n ? k[(w >> 6) & 63] : '=';
+    out += i + 2 < n ? k[w & 63] : '=';
+  }
+  return out;
+}
+
+template <typename T>
+std::string base64(const std::vector<T>& v) {
+  return base64(v.data(), v.size() * sizeof(T));
+}
+
+// A record's CSV file: a header and rows; cells read by column name.
+struct Csv {
+  std::string file;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+
+  size_t column(const std::string& name) const {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw std::invalid_argument(file + ": no column '" + name + "'");
+    return size_t(it - header.begin());
+  }
+  double number(size_t row, size_t col) const {
+    const std::string& s = rows[row][col];
+    if (s == "nan") return std::nan("");
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (s.empty() || end != s.c_str() + s.size()) {
+      throw std::invalid_argument(file + ": row " + std::to_string(row + 2) + ", column " +
+                                  header[col] + ": '" + s + "' is not a number");
+    }
+    return v;
+  }
+};
+
+std::vector<std::string> splitCsvLine(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) out.push_back(cell);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+Csv readCsv(const std::filesystem::path& path) {
+  Csv c;
+  c.file = path.string();
+  std::istringstream in(readInputFile(path));
+  std::string line;
+  if (!std::getline(in, line) || line.empty()) throw std::invalid_argument(c.file + ": empty");
+  c.header = splitCsvLine(line);
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    c.rows.push_back(splitCsvLine(line));
+    if (c.rows.back().size() != c.header.size()) {
+      throw std::invalid_argument(c.file + ": row " + std::to_string(c.rows.size() + 1) + " has " +
+                                  std::to_string(c.rows.back().size()) + " fields, the header " +
+                                  std::to_string(c.header.size()));
+    }
+  }
+  return c;
+}
+
+nlohmann::ordered_json finiteOrNull(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
+}
+
+}  // namespace
+
+ObservationTimes::ObservationTimes(const VoxelBox& box)
+    : box_(box), measured_(size_t(box.count()), kInf), predicted_(size_t(box.count()), kInf) {}
+
+void ObservationTimes::update(double t, const TsdfMap& measured, const PredictedMap* predicted) {
+  const float tf = float(t);
+  const float min_weight = float(measured.config().min_weight);
+  const Vec3i lo = box_.origin, hi = box_.origin + box_.dims;
+  auto blockRange = [&](const Vec3i& b, Vec3i* v0, Vec3i* v1) {
+    *v0 = (b * kBlockSizeVoxels).cwiseMax(lo);
+    *v1 = ((b + Vec3i::Ones()) * kBlockSizeVoxels).cwiseMin(hi);
+    return (v0->array() < v1->array()).all();
+  };
+  for (const Vec3i& b : measured.layer().sortedBlockIndices()) {
+    Vec3i v0, v1;
+    if (!blockRange(b, &v0, &v1)) continue;
+    const auto* block = measured.layer().block(b);
+    for (int z = v0.z(); z < v1.z(); ++z) {
+      for (int y = v0.y(); y < v1.y(); ++y) {
+        for (int x = v0.x(); x < v1.x(); ++x) {
+          const Vec3i v(x, y, z);
+          float& slot = measured_[size_t(box_.linear(v))];
+          if (slot == kInf && block->voxels[size_t(localLinearIndex(v))].weight >= min_weight) slot = tf;
+        }
+      }
+    }
+  }
+  if (!predicted) return;
+  for (const Vec3i& b : predicted->layer().sortedBlockIndices()) {
+    Vec3i v0, v1;
+    if (!blockRange(b, &v0, &v1)) continue;
+    const auto* block = predicted->layer().block(b);
+    for (int z = v0.z(); z < v1.z(); ++z) {
+      for (int y = v0.y(); y < v1.y(); ++y) {
+        for (int x = v0.x(); x < v1.x(); ++x) {
+          const Vec3i v(x, y, z);
+          float& slot = predicted_[size_t(box_.linear(v))];
+          if (slot == kInf && block->voxels[size_t(localLinearIndex(v))].observed) slot = tf;
+        }
+      }
+    }
+  }
+}
+
+float ObservationTimes::measuredTime(const Vec3i& voxel) const {
+  return box_.contains(voxel) ? measured_[size_t(box_.linear(voxel))] : kInf;
+}
+
+float ObservationTimes::predictedTime(const Vec3i& voxel) const {
+  return box_.contains(voxel) ? predicted_[size_t(box_.linear(voxel))] : kInf;
+}
+
+ReplayVoxels collectReplayVoxels(const TsdfMap& measured, const PredictedMap* predicted,
+                                 const ObservationTimes& times, double end_s) {
+  ReplayVoxels out;
+  out.voxel_size_m = measured.config().voxel_size_m;
+  const VoxelBox& box = times.box();
+  auto stamp = [&](float t) { return std::isfinite(t) ? t : float(end_s); };
+  for (const Vec3i& b : measured.layer().sortedBlockIndices()) {
+    const auto* block = measured.layer().block(b);
+    for (int i = 0; i < kVoxelsPerBlock; ++i) {
+      const Vec3i v = voxelOfLocal(b, i);
+      if (!box.contains(v)) continue;
+      if (measured.stateOf(block->voxels[size_t(i)], measured.scoringOccupiedDistance()) !=
+          VoxelState::kOccupied) {
+        continue;
+      }
+      out.measured.push_back({v, stamp(times.measuredTime(v))});
+    }
+  }
+  if (predicted) {
+    for (const Vec3i& b : predicted->layer().sortedBlockIndices()) {
+      const auto* block = predicted->layer().block(b);
+      for (int i = 0; i < kVoxelsPerBlock; ++i) {
+        const PredictedVoxel& p = block->voxels[size_t(i)];
+        const Vec3i v = voxelOfLocal(b, i);
+        if (!box.contains(v) || PredictedMap::stateOf(p) != VoxelState::kOccupied) continue;
+        out.predicted.push_back({v, stamp(times.predictedTime(v)), p.log_odds, predicted->label(v)});
+      }
+    }
+  }
+  return out;
+}
+
+std::string serializeReplayVoxels(const ReplayVoxels& v) {
+  std::string out(kMagic, 4);
+  put(&out, kVersion);
+  put(&out, double(v.voxel_size_m));
+  put(&out, uint64_t(v.measured.size()));
+  put(&out, uint64_t(v.predicted.size()));
+  for (const auto& m : v.measured) {
+    for (int k = 0; k < 3; ++k) put(&out, int32_t(m.voxel[k]));
+    put(&out, m.time_s);
+  }
+  for (const auto& p : v.predicted) {
+    for (int k = 0; k < 3; ++k) put(&out, int32_t(p.voxel[k]));
+    put(&out, p.time_s);
+    put(&out, p.log_odds);
+    put(&out, p.label);
+  }
+  return out;
+}
+
+ReplayVoxels parseReplayVoxels(const std::string& bytes, const std::string& file) {
+  if (bytes.size() < 4 || std::memcmp(bytes.data(), kMagic, 4) != 0) {
+    throw std::invalid_argument(file + ": not a replay voxel file (no 'FSRV' magic)");
+  }
+  Reader r{bytes, file, 4};
+  const uint32_t version = r.get<uint32_t>("version");
+  if (version != kVersion) {
+    throw std::invalid_argument(file + ": version " + std::to_string(version) + ", this build reads 1");
+  }
+  ReplayVoxels v;
+  v.voxel_size_m = r.get<double>("voxel size");
+  if (!(v.voxel_size_m > 0 && v.voxel_size_m < 10)) {
+    throw std::invalid_argument(file + ": voxel size out of range");
+  }
+  const uint64_t nm = r.get<uint64_t>("count"), np = r.get<uint64_t>("count");
+  const uint64_t left = bytes.size() - r.at;
+  if (nm > left / 16 || np > left / 21 || nm * 16 + np * 21 != left) {
+    throw std::invalid_argument(file + ": its counts (" + std::to_string(nm) + " measured, " +
+                                std::to_string(np) + " predicted voxels) do not match its size");
+  }
+  auto finiteTime = [&](float t) {
+    if (!std::isfinite(t) || t < 0) throw std::invalid_argument(file + ": a voxel time is not a finite time");
+    return t;
+  };
+  v.measured.resize(nm);
+  for (auto& m : v.measured) {
+    for (int k = 0; k < 3; ++k) m.voxel[k] = r.get<int32_t>("voxel");
+    m.time_s = finiteTime(r.get<float>("time"));
+  }
+  v.predicted.resize(np);
+  for (auto& p : v.predicted) {
+    for (int k = 0; k < 3; ++k) p.voxel[k] = r.get<int32_t>("voxel");
+    p.time_s = finiteTime(r.get<float>("time"));
+    p.log_odds = r.get<float>("log-odds");
+    p.label = r.get<uint8_t>("label");
+    if (!std::isfinite(p.log_odds)) throw std::invalid_argument(file + ": a log-odds is not finite");
+    if (p.label >= kNumSemanticClasses) throw std::invalid_argument(file + ": a label is not a class");
+  }
+  return v;
+}
+
+std::filesystem::path threeJsPath() {
+  if (const char* p = std::getenv("FORESIGHT_THREE_JS")) return p;
+  return "/usr/share/javascript/three";
+}
+
+void threeJsOrThrow() {
+  const std::filesystem::path three = threeJsPath();
+  for (const char* f : {"three.min.js", "examples/js/controls/OrbitControls.js"}) {
+    if (!std::filesystem::is_regular_file(three / f)) {
+      throw std::invalid_argument((three / f).string() +
+                                  ": missing (install libjs-three: scripts/setup.sh)");
+    }
+  }
+}
+
+ReplayViewSummary writeReplayView(const std::filesystem::path& record_dir,
+                                  const std::filesystem::path& out_dir) {
+  namespace fs = std::filesystem;
+  const fs::path voxels_file = record_dir / "replay_voxels.bin";
+  if (!fs::exists(voxels_file)) {
+    throw std::invalid_argument(voxels_file.string() +
+                                ": missing (records written before replays existed lack it; "
+                                "rerun the episode)");
+  }
+  const ForesightConfig config = loadConfig(record_dir / "config.yaml");
+  const ReplayVoxels voxels = parseReplayVoxels(readInputFile(voxels_file), voxels_file.string());
+  const Scene scene = resolveScene(config.scene);
+
+  const Csv traj = readCsv(record_dir / "trajectory.csv");
+  const Csv metrics = readCsv(record_dir / "metrics.csv");
+  const Csv collisions = readCsv(record_dir / "collisions.csv");
+  threeJsOrThrow();
+  const fs::path three = threeJsPath();
+
+  // Path.
+  std::vector<float> path_t, path_pos, path_yaw;
+  {
+    const size_t ct = traj.column("time_s"), cx = traj.column("x_m"), cy = traj.column("y_m"),
+                 cz = traj.column("z_m"), cyaw = traj.column("yaw_rad");
+    for (size_t i = 0; i < traj.rows.size(); ++i) {
+      path_t.push_back(float(traj.number(i, ct)));
+      for (size_t c : {cx, cy, cz}) path_pos.push_back(float(traj.number(i, c)));
+      path_yaw.push_back(float(traj.number(i, cyaw)));
+    }
+  }
+  // Scene triangles by class.
+  std::vector<float> scene_pos;
+  std::vector<uint8_t> scene_cls;
+  for (const SceneObject& o : scene.objects) {
+    for (const Eigen::Vector3i& t : o.mesh.triangles) {
+      for (int k = 0; k < 3; ++k) {
+        const Vec3f& p = o.mesh.vertices[size_t(t[k])];
+        scene_pos.insert(scene_pos.end(), {p.x(), p.y(), p.z()});
+      }
+      scene_cls.push_back(uint8_t(o.semantic_class));
+    }
+  }
+  // Voxels, sorted by first time (the page draws a prefix).
+  const double vs = voxels.voxel_size_m;
+  std::vector<size_t> order(voxels.measured.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return voxels.measured[a].time_s < voxels.measured[b].time_s;
+  });
+  std::vector<float> meas_pos, meas_t;
+  for (size_t i : order) {
+    const auto& m = voxels.measured[i];
+    for (int k = 0; k < 3; ++k) meas_pos.push_back(float((m.voxel[k] + 0.5) * vs));
+    meas_t.push_back(m.time_s);
+  }
+  order.resize(voxels.predicted.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return voxels.predicted[a].time_s < voxels.predicted[b].time_s;
+  });
+  std::vector<float> pred_pos, pred_t, pred_conf;
+  std::vector<uint8_t> pred_label;
+  for (size_t i : order) {
+    const auto& p = voxels.predicted[i];
+    for (int k = 0; k < 3; ++k) pred_pos.push_back(float((p.voxel[k] + 0.5) * vs));
+    pred_t.push_back(p.time_s);
+    pred_conf.push_back(float(1.0 / (1.0 + std::exp(-std::abs(double(p.log_odds))))));
+    pred_label.push_back(p.label);
+  }
+
+  nlohmann::ordered_json meta;
+  meta["record"] = fs::absolute(record_dir).lexically_normal().string();
+  meta["approach"] = config.approach;
+  meta["gain_set"] = gainSetName(config.planner.gain.set);
+  meta["seed"] = config.seed;
+  meta["scene"] = scene.name;
+  meta["duration_s"] = path_t.empty() ? 0.0 : double(path_t.back());
+  meta["voxel_size_m"] = vs;
+  meta["bounds_min"] = {scene.bounds.min.x(), scene.bounds.min.y(), scene.bounds.min.z()};
+  meta["bounds_max"] = {scene.bounds.max.x(), scene.bounds.max.y(), scene.bounds.max.z()};
+  const CameraIntrinsics& K = config.camera.intrinsics;
+  meta["intrinsics"] = {{"width", K.width}, {"height", K.height}, {"fx", K.fx},
+                        {"fy", K.fy},       {"cx", K.cx},         {"cy", K.cy}};
+  meta["frustum_depth_m"] = config.mapping.integrator.max_range_m;
+  {
+    const Eigen::Matrix4d M = config.camera.T_B_C.matrix();
+    std::vector<double> rows;
+    for (int r = 0; r < 4; ++r) {
+      for (int c = 0; c < 4; ++c) rows.push_back(M(r, c));
+    }
+    meta["T_B_C"] = rows;
+  }
+  nlohmann::ordered_json palette = nlohmann::ordered_json::array();
+  for (int c = 0; c < kNumSemanticClasses; ++c) {
+    const Rgb rgb = semanticClassColor(SemanticClass(c));
+    palette.push_back({rgb.r, rgb.g, rgb.b});
+  }
+  meta["class_colors"] = palette;
+  {
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    const size_t ct = collisions.column("time_s"), cx = collisions.column("x_m"),
+                 cy = collisions.column("y_m"), cz = collisions.column("z_m"),
+                 ccls = collisions.column("class");
+    for (size_t i = 0; i < collisions.rows.size(); ++i) {
+      list.push_back({{"time_s", collisions.number(i, ct)}, {"x", collisions.number(i, cx)},
+                      {"y", collisions.number(i, cy)}, {"z", collisions.number(i, cz)},
+                      {"class", collisions.rows[i][ccls]}});
+    }
+    meta["collisions"] = list;
+  }
+  {
+    nlohmann::ordered_json m;
+    const size_t ct = metrics.column("time_s"), cmap = metrics.column("map");
+    const char* keys[] = {"coverage", "precision_free", "recall_occupied"};
+    for (size_t i = 0; i < metrics.rows.size(); ++i) {
+      const std::string& map = metrics.rows[i][cmap];
+      if (map != "measured" && map != "completed") continue;
+      m[map]["time_s"].push_back(metrics.number(i, ct));
+      for (const char* k : keys) m[map][k].push_back(finiteOrNull(metrics.number(i, metrics.column(k))));
+    }
+    meta["metrics"] = m;
+  }
+  ReplayViewSummary s;
+  s.path_points = path_t.size();
+  s.measured_voxels = meas_t.size();
+  s.predicted_voxels = pred_t.size();
+  s.scene_triangles = scene_cls.size();
+  meta["counts"] = {{"path_points", s.path_points},
+                    {"measured_voxels", s.measured_voxels},
+                    {"predicted_voxels", s.predicted_voxels},
+                    {"scene_triangles", s.scene_triangles}};
+
+  std::string js = "// Foresight replay data (foresight view): metadata and base64 typed arrays.\n";
+  js += "window.FORESIGHT_REPLAY = {\"meta\": " + meta.dump() + ", \"b64\": {";
+  const std::vector<std::pair<std::string, std::string>> arrays = {
+      {"scene_positions", base64(scene_pos)},   {"scene_classes", base64(scene_cls)},
+      {"measured_positions", base64(meas_pos)}, {"measured_times", base64(meas_t)},
+      {"predicted_positions", base64(pred_pos)}, {"predicted_times", base64(pred_t)},
+      {"predicted_labels", base64(pred_label)}, {"predicted_confidence", base64(pred_conf)},
+      {"path_times", base64(path_t)},           {"path_positions", base64(path_pos)},
+      {"path_yaw", base64(path_yaw)}};
+  for (size_t i = 0; i < arrays.size(); ++i) {
+    js += (i ? ",\n\"" : "\n\"") + arrays[i].first + "\": \"" + arrays[i].second + "\"";
+  }
+  js += "}};\n";
+  ensureDirectory(out_dir);
+  writeFileAtomic(out_dir / "replay_data.js", js);
+  writeFileAtomic(out_dir / "three.min.js", readInputFile(three / "three.min.js"));
+  writeFileAtomic(out_dir / "OrbitControls.js",
+                  readInputFile(three / "examples/js/controls/OrbitControls.js"));
+  writeFileAtomic(out_dir / "index.html", kReplayPageHtml);
+  s.index_html = out_dir / "index.html";
+  s.data_bytes = js.size();
+  return s;
+}
+
+}  // namespace foresight
