@@ -71,6 +71,16 @@ TEST(Sweep, SmokeExperimentRunsEveryEpisodeAndReports) {
                         "snapshots/scene_apartment_1_x0.80.png"}) {
     EXPECT_TRUE(std::filesystem::exists(out / "report" / f)) << f;
   }
+  // Each group's median run has its 3D replay, linked from report.md and index.html (where
+  // three.js is installed; otherwise report.md says why there is none).
+  if (std::filesystem::exists("/usr/share/javascript/three/three.min.js")) {
+    EXPECT_NE(md.find("[3D replay](replays/conventional_conventional/index.html)"), std::string::npos) << md;
+    EXPECT_TRUE(std::filesystem::exists(out / "report/replays/conservative_conventional/replay_data.js"));
+    EXPECT_NE(readFile(out / "report/index.html").find("replays/conservative_conventional/index.html"),
+              std::string::npos);
+  } else {
+    EXPECT_NE(md.find("(no replay: "), std::string::npos) << md;
+  }
 }
 
 TEST(Sweep, AKilledSweepResumesAndRunsEachEpisodeToCompletionOnce) {

@@ -1,5 +1,7 @@
 #include "foresight/experiments/report.h"
 
+#include "foresight/pipeline/replay.h"
+
 #include <charconv>
 
 #include <algorithm>
@@ -10,6 +12,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <tuple>
 #include <sstream>
 
 #include "foresight/common/atomic_file.h"
@@ -722,6 +725,7 @@ std::string writeReport(const std::filesystem::path& sweep_dir, const std::files
     return true;
   };
   std::set<std::string> scenes;
+  std::vector<std::tuple<std::string, std::string, std::string>> replays;  // group, run, link
   for (const GroupStats& g : groups) {
     const auto r = std::find_if(runs.begin(), runs.end(),
                                 [&](const ReportRun& x) { return x.id == g.median_run; });
@@ -735,7 +739,35 @@ std::string writeReport(const std::filesystem::path& sweep_dir, const std::files
     if (copy(r->dir / "snapshot_predicted.png", safe + "_predicted.png")) {
       md << ", [predicted](snapshots/" << safe << "_predicted.png)";
     }
+    // Its 3D replay, where the record has the replay's voxels (records of this version; a
+    // study's committed small files do not) and three.js is installed.
+    if (std::filesystem::exists(r->dir / "replay_voxels.bin")) {
+      try {
+        writeReplayView(r->dir, out_dir / "replays" / safe);
+        md << ", [3D replay](replays/" << safe << "/index.html)";
+        replays.emplace_back(g.group, g.median_run, "replays/" + safe + "/index.html");
+      } catch (const std::invalid_argument& e) {
+        md << " (no replay: " << e.what() << ")";
+      }
+    }
     md << "\n";
+  }
+  if (!replays.empty()) {
+    // A page that opens the replays from a browser (file://, like each replay).
+    std::ostringstream html;
+    html << "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>Replays</title></head>"
+            "<body style=\"font: 14px sans-serif\">\n<h1>Median run of each group</h1>\n<ul>\n";
+    auto escape = [](const std::string& x) {
+      std::string o;
+      for (char c : x) o += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : c == '"' ? "&quot;" : std::string(1, c);
+      return o;
+    };
+    for (const auto& [group, run, link] : replays) {
+      html << "<li><a href=\"" << escape(link) << "\">" << escape(group) << "</a> (" << escape(run) << ")</li>\n";
+    }
+    html << "</ul>\n</body></html>\n";
+    writeFileAtomic(out_dir / "index.html", html.str());
+    md << "\nReplays of these runs: [index.html](index.html).\n";
   }
   for (const ReportRun& r : runs) {
     if (scenes.insert(r.scene).second) {
