@@ -1,6 +1,6 @@
 # libFuzzer harnesses for every file format Foresight reads from users (issue 21): mesh PLY,
 # labels JSON, YAML (the strict reader every config, experiment and scene.yaml goes through),
-# map files and weight-file archives. A project of its own, built with clang, so that the main
+# map files, weight-file archives and replay voxel files. A project of its own, built with clang, so that the main
 # build stays on gcc: each harness compiles the few sources its parser needs, under
 # -fsanitize=fuzzer,address,undefined. scripts/fuzz.sh builds and runs them; CI calls it.
 cmake_minimum_required(VERSION 3.22)
@@ -18,7 +18,8 @@ get_filename_component(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
 set(FLAGS -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
           -fno-omit-frame-pointer)
 set(INCLUDES ${ROOT}/common/include ${ROOT}/scenes/include ${ROOT}/mapping/include
-             ${ROOT}/tools/io/include ${ROOT}/tools/io/src ${ROOT}/inference/src)
+             ${ROOT}/tools/io/include ${ROOT}/tools/io/src ${ROOT}/inference/src
+             ${ROOT}/tools/pipeline/include)
 
 function(fuzz_target name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
@@ -37,3 +38,4 @@ fuzz_target(fuzz_yaml SOURCES ${ROOT}/tools/io/src/yaml_reader.cc ${ROOT}/common
 fuzz_target(fuzz_map_file SOURCES ${ROOT}/mapping/src/map_serialization.cc
             ${ROOT}/mapping/src/tsdf_map.cc ${ROOT}/common/src/check.cc)
 fuzz_target(fuzz_weight_archive SOURCES ${ROOT}/inference/src/weight_archive.cc LIBS ZLIB::ZLIB)
+fuzz_target(fuzz_replay_voxels SOURCES ${ROOT}/tools/pipeline/src/replay_voxels.cc)

@@ -17,7 +17,7 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 declare -A extra=(
   [yaml]="$root/config $root/config/experiments $root/config/approaches $root/config/regimes $root/config/train"
 )
-for format in ply labels yaml map_file weight_archive; do
+for format in ply labels yaml map_file weight_archive replay_voxels; do
   work="$build/corpus/$format"  # grows here; the committed seeds stay as they are
   mkdir -p "$work"
   seeds=("$root/fuzz/corpus/$format")

@@ -3,7 +3,7 @@ find_package(nlohmann_json 3 REQUIRED)
 # its record.
 foresight_library(pipeline
   SOURCES src/config.cc src/ssc_setup.cc src/perception.cc src/coverage_curve.cc src/episode.cc
-          src/replay.cc
+          src/replay.cc src/replay_voxels.cc
   PUBLIC_DEPS foresight::io foresight::common foresight::scenes foresight::sim foresight::render
               foresight::mapping foresight::inference foresight::planning
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
