@@ -167,7 +167,7 @@ TEST(Cli, ExploreWritesTheRecord) {
       "notes.txt", "config.yaml", "summary.json", "metrics.csv", "trajectory.csv",
       "collisions.csv", "decisions.csv", "timing.json", "measured_map.fsmap",
       "measured_surface.ply", "snapshot_explorable.png", "snapshot_scene.png",
-      "snapshot_measured.png"};
+      "snapshot_measured.png", "replay_voxels.bin"};
   EXPECT_EQ(files, expected);
 
   // An --out that cannot be written is found before 900 simulated seconds, not after.
