@@ -272,7 +272,14 @@ ReplayViewSummary writeReplayView(const std::filesystem::path& record_dir,
   meta["gain_set"] = gainSetName(config.planner.gain.set);
   meta["seed"] = config.seed;
   meta["scene"] = scene.name;
-  meta["duration_s"] = path_t.empty() ? 0.0 : double(path_t.back());
+  // The slider's end: the last sample, or a collision after it (an episode stopped by one ends
+  // between two camera frames).
+  double end_s = path_t.empty() ? 0.0 : double(path_t.back());
+  {
+    const size_t ct = collisions.column("time_s");
+    for (size_t i = 0; i < collisions.rows.size(); ++i) end_s = std::max(end_s, collisions.number(i, ct));
+  }
+  meta["duration_s"] = end_s;
   meta["voxel_size_m"] = vs;
   meta["bounds_min"] = {scene.bounds.min.x(), scene.bounds.min.y(), scene.bounds.min.z()};
   meta["bounds_max"] = {scene.bounds.max.x(), scene.bounds.max.y(), scene.bounds.max.z()};
