@@ -11,7 +11,7 @@ endforeach()
 # File formats: scenes, maps, images, plots, snapshots, record text, strict YAML, the revision.
 foresight_library(io
   SOURCES src/yaml_reader.cc src/scene_io.cc src/label_file.cc src/ply_reader.cc src/image_io.cc src/scene_report.cc src/map_io.cc
-          src/plot.cc src/map_snapshot.cc src/ssc_dataset_io.cc src/training_run_folder.cc
+          src/plot.cc src/map_snapshot.cc src/ssc_dataset_io.cc src/training_run_folder.cc src/record_csv.cc
           src/git_revision.cc
   PUBLIC_DEPS foresight::common foresight::scenes foresight::render foresight::mapping
               foresight::inference yaml-cpp

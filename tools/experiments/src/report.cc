@@ -2,7 +2,6 @@
 
 #include "foresight/pipeline/replay.h"
 
-#include <charconv>
 
 #include <algorithm>
 #include <cmath>
@@ -18,6 +17,7 @@
 #include "foresight/common/atomic_file.h"
 #include "foresight/common/random.h"
 #include "foresight/io/plot.h"
+#include "foresight/io/record_csv.h"
 #include "foresight/io/record_text.h"
 #include "foresight/pipeline/coverage_curve.h"
 
@@ -45,55 +45,22 @@ double number(const nlohmann::json& v, const std::string& where) {
   return v.get<double>();
 }
 
-// A cell of metrics.csv ("nan" for no value); else an error naming file, row and column.
-double cellNumber(const std::string& cell, const std::filesystem::path& file, int row,
-                  const std::string& column) {
-  if (cell == "nan") return kNaN;
-  double v = 0.0;
-  const char* end = cell.data() + cell.size();
-  const auto r = std::from_chars(cell.data(), end, v);
-  if (cell.empty() || r.ec != std::errc() || r.ptr != end) {
-    throw std::invalid_argument(file.string() + ": row " + std::to_string(row) + ", column " +
-                                column + ": '" + cell + "' is not a number");
-  }
-  return v;
-}
-
 struct Vec3dPlain {
   double x = 0, y = 0, z = 0;
 };
 
 // metrics.csv: time_s,map,<metric columns>.
 void readMetrics(const std::filesystem::path& file, ReportRun* run) {
-  std::istringstream in(readFile(file));
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> columns;
-  {
-    std::istringstream h(line);
-    std::string c;
-    while (std::getline(h, c, ',')) columns.push_back(c);
+  const io::RecordCsv csv = io::readRecordCsv(file);
+  if (csv.header.size() < 3 || csv.header[0] != "time_s" || csv.header[1] != "map") {
+    std::string head;
+    for (const std::string& h : csv.header) head += (head.empty() ? "" : ",") + h;
+    throw std::invalid_argument(file.string() + ": not an episode metrics.csv (header '" + head + "')");
   }
-  if (columns.size() < 3 || columns[0] != "time_s" || columns[1] != "map") {
-    throw std::invalid_argument(file.string() + ": not an episode metrics.csv (header '" + line + "')");
-  }
-  int row = 1;
-  while (std::getline(in, line)) {
-    ++row;
-    if (line.empty()) continue;
-    std::istringstream r(line);
-    std::vector<std::string> cells;
-    std::string c;
-    while (std::getline(r, c, ',')) cells.push_back(c);
-    if (cells.size() != columns.size()) {
-      throw std::invalid_argument(file.string() + ": row " + std::to_string(row) + " has " +
-                                  std::to_string(cells.size()) + " fields, the header " +
-                                  std::to_string(columns.size()));
-    }
-    const double t = cellNumber(cells[0], file, row, columns[0]);
-    for (size_t k = 2; k < cells.size(); ++k) {
-      const double v = cellNumber(cells[k], file, row, columns[k]);
-      run->series[cells[1]][columns[k]].emplace_back(t, v);
+  for (size_t i = 0; i < csv.rows.size(); ++i) {
+    const double t = csv.number(i, 0);
+    for (size_t k = 2; k < csv.header.size(); ++k) {
+      run->series[csv.rows[i][1]][csv.header[k]].emplace_back(t, csv.number(i, k));
     }
   }
 }
