@@ -10,6 +10,7 @@
 
 #include "foresight/common/atomic_file.h"
 #include "foresight/common/semantic_class.h"
+#include "foresight/io/record_csv.h"
 #include "foresight/mapping/block_layer.h"
 #include "foresight/pipeline/config.h"
 #include "foresight/planning/gain.h"
@@ -40,58 +41,6 @@ std::string base64(const std::vector<T>& v) {
   return base64(v.data(), v.size() * sizeof(T));
 }
 
-// A record's CSV file: a header and rows; cells read by column name.
-struct Csv {
-  std::string file;
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-
-  size_t column(const std::string& name) const {
-    const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) throw std::invalid_argument(file + ": no column '" + name + "'");
-    return size_t(it - header.begin());
-  }
-  double number(size_t row, size_t col) const {
-    const std::string& s = rows[row][col];
-    if (s == "nan") return std::nan("");
-    char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || end != s.c_str() + s.size()) {
-      throw std::invalid_argument(file + ": row " + std::to_string(row + 2) + ", column " +
-                                  header[col] + ": '" + s + "' is not a number");
-    }
-    return v;
-  }
-};
-
-std::vector<std::string> splitCsvLine(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ',')) out.push_back(cell);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
-
-Csv readCsv(const std::filesystem::path& path) {
-  Csv c;
-  c.file = path.string();
-  std::istringstream in(readInputFile(path));
-  std::string line;
-  if (!std::getline(in, line) || line.empty()) throw std::invalid_argument(c.file + ": empty");
-  c.header = splitCsvLine(line);
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    c.rows.push_back(splitCsvLine(line));
-    if (c.rows.back().size() != c.header.size()) {
-      throw std::invalid_argument(c.file + ": row " + std::to_string(c.rows.size() + 1) + " has " +
-                                  std::to_string(c.rows.back().size()) + " fields, the header " +
-                                  std::to_string(c.header.size()));
-    }
-  }
-  return c;
-}
-
 nlohmann::ordered_json finiteOrNull(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
 }
@@ -101,43 +50,39 @@ nlohmann::ordered_json finiteOrNull(double v) {
 ObservationTimes::ObservationTimes(const VoxelBox& box)
     : box_(box), measured_(size_t(box.count()), kInf), predicted_(size_t(box.count()), kInf) {}
 
-void ObservationTimes::update(double t, const TsdfMap& measured, const PredictedMap* predicted) {
-  const float tf = float(t);
-  const float min_weight = float(measured.config().min_weight);
-  const Vec3i lo = box_.origin, hi = box_.origin + box_.dims;
-  auto blockRange = [&](const Vec3i& b, Vec3i* v0, Vec3i* v1) {
-    *v0 = (b * kBlockSizeVoxels).cwiseMax(lo);
-    *v1 = ((b + Vec3i::Ones()) * kBlockSizeVoxels).cwiseMin(hi);
-    return (v0->array() < v1->array()).all();
-  };
-  for (const Vec3i& b : measured.layer().sortedBlockIndices()) {
-    Vec3i v0, v1;
-    if (!blockRange(b, &v0, &v1)) continue;
-    const auto* block = measured.layer().block(b);
+namespace {
+
+// Stamps `t` on every voxel of `layer` inside `box` that `seen` accepts and `times` has no time for.
+template <typename VoxelT, typename Seen>
+void stamp(const BlockLayer<VoxelT>& layer, const VoxelBox& box, float t, const Seen& seen,
+           std::vector<float>* times) {
+  const Vec3i lo = box.origin, hi = box.origin + box.dims;
+  for (const Vec3i& b : layer.sortedBlockIndices()) {
+    const Vec3i v0 = (b * kBlockSizeVoxels).cwiseMax(lo);
+    const Vec3i v1 = ((b + Vec3i::Ones()) * kBlockSizeVoxels).cwiseMin(hi);
+    if (!(v0.array() < v1.array()).all()) continue;
+    const auto* block = layer.block(b);
     for (int z = v0.z(); z < v1.z(); ++z) {
       for (int y = v0.y(); y < v1.y(); ++y) {
         for (int x = v0.x(); x < v1.x(); ++x) {
           const Vec3i v(x, y, z);
-          float& slot = measured_[size_t(box_.linear(v))];
-          if (slot == kInf && block->voxels[size_t(localLinearIndex(v))].weight >= min_weight) slot = tf;
+          float& slot = (*times)[size_t(box.linear(v))];
+          if (slot == kInf && seen(block->voxels[size_t(localLinearIndex(v))])) slot = t;
         }
       }
     }
   }
-  if (!predicted) return;
-  for (const Vec3i& b : predicted->layer().sortedBlockIndices()) {
-    Vec3i v0, v1;
-    if (!blockRange(b, &v0, &v1)) continue;
-    const auto* block = predicted->layer().block(b);
-    for (int z = v0.z(); z < v1.z(); ++z) {
-      for (int y = v0.y(); y < v1.y(); ++y) {
-        for (int x = v0.x(); x < v1.x(); ++x) {
-          const Vec3i v(x, y, z);
-          float& slot = predicted_[size_t(box_.linear(v))];
-          if (slot == kInf && block->voxels[size_t(localLinearIndex(v))].observed) slot = tf;
-        }
-      }
-    }
+}
+
+}  // namespace
+
+void ObservationTimes::update(double t, const TsdfMap& measured, const PredictedMap* predicted) {
+  const float min_weight = float(measured.config().min_weight);
+  stamp(measured.layer(), box_, float(t),
+        [&](const TsdfVoxel& v) { return v.weight >= min_weight; }, &measured_);
+  if (predicted) {
+    stamp(predicted->layer(), box_, float(t), [](const PredictedVoxel& v) { return v.observed; },
+          &predicted_);
   }
 }
 
@@ -209,9 +154,9 @@ ReplayViewSummary writeReplayView(const std::filesystem::path& record_dir,
   const ReplayVoxels voxels = parseReplayVoxels(readInputFile(voxels_file), voxels_file.string());
   const Scene scene = resolveScene(config.scene);
 
-  const Csv traj = readCsv(record_dir / "trajectory.csv");
-  const Csv metrics = readCsv(record_dir / "metrics.csv");
-  const Csv collisions = readCsv(record_dir / "collisions.csv");
+  const io::RecordCsv traj = io::readRecordCsv(record_dir / "trajectory.csv");
+  const io::RecordCsv metrics = io::readRecordCsv(record_dir / "metrics.csv");
+  const io::RecordCsv collisions = io::readRecordCsv(record_dir / "collisions.csv");
   threeJsOrThrow();
   const fs::path three = threeJsPath();
 
