@@ -11,6 +11,7 @@
 #include <cmath>
 #include <memory>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "foresight/common/check.h"
@@ -44,6 +45,7 @@ struct RgbdCamera::Impl {
   std::string error;
   // Kept for the camera's life: a fresh arena per frame cost its threads' start-up every frame.
   std::unique_ptr<tbb::task_arena> arena;
+  TraceMode native = TraceMode::kPacket16;  // what TraceMode::kAuto traces with
 
   ~Impl() {
     if (scene) rtcReleaseScene(scene);
@@ -59,7 +61,31 @@ void onEmbreeError(void* user, RTCError code, const char* message) {
   *error = "embree error " + std::to_string(int(code)) + ": " + (message ? message : "");
 }
 
-constexpr int kTile = 4;  // 4x4 pixels per rtcIntersect16 packet
+constexpr int kTile = 4;  // 4x4 pixels per tile: one rtcIntersect16, two 8s or four 4s
+
+template <int W>
+struct PacketTraits;
+template <>
+struct PacketTraits<4> {
+  using RayHit = RTCRayHit4;
+  static void intersect(const int* valid, RTCScene s, RTCIntersectContext* c, RayHit* r) {
+    rtcIntersect4(valid, s, c, r);
+  }
+};
+template <>
+struct PacketTraits<8> {
+  using RayHit = RTCRayHit8;
+  static void intersect(const int* valid, RTCScene s, RTCIntersectContext* c, RayHit* r) {
+    rtcIntersect8(valid, s, c, r);
+  }
+};
+template <>
+struct PacketTraits<16> {
+  using RayHit = RTCRayHit16;
+  static void intersect(const int* valid, RTCScene s, RTCIntersectContext* c, RayHit* r) {
+    rtcIntersect16(valid, s, c, r);
+  }
+};
 
 }  // namespace
 
@@ -96,6 +122,16 @@ RgbdCamera::RgbdCamera(const Scene& scene, const RgbdCameraConfig& config)
   rtcCommitScene(impl_->scene);
   if (!impl_->error.empty()) throw std::runtime_error("camera: " + impl_->error);
   impl_->arena = std::make_unique<tbb::task_arena>(config_.num_threads);
+  // Embree emulates a packet wider than the CPU's vectors (16 rays on AVX2 runs as two 8s with
+  // extra bookkeeping): trace with the widest native packet.
+  auto native = [&](RTCDeviceProperty p) { return rtcGetDeviceProperty(impl_->device, p) != 0; };
+  if (native(RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED)) {
+    impl_->native = TraceMode::kPacket16;
+  } else if (native(RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED)) {
+    impl_->native = TraceMode::kPacket8;
+  } else if (native(RTC_DEVICE_PROPERTY_NATIVE_RAY4_SUPPORTED)) {
+    impl_->native = TraceMode::kPacket4;
+  }
 }
 
 RgbdCamera::~RgbdCamera() = default;
@@ -117,6 +153,7 @@ void ensureSize(Image<T>* image, int width, int height) {
 
 void RgbdCamera::renderInto(const Transform& T_W_C, uint64_t noise_seed, uint64_t frame_index,
                             RgbdFrame* out, TraceMode mode) const {
+  if (mode == TraceMode::kAuto) mode = impl_->native;
   const CameraIntrinsics& K = config_.intrinsics;
   RgbdFrame& frame = *out;
   frame.T_W_C = T_W_C;
@@ -167,6 +204,55 @@ void RgbdCamera::renderInto(const Transform& T_W_C, uint64_t noise_seed, uint64_
   };
   auto pixelIndex = [&](int u, int v) { return uint64_t(v) * uint64_t(K.width) + uint64_t(u); };
 
+  // One packet of W = tw x th pixels at (u0, v0) through rtcIntersect4/8/16.
+  auto tracePacket = [&](auto width, int u0, int v0, int tw, RTCIntersectContext* context) {
+    constexpr int W = decltype(width)::value;
+    using RayHit = typename PacketTraits<W>::RayHit;
+    alignas(64) RayHit rh;
+    alignas(64) int valid[W];
+    Vec3f dirs[W];
+    for (int k = 0; k < W; ++k) {
+      const int u = std::min(u0 + k % tw, K.width - 1), v = std::min(v0 + k / tw, K.height - 1);
+      valid[k] = (u0 + k % tw < K.width && v0 + k / tw < K.height) ? -1 : 0;
+      dirs[k] = direction(u, v);
+      rh.ray.org_x[k] = o.x();
+      rh.ray.org_y[k] = o.y();
+      rh.ray.org_z[k] = o.z();
+      rh.ray.dir_x[k] = dirs[k].x();
+      rh.ray.dir_y[k] = dirs[k].y();
+      rh.ray.dir_z[k] = dirs[k].z();
+      rh.ray.tnear[k] = 0.0f;
+      rh.ray.tfar[k] = tfar;
+      rh.ray.mask[k] = 0xFFFFFFFFu;
+      rh.ray.time[k] = 0.0f;
+      rh.ray.flags[k] = 0;
+      rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    }
+    PacketTraits<W>::intersect(valid, impl.scene, context, &rh);
+    // The packet's hits are noised together (one call, no per-pixel calls), then written.
+    float depth[W], cosine[W];
+    uint64_t pixel[W];
+    int lane[W], hits = 0;
+    for (int k = 0; k < W; ++k) {
+      if (!valid[k]) continue;
+      const int u = u0 + k % tw, v = v0 + k / tw;
+      if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID || !(rh.ray.tfar[k] < tfar)) {
+        invalid(u, v);
+        continue;
+      }
+      depth[hits] = rh.ray.tfar[k];
+      cosine[hits] = incidence(dirs[k], rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]);
+      pixel[hits] = pixelIndex(u, v);
+      lane[hits++] = k;
+    }
+    noise.apply(hits, depth, cosine, pixel, frame_hash);
+    for (int i = 0; i < hits; ++i) {
+      const int k = lane[i];
+      write(u0 + k % tw, v0 + k / tw, depth[i], rh.hit.geomID[k], cosine[i]);
+    }
+  };
+
   auto traceTile = [&](int tile) {
     // Embree wants flush-to-zero and denormals-are-zero on every tracing thread: denormal
     // handling otherwise slows traversal. Set per tile since TBB may run it on any thread.
@@ -175,79 +261,52 @@ void RgbdCamera::renderInto(const Transform& T_W_C, uint64_t noise_seed, uint64_
     const int u0 = (tile % tiles_x) * kTile, v0 = (tile / tiles_x) * kTile;
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
-    if (mode == TraceMode::kPacket16) {
-      context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-      alignas(64) RTCRayHit16 rh;
-      alignas(64) int valid[16];
-      Vec3f dirs[16];
-      for (int k = 0; k < 16; ++k) {
-        const int u = std::min(u0 + k % kTile, K.width - 1), v = std::min(v0 + k / kTile, K.height - 1);
-        valid[k] = (u0 + k % kTile < K.width && v0 + k / kTile < K.height) ? -1 : 0;
-        dirs[k] = direction(u, v);
-        rh.ray.org_x[k] = o.x();
-        rh.ray.org_y[k] = o.y();
-        rh.ray.org_z[k] = o.z();
-        rh.ray.dir_x[k] = dirs[k].x();
-        rh.ray.dir_y[k] = dirs[k].y();
-        rh.ray.dir_z[k] = dirs[k].z();
-        rh.ray.tnear[k] = 0.0f;
-        rh.ray.tfar[k] = tfar;
-        rh.ray.mask[k] = 0xFFFFFFFFu;
-        rh.ray.time[k] = 0.0f;
-        rh.ray.flags[k] = 0;
-        rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-        rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-      }
-      rtcIntersect16(valid, impl.scene, &context, &rh);
-      // The packet's hits are noised together (one call, no per-pixel calls), then written.
-      float depth[16], cosine[16];
-      uint64_t pixel[16];
-      int lane[16], hits = 0;
-      for (int k = 0; k < 16; ++k) {
-        if (!valid[k]) continue;
-        const int u = u0 + k % kTile, v = v0 + k / kTile;
-        if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID || !(rh.ray.tfar[k] < tfar)) {
-          invalid(u, v);
-          continue;
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    switch (mode) {
+      case TraceMode::kPacket16:
+        tracePacket(std::integral_constant<int, 16>{}, u0, v0, 4, &context);
+        return;
+      case TraceMode::kPacket8:  // the 4x4 tile as two 4x2 packets
+        tracePacket(std::integral_constant<int, 8>{}, u0, v0, 4, &context);
+        tracePacket(std::integral_constant<int, 8>{}, u0, v0 + 2, 4, &context);
+        return;
+      case TraceMode::kPacket4:  // four 2x2 packets
+        for (int q = 0; q < 4; ++q) {
+          tracePacket(std::integral_constant<int, 4>{}, u0 + 2 * (q % 2), v0 + 2 * (q / 2), 2,
+                      &context);
         }
-        depth[hits] = rh.ray.tfar[k];
-        cosine[hits] = incidence(dirs[k], rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]);
-        pixel[hits] = pixelIndex(u, v);
-        lane[hits++] = k;
+        return;
+      case TraceMode::kAuto:
+      case TraceMode::kSingle:
+        break;
+    }
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    for (int k = 0; k < 16; ++k) {
+      const int u = u0 + k % kTile, v = v0 + k / kTile;
+      if (u >= K.width || v >= K.height) continue;
+      const Vec3f d = direction(u, v);
+      RTCRayHit rh;
+      rh.ray.org_x = o.x();
+      rh.ray.org_y = o.y();
+      rh.ray.org_z = o.z();
+      rh.ray.dir_x = d.x();
+      rh.ray.dir_y = d.y();
+      rh.ray.dir_z = d.z();
+      rh.ray.tnear = 0.0f;
+      rh.ray.tfar = tfar;
+      rh.ray.mask = 0xFFFFFFFFu;
+      rh.ray.time = 0.0f;
+      rh.ray.flags = 0;
+      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+      rtcIntersect1(impl.scene, &context, &rh);
+      if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID || !(rh.ray.tfar < tfar)) {
+        invalid(u, v);
+        continue;
       }
-      noise.apply(hits, depth, cosine, pixel, frame_hash);
-      for (int i = 0; i < hits; ++i) {
-        const int k = lane[i];
-        write(u0 + k % kTile, v0 + k / kTile, depth[i], rh.hit.geomID[k], cosine[i]);
-      }
-    } else {
-      for (int k = 0; k < 16; ++k) {
-        const int u = u0 + k % kTile, v = v0 + k / kTile;
-        if (u >= K.width || v >= K.height) continue;
-        const Vec3f d = direction(u, v);
-        RTCRayHit rh;
-        rh.ray.org_x = o.x();
-        rh.ray.org_y = o.y();
-        rh.ray.org_z = o.z();
-        rh.ray.dir_x = d.x();
-        rh.ray.dir_y = d.y();
-        rh.ray.dir_z = d.z();
-        rh.ray.tnear = 0.0f;
-        rh.ray.tfar = tfar;
-        rh.ray.mask = 0xFFFFFFFFu;
-        rh.ray.time = 0.0f;
-        rh.ray.flags = 0;
-        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-        rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-        rtcIntersect1(impl.scene, &context, &rh);
-        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID || !(rh.ray.tfar < tfar)) {
-          invalid(u, v);
-          continue;
-        }
-        const float cos_inc = incidence(d, rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
-        write(u, v, noise.apply(rh.ray.tfar, cos_inc, frame_hash, pixelIndex(u, v)), rh.hit.geomID,
-              cos_inc);
-      }
+      const float cos_inc = incidence(d, rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
+      write(u, v, noise.apply(rh.ray.tfar, cos_inc, frame_hash, pixelIndex(u, v)), rh.hit.geomID,
+            cos_inc);
     }
   };
 

@@ -298,6 +298,26 @@ TEST(RgbdCamera, SingleRaysAgreeWithPackets) {
   EXPECT_EQ(differ, 0);
 }
 
+TEST(RgbdCamera, PacketWidthsAgree) {
+  // The 4x4 tile traced as one 16-ray packet, two 8s or four 4s, and the CPU's native width:
+  // the same hits (Embree's packet kernels may differ in the last bits of t between widths),
+  // the same noise (a pure function of seed, frame and pixel) on top.
+  const Scene scene = randomScene(9);
+  const RgbdCamera camera(scene, smallCamera(true));
+  const Transform T_W_C = lookFrom(Vec3d(0.2, -0.3, 0.1), 0.7, 0.1);
+  const RgbdFrame p16 = camera.render(T_W_C, 4, 2, TraceMode::kPacket16);
+  for (const TraceMode m : {TraceMode::kPacket8, TraceMode::kPacket4, TraceMode::kAuto}) {
+    const RgbdFrame p = camera.render(T_W_C, 4, 2, m);
+    int hits = 0;
+    for (size_t i = 0; i < p.depth.size(); ++i) {
+      ASSERT_NEAR(p.depth.data[i], p16.depth.data[i], 1e-5) << "pixel " << i;
+      ASSERT_EQ(p.object_ids.data[i], p16.object_ids.data[i]) << "pixel " << i;
+      hits += p.depth.data[i] > 0;
+    }
+    EXPECT_GT(hits, int(p.depth.size() / 4));
+  }
+}
+
 TEST(RgbdCamera, RenderIntoAReusedFrameEqualsAFreshRender) {
   const Scene scene = randomScene(5);
   const RgbdCamera camera(scene, smallCamera(true));

@@ -140,6 +140,8 @@ void registerBenchCommands(CLI::App& app, Action* run) {
                   c.camera.intrinsics.height, *frames);
       std::printf("%-10s %8s %12s %10s %10s\n", "mode", "threads", "ms/frame", "frames/s",
                   "Mrays/s");
+      const Timing q8 = timeRuns(scene, c.camera, 1, TraceMode::kPacket8, poses);
+      const Timing q4 = timeRuns(scene, c.camera, 1, TraceMode::kPacket4, poses);
       const Timing p1 = timeRuns(scene, c.camera, 1, TraceMode::kPacket16, poses);
       const Timing p2 = timeRuns(scene, c.camera, 2, TraceMode::kPacket16, poses);
       const Timing s1 = timeRuns(scene, c.camera, 1, TraceMode::kSingle, poses);
@@ -152,6 +154,8 @@ void registerBenchCommands(CLI::App& app, Action* run) {
       };
       row("packet16", 1, p1);
       row("packet16", 2, p2);
+      row("packet8", 1, q8);
+      row("packet4", 1, q4);
       row("single", 1, s1);
       row("single", 2, s2);
       row("+noise", 1, n1);

@@ -1,6 +1,7 @@
 // foresight explore: one closed-loop exploration episode and its record; and
 // foresight bench episode: its real-time factor with a per-component breakdown.
 #include <cstdio>
+#include <functional>
 
 #include "commands.h"
 #include "foresight/pipeline/replay.h"
@@ -44,6 +45,86 @@ ForesightConfig resolveExplore(const ExploreOptions& o) {
   approachByName(c.approach, "--approach");
   c.validate();
   return c;
+}
+
+// One `bench episode` run: the result's timing and the scene's explorable volume.
+struct EpisodeBench {
+  std::string scene;
+  double explorable_m3 = 0;
+  EpisodeResult result;
+};
+
+EpisodeBench benchOneEpisode(const ForesightConfig& c) {
+  Episode episode(c);
+  EpisodeBench b;
+  b.scene = c.scene.file.empty() ? std::string(housePresetName(c.scene.generator.preset)) + " " +
+                                        std::to_string(c.scene.seed)
+                                  : c.scene.file;
+  b.explorable_m3 = episode.explorableVolumeM3();
+  b.result = episode.run();
+  return b;
+}
+
+std::vector<std::pair<const char*, double>> componentRows(const EpisodeTiming& t) {
+  return {{"render", t.render},     {"tsdf", t.tsdf},         {"ssc", t.ssc},
+          {"fusion", t.fusion},     {"planning", t.planning}, {"evaluation", t.evaluation},
+          {"physics", t.physics}};
+}
+
+void printEpisodeBench(const ForesightConfig& c, const EpisodeBench& b) {
+  const EpisodeResult& r = b.result;
+  const EpisodeTiming& t = r.timing;
+  std::printf("%s (%.0f m^3 explorable), approach %s, gain %s, model %s: %.1f s simulated in "
+              "%.1f s wall = %.1fx real time\n\n| component | wall s | share | ms per simulated s "
+              "|\n|---|---|---|---|\n",
+              b.scene.c_str(), b.explorable_m3, c.approach.c_str(),
+              gainSetName(c.planner.gain.set).c_str(), c.ssc.network.model.c_str(), r.sim_time_s,
+              t.total, r.sim_time_s / std::max(1e-9, t.total));
+  double accounted = 0;
+  for (const auto& [name, v] : componentRows(t)) {
+    accounted += v;
+    std::printf("| %s | %.2f | %.1f %% | %.1f |\n", name, v, 100 * v / t.total,
+                1000 * v / r.sim_time_s);
+  }
+  std::printf("| other | %.2f | %.1f %% | |\n", t.total - accounted,
+              100 * (t.total - accounted) / t.total);
+  std::printf("\n%d decisions, %d scene completions, %zu collisions, coverage %.3f\n\n",
+              r.decisions, r.ssc_runs, r.collisions.size(), r.coverage.back().second);
+}
+
+// Per component: ms per simulated second in each house, then the same per 100 m^3 explorable
+// (flat across houses: the cost follows the volume; falling: it follows what the camera sees).
+void printGrowth(const std::vector<EpisodeBench>& runs) {
+  std::printf("growth with the house (ms per simulated s | the same per 100 m^3 explorable)\n\n"
+              "| component |");
+  for (const EpisodeBench& b : runs) std::printf(" %s (%.0f m^3) |", b.scene.c_str(), b.explorable_m3);
+  std::printf(" per 100 m^3: |");
+  for (const EpisodeBench& b : runs) std::printf(" %s |", b.scene.c_str());
+  std::printf("\n|---|");
+  for (size_t i = 0; i < 2 * runs.size() + 1; ++i) std::printf("---|");
+  std::printf("\n");
+  const size_t rows = componentRows(EpisodeTiming{}).size();
+  auto line = [&](const char* name, const std::function<double(const EpisodeBench&)>& seconds) {
+    std::printf("| %s |", name);
+    for (const EpisodeBench& b : runs) std::printf(" %.1f |", 1000 * seconds(b) / b.result.sim_time_s);
+    std::printf(" |");
+    for (const EpisodeBench& b : runs) {
+      std::printf(" %.2f |", 1000 * seconds(b) / b.result.sim_time_s / (b.explorable_m3 / 100));
+    }
+    std::printf("\n");
+  };
+  for (size_t k = 0; k < rows; ++k) {
+    line(componentRows(EpisodeTiming{})[k].first,
+         [k](const EpisodeBench& b) { return componentRows(b.result.timing)[k].second; });
+  }
+  line("total", [](const EpisodeBench& b) { return b.result.timing.total; });
+  std::printf("| real-time factor |");
+  for (const EpisodeBench& b : runs) {
+    std::printf(" %.1fx |", b.result.sim_time_s / std::max(1e-9, b.result.timing.total));
+  }
+  std::printf(" |");
+  for (size_t i = 0; i < runs.size(); ++i) std::printf(" |");
+  std::printf("\n");
 }
 
 }  // namespace
@@ -99,34 +180,39 @@ void registerExploreCommands(CLI::App& app, Action* run) {
     });
   }
   CLI::App* bench = app.get_subcommand("bench");
-  auto* cmd = bench->add_subcommand("episode", "real-time factor of an episode, per component");
+  auto* cmd = bench->add_subcommand(
+      "episode", "real-time factor of an episode, per component, and its growth with the house");
   auto o = std::make_shared<ExploreOptions>();
+  auto houses = std::make_shared<std::vector<std::string>>();
   addExploreOptions(cmd, o.get());
+  cmd->add_option("--houses", *houses,
+                  "house presets to run one after another, with a table of how each component's "
+                  "cost grows with the explorable volume (default: apartment house large_flat, "
+                  "unless --preset or --scene names one scene)")
+      ->delimiter(',');
   cmd->callback([=] {
     *run = [=] {
-      const ForesightConfig c = resolveExplore(*o);
-      Episode episode(c);
-      const EpisodeResult r = episode.run();
-      const EpisodeTiming& t = r.timing;
-      std::printf("approach %s, gain %s, model %s: %.1f s simulated in %.1f s wall = %.1fx real "
-                  "time\n\n| component | wall s | share | ms per simulated s |\n|---|---|---|---|\n",
-                  c.approach.c_str(), gainSetName(c.planner.gain.set).c_str(),
-                  c.ssc.network.model.c_str(), r.sim_time_s, t.total,
-                  r.sim_time_s / std::max(1e-9, t.total));
-      const std::pair<const char*, double> rows[] = {
-          {"render", t.render},     {"tsdf", t.tsdf},         {"ssc", t.ssc},
-          {"fusion", t.fusion},     {"planning", t.planning}, {"evaluation", t.evaluation},
-          {"physics", t.physics}};
-      double accounted = 0;
-      for (const auto& [name, v] : rows) {
-        accounted += v;
-        std::printf("| %s | %.2f | %.1f %% | %.1f |\n", name, v, 100 * v / t.total,
-                    1000 * v / r.sim_time_s);
+      std::vector<std::string> names = *houses;
+      if (names.empty() && !o->config.preset && !o->config.scene_file) {
+        names = {"apartment", "house", "large_flat"};
       }
-      std::printf("| other | %.2f | %.1f %% | |\n", t.total - accounted,
-                  100 * (t.total - accounted) / t.total);
-      std::printf("\n%d decisions, %d scene completions, %zu collisions, coverage %.3f\n",
-                  r.decisions, r.ssc_runs, r.collisions.size(), r.coverage.back().second);
+      if (!names.empty() && o->config.scene_file) {
+        throw std::invalid_argument("--houses: cannot be combined with --scene (one scene file)");
+      }
+      std::vector<ExploreOptions> runs;
+      if (names.empty()) runs.push_back(*o);
+      for (const std::string& name : names) {
+        ExploreOptions one = *o;
+        one.config.preset = name;  // resolveConfig rejects an unknown name, naming --preset
+        runs.push_back(one);
+      }
+      std::vector<EpisodeBench> results;
+      for (const ExploreOptions& one : runs) {
+        const ForesightConfig c = resolveExplore(one);
+        results.push_back(benchOneEpisode(c));
+        printEpisodeBench(c, results.back());
+      }
+      if (results.size() > 1) printGrowth(results);
     };
   });
 }

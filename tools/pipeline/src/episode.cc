@@ -107,6 +107,10 @@ Episode::Episode(const ForesightConfig& config) : config_(config), s_(std::make_
 
 Episode::~Episode() = default;
 
+double Episode::explorableVolumeM3() const {
+  return double(s_->gt.counts.explorable()) * s_->gt.voxelVolumeM3();
+}
+
 EpisodeResult Episode::run(const std::function<void(const std::string&)>& progress) {
   State& s = *s_;
   EpisodeResult r;

@@ -29,6 +29,9 @@ struct RgbdCameraConfig {
 
 enum class TraceMode {
   kPacket16,  ///< coherent 4x4 pixel packets (rtcIntersect16)
+  kPacket8,   ///< coherent 4x2 pixel packets (rtcIntersect8)
+  kPacket4,   ///< coherent 2x2 pixel packets (rtcIntersect4)
+  kAuto,      ///< the packet width the CPU runs natively (Embree's device properties)
   kSingle,    ///< one rtcIntersect1 per pixel (reference for the benchmark)
 };
 
@@ -45,11 +48,11 @@ class RgbdCamera {
   /// model; the result is independent of the thread count and of `mode`, except for ~1 ulp
   /// differences between Embree's packet and single-ray kernels.
   RgbdFrame render(const Transform& T_W_C, uint64_t noise_seed, uint64_t frame_index,
-                   TraceMode mode = TraceMode::kPacket16) const;
+                   TraceMode mode = TraceMode::kAuto) const;
   /// The same into `frame`, reusing its buffers when they have the camera's size (every pixel
   /// is overwritten): what a render loop should call.
   void renderInto(const Transform& T_W_C, uint64_t noise_seed, uint64_t frame_index,
-                  RgbdFrame* frame, TraceMode mode = TraceMode::kPacket16) const;
+                  RgbdFrame* frame, TraceMode mode = TraceMode::kAuto) const;
 
   const RgbdCameraConfig& config() const { return config_; }
 

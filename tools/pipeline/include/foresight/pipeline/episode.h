@@ -80,6 +80,9 @@ class Episode {
   void writeRecord(const std::filesystem::path& dir, const EpisodeResult& result) const;
 
   const ForesightConfig& config() const { return config_; }
+  /// Explorable volume of the scene's ground truth (free + occupied), m³: what costs that grow
+  /// with the house are divided by in `bench episode`.
+  double explorableVolumeM3() const;
 
  private:
   struct State;
