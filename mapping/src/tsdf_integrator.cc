@@ -255,6 +255,7 @@ void surfacePointPass(const RgbdFrame& frame, const CameraIntrinsics& K,
     for (int list = 0; list < threads; ++list) {
       for (const SurfaceUpdate& u : updates[size_t(list * threads + k)]) {
         rule.apply(u.sdf, u.depth, [&] { return u.color; }, &u.block->voxels[size_t(u.local)]);
+        map->layer().markModified(u.block);  // this thread owns the block
       }
       for (const auto& [voxel, u] : missing[size_t(list)]) {
         if (u.owner == k) rule.apply(u.sdf, u.depth, [&] { return u.color; }, &u.block->voxels[size_t(u.local)]);

@@ -2,9 +2,12 @@
 // against the per-ray reference, invalid input, threads, serialisation, surface extraction.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
+#include <tuple>
 
 #include "analytic_scenes.h"
 #include "foresight/common/random.h"
@@ -236,6 +239,79 @@ TEST(TsdfIntegrator, ResultDoesNotDependOnThreadCount) {
     if (first.empty()) first = bytes;
     EXPECT_EQ(bytes, first) << threads << " threads";
   }
+}
+
+// Passes that follow the map (the replay's first-seen times) visit only blocks marked since
+// their last run: every block a frame changes must be marked, by both integrators. (The
+// surface-point pass also marks the existing blocks it writes through unmarked lookups; in
+// these frames those are always among the frame's walked blocks, so that mark is not what
+// this test exercises.)
+template <typename Integrator>
+void expectChangedBlocksMarked(int threads) {
+  const AnalyticRoom room;
+  const Scene scene = room.scene();
+  RgbdCameraConfig cc = cameraConfig(160, 120);
+  cc.noise.enabled = true;
+  const RgbdCamera camera(scene, cc);
+  const auto poses = room.poses(8, 33);
+  TsdfIntegratorConfig c;
+  c.num_threads = threads;
+  const Integrator integrator(c, cc.intrinsics);
+  TsdfMap map{TsdfMapConfig{}};
+  int changed_blocks = 0;
+  for (size_t i = 0; i < poses.size(); ++i) {
+    std::map<std::tuple<int, int, int>, std::vector<float>> before;
+    map.layer().forEachBlock([&](const Block<TsdfVoxel>& b) {
+      std::vector<float>& v = before[{b.index.x(), b.index.y(), b.index.z()}];
+      for (const TsdfVoxel& x : b.voxels) v.insert(v.end(), {x.distance, x.weight});
+    });
+    const uint64_t since = map.layer().advanceTick() + 1;
+    integrator.integrate(camera.render(poses[i], 2, i), &map);
+    map.layer().forEachBlock([&](const Block<TsdfVoxel>& b) {
+      const auto it = before.find({b.index.x(), b.index.y(), b.index.z()});
+      bool changed = it == before.end();
+      for (int k = 0; !changed && k < kVoxelsPerBlock; ++k) {
+        changed = b.voxels[size_t(k)].distance != it->second[size_t(2 * k)] ||
+                  b.voxels[size_t(k)].weight != it->second[size_t(2 * k + 1)];
+      }
+      if (!changed) return;
+      ++changed_blocks;
+      EXPECT_GE(b.modified_tick, since) << "frame " << i << ", block " << b.index.transpose();
+    });
+  }
+  EXPECT_GT(changed_blocks, 20);
+}
+
+TEST(TsdfIntegrator, MarksEveryBlockAFrameChanges) {
+  expectChangedBlocksMarked<ProjectiveTsdfIntegrator>(1);
+  expectChangedBlocksMarked<ProjectiveTsdfIntegrator>(2);
+  expectChangedBlocksMarked<RaycastTsdfIntegrator>(1);
+}
+
+TEST(BlockLayer, TicksTellWhichBlocksWereWrittenSinceAPassLastRan) {
+  BlockLayer<TsdfVoxel> layer(0.1);
+  layer.allocateVoxel(Vec3i(1, 1, 1)).weight = 1.0f;
+  Block<TsdfVoxel>* far = layer.allocateBlock(Vec3i(5, 0, 0));
+  uint64_t next = 0;
+  auto pass = [&] {  // the indices a pass that follows the layer visits
+    std::vector<int> xs;
+    const uint64_t since = next;
+    next = layer.advanceTick() + 1;
+    layer.forEachBlock([&](const Block<TsdfVoxel>& b) {
+      if (b.modified_tick >= since) xs.push_back(b.index.x());
+    });
+    std::sort(xs.begin(), xs.end());
+    return xs;
+  };
+  EXPECT_EQ(pass(), (std::vector<int>{0, 5})) << "a first pass sees every block";
+  EXPECT_TRUE(pass().empty());
+  layer.block(Vec3i(0, 0, 0))->voxels[0].weight = 2.0f;  // an unmarked lookup marks nothing
+  EXPECT_TRUE(pass().empty());
+  layer.markModified(far);
+  EXPECT_EQ(pass(), (std::vector<int>{5}));
+  layer.allocateVoxel(Vec3i(2, 2, 2));  // a write through allocateVoxel marks its block
+  layer.allocateBlock(Vec3i(-3, 0, 0));  // and a new block is new
+  EXPECT_EQ(pass(), (std::vector<int>{-3, 0}));
 }
 
 // A corridor wall (x in [3, 3.12]) with a 0.9 m doorway (y in [0, 0.9]) into a room, seen once

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "foresight/common/random.h"
 #include "foresight/mapping/block_layer.h"
 #include "foresight/pipeline/replay.h"
 #include "test_paths.h"
@@ -50,6 +51,50 @@ TEST(ObservationTimes, EachVoxelKeepsTheTimeItWasFirstObserved) {
   EXPECT_EQ(v.measured[0].voxel, a);
   EXPECT_EQ(v.measured[0].time_s, 1.0f);
   EXPECT_TRUE(v.predicted.empty());
+}
+
+// The whole-map pass against its definition, voxel by voxel: random observations over blocks
+// inside, straddling (negative indices included) and outside the box, over several updates.
+TEST(ObservationTimes, MatchesAVoxelByVoxelReferenceOnBlocksAcrossTheBoxBorder) {
+  TsdfMapConfig mc;
+  mc.voxel_size_m = kVoxel;
+  TsdfMap measured(mc);
+  FusionConfig fc;
+  PredictedMap predicted(kVoxel, fc);
+  const VoxelBox b = box();
+  ObservationTimes times(b);
+  std::vector<float> ref_m(size_t(b.count()), INFINITY), ref_p(size_t(b.count()), INFINITY);
+  Rng rng(17);
+  const float min_weight = float(mc.min_weight);
+  for (int step = 1; step <= 6; ++step) {
+    std::vector<VoxelPrediction> fused;
+    for (int k = 0; k < 3000; ++k) {
+      // Voxels in [-24, 56) x [-24, 56) x [-20, 36): blocks -2 .. 3, the box is [-4, 36) x ...
+      const Vec3i v(int(rng.next() % 80) - 24, int(rng.next() % 80) - 24, int(rng.next() % 56) - 20);
+      TsdfVoxel& x = measured.layer().allocateVoxel(v);
+      x.weight = std::max(x.weight, (rng.next() % 3 == 0) ? 0.0f : 0.5f);  // some stay unobserved
+      if (k % 2 == 0) fused.push_back({v, 0.8f, 2, 1.0f});
+    }
+    predicted.fuse(fused);
+    const float t = float(step);
+    times.update(t, measured, &predicted);
+    for (int64_t l = 0; l < b.count(); ++l) {
+      const Vec3i v = b.fromLinear(l);
+      const TsdfVoxel* m = measured.layer().voxel(v);
+      if (std::isinf(ref_m[size_t(l)]) && m && m->weight >= min_weight) ref_m[size_t(l)] = t;
+      const PredictedVoxel* p = predicted.layer().voxel(v);
+      if (std::isinf(ref_p[size_t(l)]) && p && p->observed) ref_p[size_t(l)] = t;
+    }
+  }
+  int stamped = 0;
+  for (int64_t l = 0; l < b.count(); ++l) {
+    const Vec3i v = b.fromLinear(l);
+    ASSERT_EQ(times.measuredTime(v), ref_m[size_t(l)]) << v.transpose();
+    ASSERT_EQ(times.predictedTime(v), ref_p[size_t(l)]) << v.transpose();
+    stamped += std::isfinite(ref_m[size_t(l)]);
+  }
+  EXPECT_GT(stamped, 500);
+  EXPECT_LT(stamped, int(b.count()));
 }
 
 TEST(ObservationTimes, PredictedVoxelsAreStampedWhenFirstFused) {

@@ -52,26 +52,36 @@ ObservationTimes::ObservationTimes(const VoxelBox& box)
 
 namespace {
 
-// Stamps `t` on every voxel of `layer` inside `box` that `seen` accepts and `times` has no time for.
+// Stamps `t` on every voxel of `layer` inside `box` that `seen` accepts and `times` has no time
+// for, visiting only blocks written since the last call (`next_tick`): a voxel's weight never
+// falls and a fused voxel stays fused, so a block nothing wrote holds nothing new. This pass
+// runs every simulated second; over the whole map it was ~6 % of a large_flat episode, all of
+// it reading blocks that had not changed. Each voxel is independent, so blocks go in the hash
+// map's order, and a block's x-runs are contiguous in both its voxels and `times`.
 template <typename VoxelT, typename Seen>
 void stamp(const BlockLayer<VoxelT>& layer, const VoxelBox& box, float t, const Seen& seen,
-           std::vector<float>* times) {
+           uint64_t* next_tick, std::vector<float>* times) {
   const Vec3i lo = box.origin, hi = box.origin + box.dims;
-  for (const Vec3i& b : layer.sortedBlockIndices()) {
-    const Vec3i v0 = (b * kBlockSizeVoxels).cwiseMax(lo);
-    const Vec3i v1 = ((b + Vec3i::Ones()) * kBlockSizeVoxels).cwiseMin(hi);
-    if (!(v0.array() < v1.array()).all()) continue;
-    const auto* block = layer.block(b);
+  float* out = times->data();
+  const uint64_t since = *next_tick;
+  *next_tick = layer.advanceTick() + 1;
+  layer.forEachBlock([&](const Block<VoxelT>& block) {
+    if (block.modified_tick < since) return;
+    const Vec3i b0 = block.index * kBlockSizeVoxels;
+    const Vec3i v0 = b0.cwiseMax(lo), v1 = (b0 + Vec3i::Constant(kBlockSizeVoxels)).cwiseMin(hi);
+    if (!(v0.array() < v1.array()).all()) return;
+    const int nx = v1.x() - v0.x();
     for (int z = v0.z(); z < v1.z(); ++z) {
       for (int y = v0.y(); y < v1.y(); ++y) {
-        for (int x = v0.x(); x < v1.x(); ++x) {
-          const Vec3i v(x, y, z);
-          float& slot = (*times)[size_t(box.linear(v))];
-          if (slot == kInf && seen(block->voxels[size_t(localLinearIndex(v))])) slot = t;
+        const Vec3i first(v0.x(), y, z);
+        float* slot = out + box.linear(first);
+        const VoxelT* voxel = &block.voxels[size_t(localLinearIndex(first))];
+        for (int i = 0; i < nx; ++i) {
+          if (slot[i] == kInf && seen(voxel[i])) slot[i] = t;
         }
       }
     }
-  }
+  });
 }
 
 }  // namespace
@@ -79,10 +89,10 @@ void stamp(const BlockLayer<VoxelT>& layer, const VoxelBox& box, float t, const 
 void ObservationTimes::update(double t, const TsdfMap& measured, const PredictedMap* predicted) {
   const float min_weight = float(measured.config().min_weight);
   stamp(measured.layer(), box_, float(t),
-        [&](const TsdfVoxel& v) { return v.weight >= min_weight; }, &measured_);
+        [&](const TsdfVoxel& v) { return v.weight >= min_weight; }, &measured_tick_, &measured_);
   if (predicted) {
     stamp(predicted->layer(), box_, float(t), [](const PredictedVoxel& v) { return v.observed; },
-          &predicted_);
+          &predicted_tick_, &predicted_);
   }
 }
 

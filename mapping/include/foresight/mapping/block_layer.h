@@ -39,6 +39,9 @@ struct BlockIndexHash {
 template <typename VoxelT>
 struct Block {
   Vec3i index = Vec3i::Zero();
+  /// The layer's tick when the block was last allocated or marked modified (BlockLayer): lets
+  /// a pass that follows the map's changes skip blocks nothing wrote since its last run.
+  uint64_t modified_tick = 0;
   std::array<VoxelT, kVoxelsPerBlock> voxels{};
 };
 
@@ -52,26 +55,32 @@ class BlockLayer {
   double voxelSizeM() const { return voxel_size_m_; }
   size_t numBlocks() const { return blocks_.size(); }
 
+  /// The block, allocated if needed, and marked modified: what writers call.
   BlockT* allocateBlock(const Vec3i& block_index) {
     auto& slot = blocks_[block_index];
     if (!slot) {
       slot = std::make_unique<BlockT>();
       slot->index = block_index;
     }
+    slot->modified_tick = tick_;
     return slot.get();
   }
   const BlockT* block(const Vec3i& block_index) const {
     const auto it = blocks_.find(block_index);
     return it == blocks_.end() ? nullptr : it->second.get();
   }
+  /// A lookup that does not mark the block (safe from several threads at once): a writer
+  /// that changes voxels through it calls markModified, from one thread per block.
   BlockT* block(const Vec3i& block_index) {
     const auto it = blocks_.find(block_index);
     return it == blocks_.end() ? nullptr : it->second.get();
   }
+  void markModified(BlockT* block) const { block->modified_tick = tick_; }
   const VoxelT* voxel(const Vec3i& v) const {
     const BlockT* b = block(blockIndexOf(v));
     return b ? &b->voxels[size_t(localLinearIndex(v))] : nullptr;
   }
+  /// The voxel, its block allocated if needed and marked modified.
   VoxelT& allocateVoxel(const Vec3i& v) {
     return allocateBlock(blockIndexOf(v))->voxels[size_t(localLinearIndex(v))];
   }
@@ -86,6 +95,20 @@ class BlockLayer {
     }
     return box;
   }
+  /// Calls f(const Block&) for every block in the hash map's order: only for work whose result
+  /// does not depend on the order (no sort, no index vector: what per-second passes over a
+  /// whole map use).
+  template <typename F>
+  void forEachBlock(const F& f) const {
+    for (const auto& kv : blocks_) f(static_cast<const BlockT&>(*kv.second));
+  }
+  /// Change tracking for passes that follow the map (each keeps its own `next`, initially 0):
+  ///   const uint64_t now = layer.advanceTick();
+  ///   layer.forEachBlock(b: b.modified_tick >= next) ...;  next = now + 1;
+  /// visits every block allocated or marked modified since the pass last ran. advanceTick
+  /// returns the tick writes were stamped with until now; later writes get a higher one. The
+  /// counter is bookkeeping, not map content, hence const.
+  uint64_t advanceTick() const { return tick_++; }
   /// Block indices in lexicographic (z, y, x) order: deterministic iteration for output.
   std::vector<Vec3i> sortedBlockIndices() const {
     std::vector<Vec3i> out;
@@ -99,6 +122,7 @@ class BlockLayer {
 
  private:
   double voxel_size_m_;
+  mutable uint64_t tick_ = 1;
   std::unordered_map<Vec3i, std::unique_ptr<BlockT>, BlockIndexHash> blocks_;
 };
 

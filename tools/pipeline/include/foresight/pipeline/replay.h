@@ -24,7 +24,8 @@ class ObservationTimes {
   explicit ObservationTimes(const VoxelBox& box);
 
   /// Stamps `t` on every voxel of the box that `measured` has observed (weight ≥ its minimum)
-  /// or `predicted` has fused, and that had no time of that kind yet.
+  /// or `predicted` has fused, and that had no time of that kind yet. Follows the maps'
+  /// changes (BlockLayer ticks): call it with the same two maps every time.
   void update(double t, const TsdfMap& measured, const PredictedMap* predicted);
 
   const VoxelBox& box() const { return box_; }
@@ -35,6 +36,7 @@ class ObservationTimes {
  private:
   VoxelBox box_;
   std::vector<float> measured_, predicted_;
+  uint64_t measured_tick_ = 0, predicted_tick_ = 0;  // first tick not yet visited
 };
 
 /// The final maps' voxels a replay draws, each with its first time.
