@@ -326,4 +326,49 @@ void RgbdCamera::renderInto(const Transform& T_W_C, uint64_t noise_seed, uint64_
   _mm_setcsr(csr);
 }
 
+TraceMode RgbdCamera::nativeMode() const { return impl_->native; }
+
+int64_t RgbdCamera::traceBare(const Transform& T_W_C) const {
+  const CameraIntrinsics& K = config_.intrinsics;
+  const Eigen::Matrix3f R = T_W_C.linear().cast<float>();
+  const Vec3f c0 = R.col(0), c1 = R.col(1), c2 = R.col(2), o = T_W_C.translation().cast<float>();
+  const float tfar = float(config_.max_depth_m);
+  const unsigned int csr = _mm_getcsr();
+  _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+  _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  int64_t hits = 0;
+  // 4x2 packets (8 rays: AVX2's native width; on AVX-512 Embree runs them at half width).
+  for (int v0 = 0; v0 < K.height; v0 += 2) {
+    for (int u0 = 0; u0 < K.width; u0 += 4) {
+      alignas(32) RTCRayHit8 rh;
+      alignas(32) int valid[8];
+      for (int k = 0; k < 8; ++k) {
+        const int u = u0 + k % 4, v = v0 + k / 4;
+        valid[k] = (u < K.width && v < K.height) ? -1 : 0;
+        const Vec3f d = float((u + 0.5 - K.cx) / K.fx) * c0 + float((v + 0.5 - K.cy) / K.fy) * c1 + c2;
+        rh.ray.org_x[k] = o.x();
+        rh.ray.org_y[k] = o.y();
+        rh.ray.org_z[k] = o.z();
+        rh.ray.dir_x[k] = d.x();
+        rh.ray.dir_y[k] = d.y();
+        rh.ray.dir_z[k] = d.z();
+        rh.ray.tnear[k] = 0.0f;
+        rh.ray.tfar[k] = tfar;
+        rh.ray.mask[k] = 0xFFFFFFFFu;
+        rh.ray.time[k] = 0.0f;
+        rh.ray.flags[k] = 0;
+        rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+      }
+      rtcIntersect8(valid, impl_->scene, &context, &rh);
+      for (int k = 0; k < 8; ++k) hits += valid[k] && rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+    }
+  }
+  _mm_setcsr(csr);
+  return hits;
+}
+
 }  // namespace foresight

@@ -38,6 +38,26 @@ struct Timing {
   double mrays_per_s;
 };
 
+// Embree alone on the same poses (RgbdCamera::traceBare): the ceiling a render could reach.
+Timing timeBare(const Scene& scene, const RgbdCameraConfig& config, const std::vector<Transform>& poses) {
+  const RgbdCamera camera(scene, config);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  int64_t hits = 0;
+  for (int i = 0; i < 3; ++i) hits += camera.traceBare(poses[size_t(i) % poses.size()]);
+  std::vector<double> ms;
+  for (const Transform& pose : poses) {
+    const auto t0 = std::chrono::steady_clock::now();
+    hits += camera.traceBare(pose);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                     .count());
+  }
+  if (hits == 0) std::printf("(no ray hit the scene: the bare figure is of empty space)\n");
+  std::sort(ms.begin(), ms.end());
+  const double median = ms[ms.size() / 2];
+  const double rays = double(config.intrinsics.width) * config.intrinsics.height;
+  return {median, rays / (median * 1e-3) / 1e6};
+}
+
 Timing timeRuns(const Scene& scene, RgbdCameraConfig config, int threads, TraceMode mode,
                 const std::vector<Transform>& poses, bool noise = false) {
   config.num_threads = threads;
@@ -138,22 +158,29 @@ void registerBenchCommands(CLI::App& app, Action* run) {
                   "(median)\n",
                   scene.name.c_str(), scene.triangleCount(), c.camera.intrinsics.width,
                   c.camera.intrinsics.height, *frames);
-      std::printf("%-10s %8s %12s %10s %10s\n", "mode", "threads", "ms/frame", "frames/s",
+      const TraceMode native = RgbdCamera(scene, c.camera).nativeMode();
+      std::printf("packets: the CPU's native width, %s rays (what episodes use)\n",
+                  native == TraceMode::kPacket16 ? "16" : native == TraceMode::kPacket8 ? "8" : "4");
+      std::printf("%-12s %8s %12s %10s %10s\n", "mode", "threads", "ms/frame", "frames/s",
                   "Mrays/s");
+      const Timing bare = timeBare(scene, c.camera, poses);
+      const Timing q16 = timeRuns(scene, c.camera, 1, TraceMode::kPacket16, poses);
       const Timing q8 = timeRuns(scene, c.camera, 1, TraceMode::kPacket8, poses);
       const Timing q4 = timeRuns(scene, c.camera, 1, TraceMode::kPacket4, poses);
-      const Timing p1 = timeRuns(scene, c.camera, 1, TraceMode::kPacket16, poses);
-      const Timing p2 = timeRuns(scene, c.camera, 2, TraceMode::kPacket16, poses);
+      const Timing p1 = timeRuns(scene, c.camera, 1, TraceMode::kAuto, poses);
+      const Timing p2 = timeRuns(scene, c.camera, 2, TraceMode::kAuto, poses);
       const Timing s1 = timeRuns(scene, c.camera, 1, TraceMode::kSingle, poses);
       const Timing s2 = timeRuns(scene, c.camera, 2, TraceMode::kSingle, poses);
-      const Timing n1 = timeRuns(scene, c.camera, 1, TraceMode::kPacket16, poses, true);
-      const Timing n2 = timeRuns(scene, c.camera, 2, TraceMode::kPacket16, poses, true);
+      const Timing n1 = timeRuns(scene, c.camera, 1, TraceMode::kAuto, poses, true);
+      const Timing n2 = timeRuns(scene, c.camera, 2, TraceMode::kAuto, poses, true);
       auto row = [](const char* mode, int threads, const Timing& t) {
-        std::printf("%-10s %8d %12.2f %10.1f %10.1f\n", mode, threads, t.ms_per_frame,
+        std::printf("%-12s %8d %12.2f %10.1f %10.1f\n", mode, threads, t.ms_per_frame,
                     1000.0 / t.ms_per_frame, t.mrays_per_s);
       };
-      row("packet16", 1, p1);
-      row("packet16", 2, p2);
+      row("embree only", 1, bare);
+      row("packets", 1, p1);
+      row("packets", 2, p2);
+      row("packet16", 1, q16);
       row("packet8", 1, q8);
       row("packet4", 1, q4);
       row("single", 1, s1);
@@ -167,6 +194,10 @@ void registerBenchCommands(CLI::App& app, Action* run) {
                   p1.ms_per_frame / p2.ms_per_frame, p1.mrays_per_s);
       std::printf("depth-noise model (packets): +%.2f ms/frame on 1 thread, +%.2f on 2\n",
                   n1.ms_per_frame - p1.ms_per_frame, n2.ms_per_frame - p2.ms_per_frame);
+      std::printf("Embree alone (8-ray packets, nothing written): %.1f Mrays/s on 1 thread; the "
+                  "camera's own set-up, shading and writes add %.2f ms/frame (%.0f %% of a frame)\n",
+                  bare.mrays_per_s, p1.ms_per_frame - bare.ms_per_frame,
+                  100 * (p1.ms_per_frame - bare.ms_per_frame) / p1.ms_per_frame);
     };
   });
 }

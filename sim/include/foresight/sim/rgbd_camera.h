@@ -54,6 +54,13 @@ class RgbdCamera {
   void renderInto(const Transform& T_W_C, uint64_t noise_seed, uint64_t frame_index,
                   RgbdFrame* frame, TraceMode mode = TraceMode::kAuto) const;
 
+  /// The frame's rays alone, in native packets on the calling thread, nothing written: Embree's
+  /// own throughput on this scene and CPU, the ceiling `bench camera` sets beside a full render.
+  /// Returns the number of rays that hit within max depth.
+  int64_t traceBare(const Transform& T_W_C) const;
+  /// What TraceMode::kAuto traces with on this CPU.
+  TraceMode nativeMode() const;
+
   const RgbdCameraConfig& config() const { return config_; }
 
  private:
