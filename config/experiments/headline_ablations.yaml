@@ -3,9 +3,10 @@
 # (fusion.region: view; the headline fuses the whole volume) and when the network runs on every
 # frame (10 Hz; the headline runs it at 1 Hz). Same regime, scenes, seeds, duration and network as
 # config/experiments/headline.yaml; the headline's own records are the `volume, 1 Hz` arm (same
-# config, same seed: the same episode). 3 groups x 2 variants x 3 scenes x 2 seeds = 36 episodes
-# (~6 h on 2 cores; the conventional group does not use the completion, so its two variants fly
-# the headline's conventional trajectory and serve as the pairs' baseline in each variant).
+# config but for thread counts, which do not change a record; same seed: the same episode).
+# 3 groups x 2 variants x 3 scenes x 2 seeds = 36 episodes (~6 h on 2 cores; the conventional
+# group does not use the completion, so its two variants fly the headline's conventional
+# trajectory and serve as the pairs' baseline in each variant).
 #
 # Why (session 10 traces, results/headline/README.md): cautiously optimistic + scx collided at
 # 1.2 s in large_flat 1 seed 2 after trusting voxels that a single out-of-view prediction had
@@ -19,10 +20,24 @@
 name: headline_ablations
 base_config: ../regimes/thesis.yaml
 config:
+  # One thread for every stage: run with `sweep --jobs 2` on two cores. Measured (session 11,
+  # scripts/bench_throughput.sh, the same two 120 s large_flat episodes): 3.93 simulated s per
+  # wall s for (jobs, threads) = (2, 1), 3.80 for (2, 2), 2.84 for (1, 2). Thread counts do not
+  # change a record (the camera, the integrator and the encoders are deterministic per pixel /
+  # block; checked byte for byte on those episodes).
+  camera:
+    num_threads: 1
+  mapping:
+    integrator:
+      num_threads: 1
   ssc:
     model: unet2d
     weights: ../../models/unet2d.pt
-    num_threads: 1                 # two episodes side by side on two cores (sweep --jobs 2)
+    num_threads: 1
+    encoder:
+      num_threads: 1
+    grid_encoder:
+      num_threads: 1
 groups:
   - {approach: conventional, gain_set: conventional}
   - {approach: conservative, gain_set: scx}

@@ -17,10 +17,24 @@
 name: headline_sc_explorer
 base_config: ../regimes/sc_explorer.yaml
 config:
+  # One thread for every stage: run with `sweep --jobs 2` on two cores. Measured (session 11,
+  # scripts/bench_throughput.sh, the same two 120 s large_flat episodes): 3.93 simulated s per
+  # wall s for (jobs, threads) = (2, 1), 3.80 for (2, 2), 2.84 for (1, 2). Thread counts do not
+  # change a record (the camera, the integrator and the encoders are deterministic per pixel /
+  # block; checked byte for byte on those episodes).
+  camera:
+    num_threads: 1
+  mapping:
+    integrator:
+      num_threads: 1
   ssc:
     model: unet2d
     weights: ../../models/unet2d.pt
-    num_threads: 1                 # two episodes side by side on two cores (sweep --jobs 2)
+    num_threads: 1
+    encoder:
+      num_threads: 1
+    grid_encoder:
+      num_threads: 1
 groups:
   - {approach: conventional, gain_set: conventional}
   - {approach: conservative, gain_set: ssc}

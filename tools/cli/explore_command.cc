@@ -17,6 +17,7 @@ struct ExploreOptions {
   std::optional<std::string> approach, gain;
   std::optional<uint64_t> seed;
   std::optional<double> duration;
+  std::optional<int> stage_threads;
 };
 
 void addExploreOptions(CLI::App* cmd, ExploreOptions* o) {
@@ -29,6 +30,10 @@ void addExploreOptions(CLI::App* cmd, ExploreOptions* o) {
   cmd->add_option("--seed", o->seed, "episode seed (noise, planner sampling)")
       ->check(kNonNegativeInteger);
   cmd->add_option("--duration", o->duration, "simulated seconds")->check(CLI::Range(0.1, 1e6));
+  cmd->add_option("--stage-threads", o->stage_threads,
+                  "threads of the camera, the TSDF integrator and the SSC encoders (the network's "
+                  "are --threads); they do not change the record, only its wall time")
+      ->check(CLI::Range(1, 256));
 }
 
 ForesightConfig resolveExplore(const ExploreOptions& o) {
@@ -37,6 +42,12 @@ ForesightConfig resolveExplore(const ExploreOptions& o) {
   if (o.gain) c.planner.gain.set = parseGainSet(*o.gain, "--gain");
   if (o.seed) c.seed = *o.seed;
   if (o.duration) c.episode.duration_s = *o.duration;
+  if (o.stage_threads) {
+    c.camera.num_threads = *o.stage_threads;
+    c.mapping.integrator.num_threads = *o.stage_threads;
+    c.ssc.predictor.encoder.num_threads = *o.stage_threads;
+    c.ssc.predictor.grid_encoder.num_threads = *o.stage_threads;
+  }
   if (!o.models.models.empty() || o.models.threads) {
     const std::vector<SscEvalModel> m = resolveModels(o.models, c, false);
     if (m.size() != 1) throw std::invalid_argument("--model: an episode runs one model");
