@@ -63,6 +63,24 @@ void onEmbreeError(void* user, RTCError code, const char* message) {
 
 constexpr int kTile = 4;  // 4x4 pixels per tile: one rtcIntersect16, two 8s or four 4s
 
+// Lane k of a packet: a ray from o along d (unnormalised, camera z = 1) up to tfar, no hit yet.
+template <typename RayHit>
+void setPacketRay(RayHit* rh, int k, const Vec3f& o, const Vec3f& d, float tfar) {
+  rh->ray.org_x[k] = o.x();
+  rh->ray.org_y[k] = o.y();
+  rh->ray.org_z[k] = o.z();
+  rh->ray.dir_x[k] = d.x();
+  rh->ray.dir_y[k] = d.y();
+  rh->ray.dir_z[k] = d.z();
+  rh->ray.tnear[k] = 0.0f;
+  rh->ray.tfar[k] = tfar;
+  rh->ray.mask[k] = 0xFFFFFFFFu;
+  rh->ray.time[k] = 0.0f;
+  rh->ray.flags[k] = 0;
+  rh->hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+  rh->hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+}
+
 template <int W>
 struct PacketTraits;
 template <>
@@ -215,19 +233,7 @@ void RgbdCamera::renderInto(const Transform& T_W_C, uint64_t noise_seed, uint64_
       const int u = std::min(u0 + k % tw, K.width - 1), v = std::min(v0 + k / tw, K.height - 1);
       valid[k] = (u0 + k % tw < K.width && v0 + k / tw < K.height) ? -1 : 0;
       dirs[k] = direction(u, v);
-      rh.ray.org_x[k] = o.x();
-      rh.ray.org_y[k] = o.y();
-      rh.ray.org_z[k] = o.z();
-      rh.ray.dir_x[k] = dirs[k].x();
-      rh.ray.dir_y[k] = dirs[k].y();
-      rh.ray.dir_z[k] = dirs[k].z();
-      rh.ray.tnear[k] = 0.0f;
-      rh.ray.tfar[k] = tfar;
-      rh.ray.mask[k] = 0xFFFFFFFFu;
-      rh.ray.time[k] = 0.0f;
-      rh.ray.flags[k] = 0;
-      rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-      rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+      setPacketRay(&rh, k, o, dirs[k], tfar);
     }
     PacketTraits<W>::intersect(valid, impl.scene, context, &rh);
     // The packet's hits are noised together (one call, no per-pixel calls), then written.
@@ -349,19 +355,7 @@ int64_t RgbdCamera::traceBare(const Transform& T_W_C) const {
         const int u = u0 + k % 4, v = v0 + k / 4;
         valid[k] = (u < K.width && v < K.height) ? -1 : 0;
         const Vec3f d = float((u + 0.5 - K.cx) / K.fx) * c0 + float((v + 0.5 - K.cy) / K.fy) * c1 + c2;
-        rh.ray.org_x[k] = o.x();
-        rh.ray.org_y[k] = o.y();
-        rh.ray.org_z[k] = o.z();
-        rh.ray.dir_x[k] = d.x();
-        rh.ray.dir_y[k] = d.y();
-        rh.ray.dir_z[k] = d.z();
-        rh.ray.tnear[k] = 0.0f;
-        rh.ray.tfar[k] = tfar;
-        rh.ray.mask[k] = 0xFFFFFFFFu;
-        rh.ray.time[k] = 0.0f;
-        rh.ray.flags[k] = 0;
-        rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-        rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+        setPacketRay(&rh, k, o, d, tfar);
       }
       rtcIntersect8(valid, impl_->scene, &context, &rh);
       for (int k = 0; k < 8; ++k) hits += valid[k] && rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
