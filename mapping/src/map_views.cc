@@ -39,6 +39,11 @@ MapView::MapView(MapViewKind kind, const TsdfMap* measured, const PredictedMap* 
                   "this map view needs the predicted map");
 }
 
+void MapView::rowStates(const Vec3i& first, int n, VoxelState* out) const {
+  MapViewReader reader(*this);
+  for (int k = 0; k < n; ++k) out[k] = reader.state(first + Vec3i(k, 0, 0));
+}
+
 VoxelState MapView::state(const Vec3i& voxel) const {
   VoxelSource s;
   return state(voxel, &s);

@@ -109,6 +109,14 @@ int64_t PredictedMap::fuse(const std::vector<VoxelPrediction>& predictions) {
   return written;
 }
 
+void PredictedMap::rowStates(const Vec3i& first, int n, VoxelState* out) const {
+  CachedBlockAccess<PredictedVoxel> access(layer_);
+  for (int k = 0; k < n; ++k) {
+    const PredictedVoxel* v = access.voxel(first + Vec3i(k, 0, 0));
+    out[k] = v ? stateOf(*v) : VoxelState::kUnknown;
+  }
+}
+
 VoxelState PredictedMap::state(const Vec3i& voxel) const {
   const PredictedVoxel* v = layer_.voxel(voxel);
   return v ? stateOf(*v) : VoxelState::kUnknown;

@@ -27,6 +27,14 @@ VoxelState TsdfMap::state(const Vec3i& voxel) const {
   return v ? stateOf(*v) : VoxelState::kUnknown;
 }
 
+void TsdfMap::rowStates(const Vec3i& first, int n, VoxelState* out) const {
+  CachedBlockAccess<TsdfVoxel> access(layer_);
+  for (int k = 0; k < n; ++k) {
+    const TsdfVoxel* v = access.voxel(first + Vec3i(k, 0, 0));
+    out[k] = v ? stateOf(*v) : VoxelState::kUnknown;
+  }
+}
+
 void TsdfMap::states(const std::vector<Vec3i>& voxels, std::vector<VoxelState>* out) const {
   out->resize(voxels.size());
   CachedBlockAccess<TsdfVoxel> access(layer_);

@@ -36,6 +36,7 @@ class MapView : public VoxelStateQuery {
   /// observed there, else predicted. hierarchical2: measured if observed, else the prediction
   /// only where σ(|L|) ≥ threshold (free and occupied alike), else UNKNOWN.
   VoxelState state(const Vec3i& voxel) const override;
+  void rowStates(const Vec3i& first, int n, VoxelState* out) const override;
   /// The state and which map gave it.
   VoxelState state(const Vec3i& voxel, VoxelSource* source) const;
   /// The view's rule on a voxel's two map entries (null: not allocated); `predicted()` is

@@ -117,6 +117,7 @@ class PredictedMap : public VoxelStateQuery {
 
   /// UNKNOWN if never fused, OCCUPIED if L > 0, else FREE.
   VoxelState state(const Vec3i& voxel) const override;
+  void rowStates(const Vec3i& first, int n, VoxelState* out) const override;
   static VoxelState stateOf(const PredictedVoxel& v) {
     if (!v.observed) return VoxelState::kUnknown;
     return v.log_odds > 0.0f ? VoxelState::kOccupied : VoxelState::kFree;

@@ -51,6 +51,7 @@ class TsdfMap : public VoxelStateQuery {
 
   /// UNKNOWN if weight < min_weight, OCCUPIED if distance <= occupied distance, else FREE.
   VoxelState state(const Vec3i& voxel) const override;
+  void rowStates(const Vec3i& first, int n, VoxelState* out) const override;
   VoxelState stateOf(const TsdfVoxel& v) const { return stateOf(v, occupied_distance_); }
   /// The state under another occupied distance (the scoring rule, scoringOccupiedDistance()).
   VoxelState stateOf(const TsdfVoxel& v, float occupied_distance_m) const {
