@@ -50,6 +50,10 @@ Simulator::Simulator(const Scene& scene, const SimulatorConfig& config, const Tr
   config_.validate("simulator");
   World& w = *world_;
   w.world.setGravity(btVector3(0, 0, btScalar(-kGravityMps2)));
+  // Bullet recomputes every body's AABB each step by default; the scene's bodies are static
+  // (one per object: hundreds in a large home), so only the vehicle's can change. Static and
+  // inactive bodies keep the AABB they were added with: the same pairs, the same steps.
+  w.world.setForceUpdateAllAabbs(false);
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const auto& o = scene.objects[i];
     auto mesh = std::make_unique<btTriangleMesh>();
