@@ -170,7 +170,7 @@ void ensureSize(Image<T>* image, int width, int height) {
 }  // namespace
 
 void RgbdCamera::renderInto(const Transform& T_W_C, uint64_t noise_seed, uint64_t frame_index,
-                            RgbdFrame* out, TraceMode mode) const {
+                            RgbdFrame* out, TraceMode mode, RgbdChannels channels) const {
   if (mode == TraceMode::kAuto) mode = impl_->native;
   const CameraIntrinsics& K = config_.intrinsics;
   RgbdFrame& frame = *out;
@@ -179,8 +179,14 @@ void RgbdCamera::renderInto(const Transform& T_W_C, uint64_t noise_seed, uint64_
   // allocating and zeroing four fresh images cost more than Embree's tracing).
   ensureSize(&frame.depth, K.width, K.height);
   ensureSize(&frame.color, K.width, K.height);
-  ensureSize(&frame.labels, K.width, K.height);
-  ensureSize(&frame.object_ids, K.width, K.height);
+  const bool ids = channels == RgbdChannels::kAll;
+  if (ids) {
+    ensureSize(&frame.labels, K.width, K.height);
+    ensureSize(&frame.object_ids, K.width, K.height);
+  } else {  // not written: empty, so that nothing reads another frame's labels
+    frame.labels = LabelImage();
+    frame.object_ids = ObjectIdImage();
+  }
 
   // Ray directions in float: d(u, v) = x_u * R.col(0) + y_v * R.col(1) + R.col(2), with the
   // pixel terms tabulated once per frame (this loop runs 300k times a frame).
@@ -201,6 +207,7 @@ void RgbdCamera::renderInto(const Transform& T_W_C, uint64_t noise_seed, uint64_
   auto invalid = [&](int u, int v) {
     frame.depth.at(u, v) = 0.0f;
     frame.color.at(u, v) = Rgb{};
+    if (!ids) return;
     frame.labels.at(u, v) = kUnknownLabel;
     frame.object_ids.at(u, v) = -1;
   };
@@ -217,6 +224,7 @@ void RgbdCamera::renderInto(const Transform& T_W_C, uint64_t noise_seed, uint64_
     const Rgb c = impl.colors[geom];
     const float s = 0.35f + 0.65f * cos_inc;
     frame.color.at(u, v) = {uint8_t(c.r * s), uint8_t(c.g * s), uint8_t(c.b * s)};
+    if (!ids) return;
     frame.labels.at(u, v) = impl.labels[geom];
     frame.object_ids.at(u, v) = int32_t(geom);
   };

@@ -318,6 +318,25 @@ TEST(RgbdCamera, PacketWidthsAgree) {
   }
 }
 
+TEST(RgbdCamera, DepthAndColourOnlyGiveTheSameDepthAndColourAndNoLabels) {
+  const Scene scene = randomScene(5);
+  const RgbdCamera camera(scene, smallCamera(true));
+  const Transform T_W_C = lookFrom(Vec3d(0.1, 0.2, 0.0), 1.1, 0.2);
+  const RgbdFrame all = camera.render(T_W_C, 6, 3);
+  RgbdFrame part;
+  camera.renderInto(T_W_C, 6, 2, &part);  // a full frame first: its labels must not survive
+  camera.renderInto(T_W_C, 6, 3, &part, TraceMode::kAuto, RgbdChannels::kDepthColor);
+  EXPECT_EQ(part.depth.data, all.depth.data);
+  ASSERT_EQ(part.color.size(), all.color.size());
+  for (size_t i = 0; i < all.color.size(); ++i) {
+    ASSERT_EQ(part.color.data[i].r, all.color.data[i].r);
+    ASSERT_EQ(part.color.data[i].g, all.color.data[i].g);
+    ASSERT_EQ(part.color.data[i].b, all.color.data[i].b);
+  }
+  EXPECT_EQ(part.labels.size(), 0u);
+  EXPECT_EQ(part.object_ids.size(), 0u);
+}
+
 TEST(RgbdCamera, RenderIntoAReusedFrameEqualsAFreshRender) {
   const Scene scene = randomScene(5);
   const RgbdCamera camera(scene, smallCamera(true));

@@ -26,7 +26,9 @@ Perception::Perception(const Scene& scene, const ForesightConfig& config, TsdfMa
 
 bool Perception::step(const Transform& T_W_B, double t_s, int64_t k) {
   auto t0 = Clock::now();
-  camera_.renderInto(T_W_B * T_B_C_, seed_, uint64_t(k), &frame_);
+  // Depth and colour are what the loop reads (TSDF, encoders); labels and ids are not rendered.
+  camera_.renderInto(T_W_B * T_B_C_, seed_, uint64_t(k), &frame_, TraceMode::kAuto,
+                     RgbdChannels::kDepthColor);
   frame_.time_s = t_s;
   timing_.render += since(t0);
   t0 = Clock::now();

@@ -35,6 +35,10 @@ enum class TraceMode {
   kSingle,    ///< one rtcIntersect1 per pixel (reference for the benchmark)
 };
 
+/// What a render writes: every image, or depth and colour only (the labels and object ids are
+/// then left empty, 0 x 0): what an episode's loop reads (the TSDF integrates depth and colour).
+enum class RgbdChannels { kAll, kDepthColor };
+
 class RgbdCamera {
  public:
   /// Builds the Embree BVH of `scene` (one geometry per object, geometry id = object index). The
@@ -52,7 +56,8 @@ class RgbdCamera {
   /// The same into `frame`, reusing its buffers when they have the camera's size (every pixel
   /// is overwritten): what a render loop should call.
   void renderInto(const Transform& T_W_C, uint64_t noise_seed, uint64_t frame_index,
-                  RgbdFrame* frame, TraceMode mode = TraceMode::kAuto) const;
+                  RgbdFrame* frame, TraceMode mode = TraceMode::kAuto,
+                  RgbdChannels channels = RgbdChannels::kAll) const;
 
   /// The frame's rays alone, in native packets on the calling thread, nothing written: Embree's
   /// own throughput on this scene and CPU, the ceiling `bench camera` sets beside a full render.
