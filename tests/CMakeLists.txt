@@ -32,7 +32,7 @@ foresight_test(test_experiments SOURCES experiments/test_experiment.cc
                experiments/test_slurm.cc
                DEPS foresight::experiments)
 foresight_test(test_studies SOURCES studies/test_fusion_study.cc studies/test_train_config.cc
-               studies/test_ssc_eval.cc
+               studies/test_ssc_eval.cc studies/test_camera_paths.cc
                DEPS foresight::studies)
 # Runs the `foresight` executable as a user does (and the map format's checksum for fixtures).
 foresight_test(test_cli SOURCES cli/test_cli.cc cli/test_yaml_errors.cc cli/test_bad_inputs.cc

@@ -236,10 +236,16 @@ std::string sscManifestJson(const SscDatasetManifest& m) {
                   {"test", m.samples("test")}};
   nlohmann::ordered_json scenes = nlohmann::ordered_json::array();
   for (const SscDatasetScene& s : m.scenes) {
-    scenes.push_back({{"seed", s.seed}, {"preset", s.preset}, {"split", s.split},
-                      {"file", s.file}, {"samples", s.samples}, {"crc32", s.crc32}});
+    scenes.push_back({{"seed", s.seed}, {"preset", s.preset}, {"size_scale", s.size_scale},
+                      {"split", s.split}, {"file", s.file}, {"samples", s.samples},
+                      {"crc32", s.crc32}});
   }
   j["scenes"] = scenes;
+  if (!m.viewpoints.empty()) {
+    nlohmann::ordered_json v = nlohmann::ordered_json::object();
+    for (const auto& [key, value] : m.viewpoints) v[key] = value;
+    j["viewpoints"] = v;
+  }
   j["config"] = m.config_yaml;
   return j.dump(2) + "\n";
 }
@@ -304,6 +310,13 @@ SscDatasetManifest parseSscManifest(const std::string& text, const std::string& 
         throw std::invalid_argument(file + ": " + e.what());
       }
     }
+    if (j.contains("viewpoints")) {
+      const auto& v = j.at("viewpoints");
+      if (!v.is_object()) throw std::invalid_argument(file + ": 'viewpoints' must be an object");
+      for (auto it = v.begin(); it != v.end(); ++it) {
+        m.viewpoints.emplace_back(it.key(), it.value().get<double>());
+      }
+    }
     const auto& scenes = field(j, "scenes", "scenes");
     if (!scenes.is_array()) throw std::invalid_argument(file + ": 'scenes' must be a list");
     for (size_t i = 0; i < scenes.size(); ++i) {
@@ -312,6 +325,7 @@ SscDatasetManifest parseSscManifest(const std::string& text, const std::string& 
       SscDatasetScene s;
       s.seed = field(e, "seed", p + ".seed").get<uint64_t>();
       s.preset = field(e, "preset", p + ".preset").get<std::string>();
+      if (e.contains("size_scale")) s.size_scale = e.at("size_scale").get<double>();
       s.split = field(e, "split", p + ".split").get<std::string>();
       if (s.split != "train" && s.split != "val" && s.split != "test") {
         throw std::invalid_argument(file + ": " + p + ".split is '" + s.split +

@@ -285,6 +285,22 @@ TEST_F(BadInputs, EachClassExitsTwoNamingFileAndFieldAndLeavesOutUntouched) {
          return "sweep-task --out " + o.string() + " --tasks " + (d / "tasks.txt").string();
        },
        {"SLURM_ARRAY_TASK_ID is not set"}},
+      // ---- dataset options
+      {"dataset preset scale that is not a number",
+       [&](const fs::path&, const fs::path& o) {
+         return "dataset --presets large_flat house:big --scenes 1 --out " + o.string();
+       },
+       {"--presets: 'house:big'", "must be a number"}},
+      {"dataset preset scale outside the generator's range",
+       [&](const fs::path&, const fs::path& o) {
+         return "dataset --presets house:3 --scenes 1 --out " + o.string();
+       },
+       {"dataset.size_scales", "size_scale"}},
+      {"dataset doorway share above 1",
+       [&](const fs::path&, const fs::path& o) {
+         return "dataset --doorway-fraction 1.5 --scenes 1 --out " + o.string();
+       },
+       {"viewpoints.doorway_fraction"}},
       // ---- outputs
       {"--out under a file",
        [&](const fs::path& d, const fs::path&) {

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "foresight/common/atomic_file.h"
 #include "foresight/common/random.h"
 #include "foresight/common/semantic_class.h"
@@ -149,6 +151,30 @@ TEST(SscDataset, DepthIsQuantisedToAnEighthOfAMillimetre) {
   EXPECT_EQ(q.data[3], 0.0f);  // beyond 65535 steps: invalid
   EXPECT_EQ(q.data[4], 0.0f);
   EXPECT_EQ(quantizeSscDepth(q).data, q.data);
+}
+
+TEST(SscDataset, ManifestsKeepEachScenesScaleAndTheViewpointSettings) {
+  SscDatasetManifest m = manifestFor("a.fssd", 3, 7);
+  m.scenes.push_back({41, "house", "val", "b.fssd", 3, 8, 1.6});
+  m.viewpoints = {{"tilt_sigma_deg", 7.5}, {"doorway_fraction", 0.25}};
+  const SscDatasetManifest r = parseSscManifest(sscManifestJson(m), "manifest.json");
+  ASSERT_EQ(r.scenes.size(), 2u);
+  EXPECT_EQ(r.scenes[0].size_scale, 1.0);
+  EXPECT_EQ(r.scenes[1].size_scale, 1.6);
+  EXPECT_EQ(r.scenes[1].preset, "house");
+  ASSERT_EQ(r.viewpoints.size(), 2u);
+  double tilt = 0, door = 0;
+  for (const auto& [k, v] : r.viewpoints) (k == "tilt_sigma_deg" ? tilt : door) = v;
+  EXPECT_EQ(tilt, 7.5);
+  EXPECT_EQ(door, 0.25);
+
+  // A manifest written before the scale and the settings were recorded still reads: scale 1.
+  auto j = nlohmann::json::parse(sscManifestJson(manifestFor("a.fssd", 3, 7)));
+  ASSERT_FALSE(j.contains("viewpoints"));
+  j["scenes"][0].erase("size_scale");
+  const SscDatasetManifest old = parseSscManifest(j.dump(), "old.json");
+  EXPECT_EQ(old.scenes.at(0).size_scale, 1.0);
+  EXPECT_TRUE(old.viewpoints.empty());
 }
 
 void expectInvalid(const std::function<void()>& f, const std::vector<std::string>& parts) {

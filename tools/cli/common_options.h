@@ -47,6 +47,10 @@ void printLine(const std::string& line);
 /// Adds --config, --preset, --scene-seed, --size-scale and --scene to `cmd`.
 void addConfigOptions(CLI::App* cmd, ConfigOptions* o);
 
+/// --min-height, --max-height, --clearance, --tilt-sigma, --doorway-fraction, --doorway-reach:
+/// where sampled viewpoints may be (`foresight dataset`, `eval-ssc`); defaults as the struct's.
+void addViewpointOptions(CLI::App* cmd, ViewpointSamplerConfig* v);
+
 /// The config file (or defaults) with the overrides applied, validated.
 ForesightConfig resolveConfig(const ConfigOptions& o);
 

@@ -1,5 +1,6 @@
 // foresight dataset: SSC training frames from generated houses; and
 // foresight train: UNet2d trained (or PALNet fine-tuned) on such a dataset, with checkpoints, resume and a manifest.
+#include <cmath>
 #include <cstdio>
 
 #include "commands.h"
@@ -29,7 +30,10 @@ void registerLearnCommands(CLI::App& app, Action* run) {
     cmd->add_option("--test-fraction", spec->test_fraction, "share of houses for test")
         ->check(CLI::Range(0.0, 0.5));
     cmd->add_option("--presets", *presets,
-                    "generator presets cycled over the houses (default: apartment house office)");
+                    "generator presets cycled over the houses, each as PRESET or PRESET:SCALE "
+                    "(footprint scale; default: --size-scale or the config's) (default: "
+                    "apartment house office)");
+    addViewpointOptions(cmd, &spec->viewpoints);
     cmd->add_flag("--with-depth", spec->with_depth,
                   "also store each frame's depth image (needed to train or score PALNet)");
     cmd->add_option("--out", *out, "output folder (shards + manifest.json)")->required();
@@ -39,14 +43,35 @@ void registerLearnCommands(CLI::App& app, Action* run) {
         s.config = resolveConfig(*opts);
         if (!presets->empty()) {
           s.presets.clear();
-          for (const std::string& p : *presets) {
+          std::vector<double> scales;
+          bool any_scale = false;
+          for (const std::string& entry : *presets) {
+            const size_t colon = entry.find(':');
+            const std::string p = entry.substr(0, colon);
             const auto preset = parseHousePreset(p);
             if (!preset) {
               throw std::invalid_argument("--presets: '" + p +
                                           "' is not a preset; allowed: " + enumNameList(kHousePresetNames));
             }
             s.presets.push_back(*preset);
+            double scale = s.config.scene.generator.size_scale;
+            if (colon != std::string::npos) {
+              const std::string text = entry.substr(colon + 1);
+              size_t used = 0;
+              try {
+                scale = std::stod(text, &used);
+              } catch (const std::exception&) {
+                used = 0;
+              }
+              if (used == 0 || used != text.size() || !std::isfinite(scale)) {
+                throw std::invalid_argument("--presets: '" + entry +
+                                            "': the scale after ':' must be a number");
+              }
+              any_scale = true;
+            }
+            scales.push_back(scale);
           }
+          if (any_scale) s.size_scales = scales;
         }
         const SscDatasetManifest m = generateSscDataset(s, *out, printLine);
         std::printf("wrote %s/manifest.json: %d train, %d val, %d test frames\n", out->c_str(),

@@ -23,6 +23,24 @@ void addConfigOptions(CLI::App* cmd, ConfigOptions* o) {
   cmd->add_option("--scene", o->scene_file, "scene.yaml (or its folder) instead of generating");
 }
 
+void addViewpointOptions(CLI::App* cmd, ViewpointSamplerConfig* v) {
+  cmd->add_option("--min-height", v->min_height_m, "lowest body height of a viewpoint (m)")
+      ->capture_default_str();
+  cmd->add_option("--max-height", v->max_height_m, "highest body height of a viewpoint (m)")
+      ->capture_default_str();
+  cmd->add_option("--clearance", v->clearance_m, "free distance around a viewpoint's body (m)")
+      ->capture_default_str();
+  cmd->add_option("--tilt-sigma", v->tilt_sigma_deg,
+                  "standard deviation of body roll and pitch (deg, clipped at 3 sigma)")
+      ->capture_default_str();
+  cmd->add_option("--doorway-fraction", v->doorway_fraction,
+                  "share of viewpoints drawn in and beside doorways")
+      ->capture_default_str();
+  cmd->add_option("--doorway-reach", v->doorway_reach_m,
+                  "how far across the wall (m; half of it along) a doorway viewpoint may be")
+      ->capture_default_str();
+}
+
 void printLine(const std::string& line) {
   std::printf("%s\n", line.c_str());
   std::fflush(stdout);

@@ -39,9 +39,11 @@ void registerSscCommands(CLI::App& app, Action* run) {
     auto frames = std::make_shared<int>(4);
     auto pose_seed = std::make_shared<uint64_t>(1);
     auto offsets = std::make_shared<std::vector<double>>();
+    auto viewpoints = std::make_shared<ViewpointSamplerConfig>();
     auto out = std::make_shared<std::string>();
     addConfigOptions(cmd, opts.get());
     addModelOptions(cmd, models.get());
+    addViewpointOptions(cmd, viewpoints.get());
     cmd->add_option("--scenes", *scenes, "houses, seeds scene-seed .. scene-seed + N - 1")
         ->check(CLI::Range(1, 100000));
     cmd->add_option("--frames-per-scene", *frames, "viewpoints per house")
@@ -59,6 +61,8 @@ void registerSscCommands(CLI::App& app, Action* run) {
         for (int i = 0; i < *scenes; ++i) spec.scene_seeds.push_back(spec.config.scene.seed + uint64_t(i));
         spec.frames_per_scene = *frames;
         spec.pose_seed = *pose_seed;
+        spec.viewpoints = *viewpoints;
+        spec.viewpoints.validate("viewpoints");
         spec.forward_offsets = *offsets;
         for (double o : spec.forward_offsets) {
           SscPlacementConfig p;

@@ -32,6 +32,8 @@ void ViewpointSamplerConfig::validate(const std::string& prefix) const {
   requireAbove(prefix + ".max_height_m", max_height_m, min_height_m);
   requireInRange(prefix + ".clearance_m", clearance_m, 0.0, 2.0);
   requireInRange(prefix + ".tilt_sigma_deg", tilt_sigma_deg, 0.0, 30.0);
+  requireInRange(prefix + ".doorway_fraction", doorway_fraction, 0.0, 1.0);
+  requireInRange(prefix + ".doorway_reach_m", doorway_reach_m, 0.0, 5.0);
 }
 
 
@@ -57,14 +59,38 @@ std::vector<Transform> sampleViewpoints(const Scene& scene, const GroundTruth& g
   auto tilt = [&] {
     return std::clamp(rng.normal() * config.tilt_sigma_deg * M_PI / 180.0, -tilt_max, tilt_max);
   };
+  // Doorways as horizontal boxes: the opening grown by the reach across the wall (its thin
+  // axis) and along it.
+  std::vector<Aabb> doorways;
+  for (const Door& d : scene.doors) {
+    Aabb b = d.opening;
+    const Vec3d size = b.size();
+    const int across = size.x() < size.y() ? 0 : 1;
+    b.min[across] -= config.doorway_reach_m;
+    b.max[across] += config.doorway_reach_m;
+    b.min[1 - across] -= 0.5 * config.doorway_reach_m;
+    b.max[1 - across] += 0.5 * config.doorway_reach_m;
+    doorways.push_back(b);
+  }
+  const bool use_doorways = config.doorway_fraction > 0.0 && !doorways.empty();
   std::vector<Transform> out;
   for (int k = 0; k < count; ++k) {
     bool found = false;
+    // Drawn once per pose (not per attempt), so the share holds whatever the rejection rates.
+    const bool at_doorway = use_doorways && rng.uniform(0.0, 1.0) < config.doorway_fraction;
     for (int attempt = 0; attempt < 10000 && !found; ++attempt) {
-      const double pick = rng.uniform(0.0, area);
-      const size_t room = size_t(std::lower_bound(cumulative_area.begin(), cumulative_area.end(),
-                                                  pick) - cumulative_area.begin());
-      const Aabb& b = rooms[std::min(room, rooms.size() - 1)];
+      const Aabb* box = nullptr;
+      if (at_doorway) {
+        box = &doorways[std::min(size_t(rng.uniform(0.0, double(doorways.size()))),
+                                 doorways.size() - 1)];
+      } else {
+        const double pick = rng.uniform(0.0, area);
+        const size_t room = size_t(std::lower_bound(cumulative_area.begin(),
+                                                    cumulative_area.end(), pick) -
+                                   cumulative_area.begin());
+        box = &rooms[std::min(room, rooms.size() - 1)];
+      }
+      const Aabb& b = *box;
       const Vec3d p(rng.uniform(b.min.x(), b.max.x()), rng.uniform(b.min.y(), b.max.y()),
                     rng.uniform(config.min_height_m, config.max_height_m));
       const double yaw = rng.uniform(-M_PI, M_PI), roll = tilt(), pitch = tilt();

@@ -23,6 +23,15 @@ void SscDatasetSpec::validate() const {
   requireInRange("dataset.val_fraction", val_fraction, 0.0, 0.5);
   requireInRange("dataset.test_fraction", test_fraction, 0.0, 0.5);
   if (presets.empty()) throwInvalid("dataset.presets", "at least one preset is needed");
+  if (!size_scales.empty() && size_scales.size() != presets.size()) {
+    throwInvalid("dataset.size_scales", "one scale per preset entry (" +
+                                            std::to_string(presets.size()) + "), or none");
+  }
+  for (double s : size_scales) {
+    HouseGeneratorConfig g = config.scene.generator;
+    g.size_scale = s;
+    g.validate("dataset.size_scales");
+  }
 }
 
 std::string sscSplitOf(int index, int count, double val_fraction, double test_fraction) {
@@ -53,12 +62,20 @@ SscDatasetManifest generateSscDataset(const SscDatasetSpec& spec,
   manifest.with_depth = spec.with_depth;
   manifest.intrinsics = cfg.camera.intrinsics;
   manifest.encoder = cfg.ssc.predictor.encoder;
+  manifest.viewpoints = {{"min_height_m", spec.viewpoints.min_height_m},
+                         {"max_height_m", spec.viewpoints.max_height_m},
+                         {"clearance_m", spec.viewpoints.clearance_m},
+                         {"tilt_sigma_deg", spec.viewpoints.tilt_sigma_deg},
+                         {"doorway_fraction", spec.viewpoints.doorway_fraction},
+                         {"doorway_reach_m", spec.viewpoints.doorway_reach_m}};
   for (int i = 0; i < spec.scenes; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     SceneSourceConfig source = cfg.scene;
     source.file.clear();
     source.seed = spec.seed + uint64_t(i);
-    source.generator.preset = spec.presets[size_t(i) % spec.presets.size()];
+    const size_t entry_index = size_t(i) % spec.presets.size();
+    source.generator.preset = spec.presets[entry_index];
+    if (!spec.size_scales.empty()) source.generator.size_scale = spec.size_scales[entry_index];
     const Scene scene = resolveScene(source);
     const GroundTruth gt = computeGroundTruth(scene, cfg.ground_truth);
     const RgbdCamera camera(scene, cfg.camera);
@@ -95,6 +112,7 @@ SscDatasetManifest generateSscDataset(const SscDatasetSpec& spec,
     SscDatasetScene entry;
     entry.seed = source.seed;
     entry.preset = std::string(housePresetName(source.generator.preset));
+    entry.size_scale = source.generator.size_scale;
     entry.split = sscSplitOf(i, spec.scenes, spec.val_fraction, spec.test_fraction);
     std::ostringstream name;
     name << "scene_" << source.seed << ".fssd";
@@ -105,7 +123,7 @@ SscDatasetManifest generateSscDataset(const SscDatasetSpec& spec,
     if (progress) {
       std::ostringstream line;
       line << "scene " << (i + 1) << "/" << spec.scenes << " (seed " << source.seed << ", "
-           << entry.preset << ", " << entry.split << "): " << samples.size() << " frames, "
+           << entry.preset << " x" << entry.size_scale << ", " << entry.split << "): " << samples.size() << " frames, "
            << surface / int64_t(samples.size()) << " surface and " << known / int64_t(samples.size())
            << " labelled voxels per frame, "
            << std::lround(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)

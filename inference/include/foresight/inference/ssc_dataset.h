@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "foresight/common/camera_intrinsics.h"
@@ -51,6 +52,7 @@ struct SscDatasetScene {
   std::string file;    ///< shard, relative to the dataset folder
   int samples = 0;
   uint32_t crc32 = 0;  ///< of the whole shard file
+  double size_scale = 1.0;  ///< the generator's footprint scale (manifests before it was recorded: 1)
 };
 
 struct SscDatasetManifest {
@@ -68,6 +70,8 @@ struct SscDatasetManifest {
   bool with_depth = false;
   CameraIntrinsics intrinsics;
   SscEncoderConfig encoder;
+  /// The viewpoint sampler's settings, by name (manifests before they were recorded: empty).
+  std::vector<std::pair<std::string, double>> viewpoints;
   std::vector<SscDatasetScene> scenes;
 
   int samples(const std::string& split) const;

@@ -25,6 +25,9 @@ struct SscDatasetSpec {
   /// Generator presets, cycled over the scenes.
   std::vector<HousePreset> presets = {HousePreset::kApartment, HousePreset::kHouse,
                                       HousePreset::kOffice};
+  /// Footprint scale of each preset entry (same length as `presets`), or empty: every scene at
+  /// the config's scene.generator.size_scale.
+  std::vector<double> size_scales;
   /// Shares of the scenes held out (the last ones, by seed); each held-out split gets at least
   /// one scene when there are three or more.
   double val_fraction = 0.1;
