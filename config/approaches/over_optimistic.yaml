@@ -1,5 +1,5 @@
 # Approach 'over_optimistic' (thesis Table 3.1) with the conventional gain set; every other key as config/default.yaml.
-# Scene completion by the shipped UNet2d (models/unet2d.pt, see models/README.md); for the thesis
+# Scene completion by the shipped UNet2d (models/unet2d_v2.pt, see models/README.md); for the thesis
 # PALNet set model: palnet and weights: its file (../shared/models/palnet_nyu.pt next to a clone).
 approach: over_optimistic
 planner:
@@ -7,5 +7,5 @@ planner:
     set: conventional
 ssc:
   model: unet2d
-  weights: ../../models/unet2d.pt
+  weights: ../../models/unet2d_v2.pt
   num_threads: 1                   # UNet2d is faster on one libtorch thread here (models/README.md)

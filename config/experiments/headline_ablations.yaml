@@ -32,6 +32,8 @@ config:
       num_threads: 1
   ssc:
     model: unet2d
+    # The network the headline study began with (session 8), kept for every episode of this study
+    # family; the presets moved to the retrained models/unet2d_v2.pt later (models/README.md).
     weights: ../../models/unet2d.pt
     num_threads: 1
     encoder:

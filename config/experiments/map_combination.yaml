@@ -6,7 +6,7 @@ base_config: ../default.yaml
 config:
   ssc:
     model: unet2d
-    weights: ../../models/unet2d.pt
+    weights: ../../models/unet2d_v2.pt
     num_threads: 1
   episode:
     eval_period_s: 10              # times to 50/90 % coverage at 10 s resolution

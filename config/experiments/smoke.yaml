@@ -4,7 +4,7 @@ base_config: ../default.yaml
 config:
   ssc:
     model: unet2d
-    weights: ../../models/unet2d.pt
+    weights: ../../models/unet2d_v2.pt
     num_threads: 1
 approaches: [conventional, conservative]
 gain_sets: [conventional]
