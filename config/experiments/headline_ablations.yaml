@@ -1,11 +1,13 @@
 # Ablations of the headline study (issue: scene completion that can change a decision), on a
 # subset of its pairs: what changes when the completion is fused only inside the camera's view
-# (fusion.region: view; the headline fuses the whole volume) and when the network runs on every
-# frame (10 Hz; the headline runs it at 1 Hz). Same regime, scenes, seeds, duration and network as
+# (fusion.region: view; the headline fuses the whole volume), when the network runs on every
+# frame (10 Hz; the headline runs it at 1 Hz), and with another network (the retrained UNet2d,
+# the thesis's PALNet). Same regime, scenes, seeds, duration and (but in the network variants) network as
 # config/experiments/headline.yaml; the headline's own records are the `volume, 1 Hz` arm (same
 # config but for thread counts, which do not change a record; same seed: the same episode).
-# 3 groups x 2 variants x 3 scenes x 2 seeds = 36 episodes (~6 h on 2 cores; the conventional
-# group does not use the completion, so its two variants fly the headline's conventional
+# 3 groups x 4 variants x 3 scenes x 2 seeds = 72 episodes (the first two variants ~6 h on 2 cores,
+# the network variants below ~12 h more; the conventional
+# group does not use the completion, so its variants fly the headline's conventional
 # trajectory and serve as the pairs' baseline in each variant).
 #
 # Why (session 10 traces, results/headline/README.md): cautiously optimistic + scx collided at
@@ -51,6 +53,17 @@ variants:
   - name: volume_10hz
     config:
       ssc: {rate_hz: 10}
+  # The network (declared session 12, before any episode of this file ran): the retrained
+  # models/unet2d_v2.pt (trained for the testbed; models/README.md) and the thesis's NYU PALNet
+  # (../shared/models/, next to a clone made for this project; ~3 s a forward on one thread, so a
+  # 900 s episode takes ~45 min longer). The conventional group's trajectory does not depend on the
+  # network; its runs score the completed map and pair with each variant.
+  - name: unet2d_v2_1hz
+    config:
+      ssc: {weights: ../../models/unet2d_v2.pt}
+  - name: palnet_1hz
+    config:
+      ssc: {model: palnet, weights: ../../../shared/models/palnet_nyu.pt}
 scenes:
   - {preset: large_flat, seed: 1}
   - {preset: large_flat, seed: 2}

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
+#include <string>
 
 #include "foresight/common/atomic_file.h"
 #include "foresight/experiments/experiment.h"
@@ -89,18 +91,58 @@ TEST(Experiment, FilesAreCheckedAndExpandToTheCrossProduct) {
 
 TEST(Experiment, TheShippedExperimentFilesLoadAndNameExistingWeights) {
   const auto files = test::yamlFilesIn(test::sourceDir() / "config" / "experiments");
+  // Weights under ../shared (the thesis's PALNet) exist only next to a clone made for this
+  // project: checked there, and always in CI (FORESIGHT_REQUIRE_SHARED).
+  const std::string shared =
+      (test::sourceDir().parent_path() / "shared").lexically_normal().string() + "/";
+  const bool have_shared = !test::sharedDir().empty() || test::sharedRequired();
+  int shared_weights = 0;
   for (const auto& file : files) {
     const ExperimentSpec spec = loadExperiment(file);
     const auto episodes = expandExperiment(spec);
     EXPECT_FALSE(episodes.empty()) << file;
     for (const auto& ep : episodes) {
-      if (ep.config.ssc.network.enabled()) {
-        EXPECT_TRUE(std::filesystem::exists(ep.config.ssc.network.weights))
-            << file << ": " << ep.config.ssc.network.weights;
+      if (!ep.config.ssc.network.enabled()) continue;
+      const std::string& w = ep.config.ssc.network.weights;
+      if (w.rfind(shared, 0) == 0) {
+        ++shared_weights;
+        if (!have_shared) continue;
       }
+      EXPECT_TRUE(std::filesystem::exists(w)) << file << ": " << w;
     }
   }
   EXPECT_GE(files.size(), 4u);
+  EXPECT_GT(shared_weights, 0) << "the PALNet ablation names ../shared/models/palnet_nyu.pt";
+}
+
+TEST(Experiment, TheHeadlineStudyFamilyKeepsItsNetworkAndTheAblationsDeclareTheOthers) {
+  const auto dir = test::sourceDir() / "config" / "experiments";
+  const auto v1 = (test::sourceDir() / "models" / "unet2d.pt").lexically_normal().string();
+  const auto v2 = (test::sourceDir() / "models" / "unet2d_v2.pt").lexically_normal().string();
+  // Every episode of a study runs one network: the headline (begun with unet2d.pt) and its
+  // second regime keep it, whatever the presets ship.
+  for (const char* name : {"headline.yaml", "headline_sc_explorer.yaml"}) {
+    for (const auto& ep : expandExperiment(loadExperiment(dir / name))) {
+      EXPECT_EQ(ep.config.ssc.network.model, "unet2d") << name << " " << ep.id;
+      EXPECT_EQ(ep.config.ssc.network.weights, v1) << name << " " << ep.id;
+    }
+  }
+  const auto ablations = expandExperiment(loadExperiment(dir / "headline_ablations.yaml"));
+  ASSERT_EQ(ablations.size(), 3u * 4u * 3u * 2u);
+  std::map<std::string, int> by_network;
+  for (const auto& ep : ablations) {
+    const auto& n = ep.config.ssc.network;
+    if (ep.variant == "unet2d_v2_1hz") {
+      EXPECT_EQ(n.weights, v2) << ep.id;
+    } else if (ep.variant == "palnet_1hz") {
+      EXPECT_EQ(n.model, "palnet") << ep.id;
+    } else {
+      EXPECT_EQ(n.weights, v1) << ep.id;
+    }
+    ++by_network[ep.variant];
+  }
+  EXPECT_EQ(by_network.size(), 4u);
+  for (const auto& [variant, count] : by_network) EXPECT_EQ(count, 18) << variant;
 }
 
 TEST(Experiment, AVariantNamesARegimeFileAndItsOwnOverrides) {
