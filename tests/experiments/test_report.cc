@@ -205,8 +205,10 @@ TEST(ReportStatistics, PairedComparisonAgainstTheDeclaredBaseline) {
   EXPECT_EQ(c.baselineGroup(), "conventional+scx");
   const std::vector<ReportRun> runs = loadSweepRuns(d);
   const std::vector<PairedComparison> p = pairedStatistics(runs, c);
-  ASSERT_EQ(p.size(), 1u);
+  // b1 collided: the group gets a second entry over the two pairs where neither run did.
+  ASSERT_EQ(p.size(), 2u);
   EXPECT_EQ(p[0].group, "conservative+scx");
+  EXPECT_EQ(p[0].subset, "all");
   EXPECT_EQ(p[0].pairs, 3);
   EXPECT_EQ(p[0].collisions_group, 1);
   EXPECT_EQ(p[0].collisions_baseline, 0);
@@ -241,6 +243,18 @@ TEST(ReportStatistics, PairedComparisonAgainstTheDeclaredBaseline) {
   EXPECT_GT(t50.diff_high, t50.diff_mean);
   // 75 %: only b3 reaches it, a3 never: no pair.
   EXPECT_EQ(metric("measured", "time to 75 %").pairs, 0);
+  // Without the collided pair (a1, b1): times to 50 % baseline 30, 20 s, group 20, 10 s.
+  EXPECT_EQ(p[1].group, "conservative+scx");
+  EXPECT_EQ(p[1].subset, "neither_collided");
+  EXPECT_EQ(p[1].pairs, 2);
+  EXPECT_EQ(p[1].collisions_group, 0);
+  for (const PairedMetric& m : p[1].metrics) {
+    if (m.map != "measured" || m.name != "time to 50 %") continue;
+    EXPECT_EQ(m.pairs, 2);
+    EXPECT_NEAR(m.baseline_mean, 25.0, 1e-9);
+    EXPECT_NEAR(m.group_mean, 15.0, 1e-9);
+    EXPECT_NEAR(m.relative_pct, 40.0, 1e-9);
+  }
   // The seeded bootstrap is reproducible: a second computation gives the same intervals.
   const std::vector<PairedComparison> q = pairedStatistics(runs, c);
   ASSERT_EQ(q[0].metrics.size(), p[0].metrics.size());
@@ -252,6 +266,10 @@ TEST(ReportStatistics, PairedComparisonAgainstTheDeclaredBaseline) {
   const std::string md = writeReport(d, d / "report");
   EXPECT_NE(md.find("## Paired comparison with conventional+scx"), std::string::npos) << md;
   EXPECT_NE(md.find("| measured | coverage at 30 s | 3/3 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("### conservative+scx vs conventional+scx, only the pairs where neither run "
+                    "collided\n\n2 pairs"),
+            std::string::npos)
+      << md;
   EXPECT_TRUE(std::filesystem::exists(d / "report" / "paired.csv"));
 }
 }  // namespace

@@ -426,11 +426,12 @@ std::vector<PairedComparison> pairedStatistics(const std::vector<ReportRun>& run
                             return s ? foresight::timeToCoverage(*s, 0.75 * ceiling.at(r.scene)) : kNaN;
                           }});
   }
-  for (const std::string& g : order) {
-    const auto& ps = pairs[g];
+  using Pairs = std::vector<std::pair<const ReportRun*, const ReportRun*>>;
+  auto compare = [&](const std::string& g, const Pairs& ps, const std::string& subset) {
     PairedComparison pc;
     pc.group = g;
     pc.baseline = c.baselineGroup();
+    pc.subset = subset;
     pc.pairs = int(ps.size());
     for (const auto& [a, b] : ps) {
       pc.collisions_group += a->collisions;
@@ -510,7 +511,20 @@ std::vector<PairedComparison> pairedStatistics(const std::vector<ReportRun>& run
       }
       pc.divergence_s.push_back(when);
     }
-    out.push_back(std::move(pc));
+    return pc;
+  };
+  for (const std::string& g : order) {
+    const Pairs& ps = pairs[g];
+    out.push_back(compare(g, ps, "all"));
+    // The same statistics without the pairs where either run collided: a run stopped by a
+    // collision holds its coverage, so one collision can carry a group's mean by itself.
+    Pairs clean;
+    for (const auto& ab : ps) {
+      if (ab.first->collisions == 0 && ab.second->collisions == 0) clean.push_back(ab);
+    }
+    if (clean.size() < ps.size() && clean.size() >= 2) {
+      out.push_back(compare(g, clean, "neither_collided"));
+    }
   }
   return out;
 }
@@ -595,14 +609,16 @@ std::string writeReport(const std::filesystem::path& sweep_dir, const std::files
           "stopped by a collision keeps its last coverage to the end of the longest run.\n\n";
     std::ostringstream pcsv;
     pcsv << "group,baseline,map,metric,pairs,pairs_total,baseline_mean,group_mean,diff_mean,"
-            "diff_low,diff_high,relative_pct,relative_low,relative_high\n";
+            "diff_low,diff_high,relative_pct,relative_low,relative_high,subset\n";
     for (const PairedComparison& pc : paired) {
       std::vector<double> div;
       for (double d : pc.divergence_s) {
         if (std::isfinite(d)) div.push_back(d);
       }
       std::sort(div.begin(), div.end());
-      md << "### " << pc.group << " vs " << pc.baseline << "\n\n" << pc.pairs
+      md << "### " << pc.group << " vs " << pc.baseline
+         << (pc.subset == "neither_collided" ? ", only the pairs where neither run collided" : "")
+         << "\n\n" << pc.pairs
          << (pc.pairs == 1 ? " pair" : " pairs") << "; collisions " << pc.collisions_group << " (group) vs " << pc.collisions_baseline
          << " (baseline)";
       if (!div.empty()) {
@@ -625,7 +641,7 @@ std::string writeReport(const std::filesystem::path& sweep_dir, const std::files
              << ',' << m.pairs_total << ',' << fixed(m.baseline_mean) << ',' << fixed(m.group_mean)
              << ',' << fixed(m.diff_mean) << ',' << fixed(m.diff_low) << ',' << fixed(m.diff_high)
              << ',' << fixed(m.relative_pct) << ',' << fixed(m.relative_low) << ','
-             << fixed(m.relative_high) << '\n';
+             << fixed(m.relative_high) << ',' << pc.subset << '\n';
       }
       md << "\n";
     }

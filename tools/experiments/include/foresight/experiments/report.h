@@ -87,6 +87,9 @@ struct PairedMetric {
 
 struct PairedComparison {
   std::string group, baseline;
+  /// Which pairs: "all", or "neither_collided" (only the pairs where neither run collided; a
+  /// second entry for the group, present when a collision removed a pair and two or more stay).
+  std::string subset = "all";
   int pairs = 0;
   int collisions_group = 0, collisions_baseline = 0;
   std::vector<PairedMetric> metrics;
@@ -99,7 +102,8 @@ struct PairedComparison {
 /// the declared times, the coverage curve's area over the run and its first kEarlyWindowS, and
 /// the times to 50 / 75 / 90 % coverage and to 75 % of the scene's ceiling (the largest final
 /// coverage any run of the study reached on that scene), for the measured map and the map with
-/// completions ("completed", the measured map where a run has no predicted map).
+/// completions ("completed", the measured map where a run has no predicted map). A group with a
+/// collided pair gets a second entry over the pairs where neither run collided.
 std::vector<PairedComparison> pairedStatistics(const std::vector<ReportRun>& runs,
                                                const ExperimentComparison& c);
 /// The comparison a sweep folder's sweep.json declares (not declared() if none).
