@@ -29,8 +29,9 @@ TEST(ReportStatistics, StudentQuantilesAndConfidenceIntervals) {
 }
 
 // One finished episode: coverage samples every 30 s and a metrics.csv for two maps.
+// `extra_summary` is added to summary.json's fields (", \"key\": value").
 void writeRun(const std::filesystem::path& dir, const std::vector<double>& coverage,
-              int collisions, double path) {
+              int collisions, double path, const std::string& extra_summary = "") {
   ensureDirectory(dir);
   std::string cov = "[";
   std::string metrics =
@@ -50,7 +51,7 @@ void writeRun(const std::filesystem::path& dir, const std::vector<double>& cover
                       std::to_string(30.0 * double(coverage.size() - 1)) +
                       ", \"path_length_m\": " + std::to_string(path) +
                       ", \"collisions\": " + std::to_string(collisions) +
-                      ", \"coverage_over_time\": " + cov + "}\n");
+                      ", \"coverage_over_time\": " + cov + extra_summary + "}\n");
   writeFileAtomic(dir / "metrics.csv", metrics);
 }
 
@@ -132,6 +133,54 @@ TEST(ReportStatistics, SyntheticSweepGivesTheHandComputedTables) {
   }
   const std::string cot = readFile(d / "report" / "coverage_over_time.csv");
   EXPECT_NE(cot.find("conventional+conventional,30.000,3,0.500000,"), std::string::npos) << cot;
+}
+// The instrumentation table sums each group's decisions over its runs (not a mean of means):
+// 10 decisions at a mean share 0.2 and 30 at 0.6 give (2 + 18) / 40 = 50 %.
+TEST(ReportStatistics, TheInstrumentationIsSummedOverTheGroupsDecisions) {
+  test::TempDir tmp;
+  const auto& d = tmp.path();
+  auto instr = [](int n, double share, int same, int start, int other, int none) {
+    return ", \"completion_instrumentation\": {\"explore_decisions\": " + std::to_string(n) +
+           ", \"mean_completion_share\": " + std::to_string(share) +
+           ", \"conventional_same\": " + std::to_string(same) +
+           ", \"conventional_other_branch_same_start\": " + std::to_string(start) +
+           ", \"conventional_other\": " + std::to_string(other) +
+           ", \"conventional_would_not_fly\": " + std::to_string(none) + "}";
+  };
+  writeRun(d / "episodes/a1", {0.1, 0.4, 0.5}, 0, 10);
+  writeRun(d / "episodes/b1", {0.2, 0.5, 0.6}, 0, 10, instr(10, 0.2, 6, 2, 1, 1));
+  writeRun(d / "episodes/b2", {0.2, 0.5, 0.7}, 0, 10, instr(30, 0.6, 14, 8, 7, 1));
+  auto entry = [](const std::string& id, const std::string& approach, int seed) {
+    return "{\"id\": \"" + id + "\", \"approach\": \"" + approach +
+           "\", \"gain_set\": \"conventional\", \"variant\": \"default\", \"scene\": \"house_1\", "
+           "\"seed\": " + std::to_string(seed) + ", \"status\": \"done\", \"folder\": \"episodes/" +
+           id + "\"}";
+  };
+  writeFileAtomic(d / "sweep.json", "{\"episodes\": [" + entry("a1", "conventional", 1) + "," +
+                                        entry("b1", "conservative", 1) + "," +
+                                        entry("b2", "conservative", 2) + "]}\n");
+  const std::vector<ReportRun> runs = loadSweepRuns(d);
+  ASSERT_EQ(runs.size(), 3u);
+  EXPECT_EQ(runs[0].instrumentation.explore_decisions, 0);
+  EXPECT_EQ(runs[2].instrumentation.other, 7);
+  EXPECT_NEAR(runs[2].instrumentation.completion_share_sum, 18.0, 1e-9);
+  const std::string md = writeReport(d, d / "report");
+  EXPECT_NE(md.find("| conservative+conventional | 2 | 40 | 50.0 % | 50.0 % | 25.0 % | 20.0 % | "
+                    "5.0 % |"),
+            std::string::npos)
+      << md;
+  // The conventional planner has no instrumented decisions: no row.
+  const size_t section = md.find("## What the completion decided");
+  ASSERT_NE(section, std::string::npos);
+  EXPECT_EQ(md.find("| conventional+conventional | 1 | 0 |", section), std::string::npos) << md;
+
+  // Counts that do not add up are an error naming the file and the field.
+  writeRun(d / "episodes/b2", {0.2, 0.5, 0.7}, 0, 10, instr(30, 0.6, 14, 8, 7, 2));
+  const std::string e = test::invalidArgumentMessage([&] { loadSweepRuns(d); });
+  EXPECT_NE(e.find("b2/summary.json: completion_instrumentation: the four counts must add up to "
+                   "explore_decisions"),
+            std::string::npos)
+      << e;
 }
 // Damaged sweep folders: each is an error naming the file and the field, not a bare "stod",
 // a JSON type error, or a read outside the sweep folder.

@@ -179,6 +179,23 @@ std::vector<ReportRun> loadSweepRuns(const std::filesystem::path& dir) {
       r.collisions = s.at("collisions");
       r.path_length_m = number(s.at("path_length_m"), summary.string() + ": path_length_m");
       r.sim_time_s = number(s.at("sim_time_s"), summary.string() + ": sim_time_s");
+      if (s.contains("completion_instrumentation")) {
+        const auto& k = s.at("completion_instrumentation");
+        const std::string where = summary.string() + ": completion_instrumentation";
+        ReportRun::Instrumentation& in = r.instrumentation;
+        in.explore_decisions = k.at("explore_decisions");
+        in.same = k.at("conventional_same");
+        in.same_start = k.at("conventional_other_branch_same_start");
+        in.other = k.at("conventional_other");
+        in.would_not_fly = k.at("conventional_would_not_fly");
+        in.completion_share_sum =
+            number(k.at("mean_completion_share"), where + ".mean_completion_share") *
+            in.explore_decisions;
+        if (in.explore_decisions < 0 ||
+            in.same + in.same_start + in.other + in.would_not_fly != in.explore_decisions) {
+          throw std::invalid_argument(where + ": the four counts must add up to explore_decisions");
+        }
+      }
       for (const auto& c : s.at("coverage_over_time")) {
         r.coverage.emplace_back(number(c.at("time_s"), summary.string() + ": coverage_over_time"),
                                 number(c.at("coverage"), summary.string() + ": coverage_over_time"));
@@ -595,6 +612,43 @@ std::string writeReport(const std::filesystem::path& sweep_dir, const std::files
     }
   }
   writeFileAtomic(out_dir / "groups.csv", csv.str());
+
+  // What the completion decided: per group, over its runs' explore decisions.
+  bool any_instrumented = false;
+  for (const ReportRun& r : runs) any_instrumented |= r.instrumentation.explore_decisions > 0;
+  if (any_instrumented) {
+    md << "\n## What the completion decided (instrumentation)\n\nOver every explore decision of "
+          "the group's runs: the completion terms' mean share of the chosen branch's value, and "
+          "which branch the conventional gain would have chosen on the same tree — the same one, "
+          "another with the same first segment (the same flight until the next decision), another "
+          "first segment, or none it would fly. The `scx` gain is made of completion terms only "
+          "(predicted occupied and free voxels), so its share is 100 % by construction; the "
+          "counterfactual columns are what tell its groups apart.\n\n| group | runs | explore decisions | "
+          "completion share of the value | conventional: same branch | same first segment | "
+          "another first segment | would not fly |\n|---|---|---|---|---|---|---|---|\n";
+    for (const GroupStats& g : groups) {
+      ReportRun::Instrumentation t;
+      int instrumented = 0;
+      for (const ReportRun* r : by[g.group]) {
+        const ReportRun::Instrumentation& in = r->instrumentation;
+        if (in.explore_decisions == 0) continue;
+        ++instrumented;
+        t.explore_decisions += in.explore_decisions;
+        t.same += in.same;
+        t.same_start += in.same_start;
+        t.other += in.other;
+        t.would_not_fly += in.would_not_fly;
+        t.completion_share_sum += in.completion_share_sum;
+      }
+      if (t.explore_decisions == 0) continue;
+      const double n = t.explore_decisions;
+      auto share = [n](int k) { return fixed(100.0 * k / n, 1) + " %"; };
+      md << "| " << g.group << " | " << instrumented << " | " << t.explore_decisions << " | "
+         << fixed(100.0 * t.completion_share_sum / n, 1) << " % | " << share(t.same) << " | "
+         << share(t.same_start) << " | " << share(t.other) << " | " << share(t.would_not_fly)
+         << " |\n";
+    }
+  }
 
   // Paired comparison against the declared baseline (declared in the experiment file).
   const ExperimentComparison comparison = loadComparison(sweep_dir);

@@ -32,6 +32,15 @@ struct ReportRun {
   std::vector<std::pair<double, double>> coverage;  ///< (time s, coverage of the measured map)
   /// metrics.csv: map → metric → (time s, value).
   std::map<std::string, std::map<std::string, std::vector<std::pair<double, double>>>> series;
+  /// summary.json's completion_instrumentation (explore decisions of a planner that uses the
+  /// completion; absent, `explore_decisions` 0, for the others and for older records): how many
+  /// decisions chose the branch the conventional gain would have chosen on the same tree, another
+  /// branch with the same first segment, another first segment, or one where the conventional
+  /// gain would not have flown; and the completion terms' share of the chosen value, summed.
+  struct Instrumentation {
+    int explore_decisions = 0, same = 0, same_start = 0, other = 0, would_not_fly = 0;
+    double completion_share_sum = 0;
+  } instrumentation;
 };
 
 /// The finished episodes of a sweep folder (sweep.json; episodes whose status is "done").
