@@ -24,6 +24,8 @@ base_config: ../regimes/thesis.yaml
 config:
   ssc:
     model: unet2d
+    # The network the headline study began with (session 8), kept for every episode of this study
+    # family; the presets moved to the retrained models/unet2d_v2.pt later (models/README.md).
     weights: ../../models/unet2d.pt
     num_threads: 1                 # two episodes side by side on two cores (sweep --jobs 2)
 groups:
