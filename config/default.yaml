@@ -166,6 +166,8 @@ planner:                           # RRT*-inspired informative planner (DESIGN.m
     max_speed_m_s: 3.0
     max_acceleration_m_s2: 3.0
     max_yaw_rate_rad_s: 2.6
+    max_yaw_acceleration_rad_s2: 2.5 # the vehicle's yaw torque at its lowest thrust (not in the
+                                   # thesis): faster turns are not flown, the camera lags
     min_duration_s: 0.5
   gain:                            # eqs. 3.11-3.14
     set: conventional              # conventional (alpha only) | ssc (the thesis: all three

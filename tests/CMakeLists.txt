@@ -26,6 +26,7 @@ foresight_test(test_io SOURCES io/test_scene_io.cc io/test_map_io.cc io/test_yam
                DEPS foresight::io)
 foresight_test(test_pipeline SOURCES pipeline/test_config.cc pipeline/test_perception.cc
                pipeline/test_coverage_curve.cc pipeline/test_replay.cc
+               pipeline/test_flight_tracking.cc
                DEPS foresight::pipeline)
 foresight_test(test_experiments SOURCES experiments/test_experiment.cc
                experiments/test_process_pool.cc experiments/test_report.cc

@@ -11,6 +11,7 @@ void VehicleLimits::validate(const std::string& prefix) const {
   requireInRange(prefix + ".max_speed_m_s", max_speed_m_s, 0.05, 20.0);
   requireInRange(prefix + ".max_acceleration_m_s2", max_acceleration_m_s2, 0.05, 20.0);
   requireInRange(prefix + ".max_yaw_rate_rad_s", max_yaw_rate_rad_s, 0.05, 10.0);
+  requireInRange(prefix + ".max_yaw_acceleration_rad_s2", max_yaw_acceleration_rad_s2, 0.05, 50.0);
   requireInRange(prefix + ".min_duration_s", min_duration_s, 0.0, 10.0);
 }
 
@@ -20,7 +21,9 @@ TrajectorySegment::TrajectorySegment(const Vec3d& p0, double yaw0, const Vec3d& 
   const double d = (p1 - p0).norm();
   duration_ = std::max({limits.min_duration_s, kPeakVelocity * d / limits.max_speed_m_s,
                         std::sqrt(kPeakAcceleration * d / limits.max_acceleration_m_s2),
-                        kPeakVelocity * std::abs(dyaw_) / limits.max_yaw_rate_rad_s});
+                        kPeakVelocity * std::abs(dyaw_) / limits.max_yaw_rate_rad_s,
+                        std::sqrt(kPeakAcceleration * std::abs(dyaw_) /
+                                  limits.max_yaw_acceleration_rad_s2)});
   FORESIGHT_CHECK(duration_ > 0, "a segment needs a positive duration");
 }
 
@@ -41,6 +44,7 @@ TrajectoryPoint TrajectorySegment::at(double t) const {
   p.jerk_W = d * ddds;
   p.yaw_rad = yaw0_ + dyaw_ * s;
   p.yaw_rate_rad_s = dyaw_ * ds;
+  p.yaw_acceleration_rad_s2 = dyaw_ * dds;
   return p;
 }
 

@@ -39,7 +39,8 @@ Mat3d hat(const Vec3d& w) {
 
 bool finite(const TrajectoryPoint& r) {
   return r.position_W.allFinite() && r.velocity_W.allFinite() && r.acceleration_W.allFinite() &&
-         r.jerk_W.allFinite() && std::isfinite(r.yaw_rad) && std::isfinite(r.yaw_rate_rad_s);
+         r.jerk_W.allFinite() && std::isfinite(r.yaw_rad) && std::isfinite(r.yaw_rate_rad_s) &&
+         std::isfinite(r.yaw_acceleration_rad_s2);
 }
 
 }  // namespace
@@ -104,14 +105,20 @@ ControlOutput Se3Controller::compute(const VehicleState& s, const TrajectoryPoin
                         .cwiseMax(-config_.max_desired_rate_rad_s)
                         .cwiseMin(config_.max_desired_rate_rad_s);
 
-  // Rotational law (Lee et al. 2010, eq. 12-13), desired angular acceleration taken as zero.
+  // Desired angular acceleration: the reference's yaw acceleration about the thrust axis (its
+  // roll/pitch part, from the snap, is left out). Without it the yaw loop lags a turn by the
+  // error its gain needs to make the torque (~α/k_R: 20° at 5.6 rad/s², a min-jerk turn of π in
+  // 1.9 s), and the camera points away from the view the planner scored.
+  const Vec3d dW_d(0, 0, limited ? 0.0 : ref.yaw_acceleration_rad_s2 * e3.dot(b3));
+
+  // Rotational law (Lee et al. 2010, eq. 12-13).
   const Vec3d e_R = 0.5 * vee(R_d.transpose() * R - R.transpose() * R_d);
   const Vec3d W_d_B = R.transpose() * R_d * W_d;
   const Vec3d e_W = W - W_d_B;
   const Vec3d JW = J.cwiseProduct(W);
   out.torque_B = J.cwiseProduct(-config_.attitude_gain.cwiseProduct(e_R) -
                                 config_.angular_rate_gain.cwiseProduct(e_W)) +
-                 W.cross(JW) - J.cwiseProduct(hat(W) * W_d_B);
+                 W.cross(JW) - J.cwiseProduct(hat(W) * W_d_B - R.transpose() * R_d * dW_d);
 
   const Eigen::Vector4d f = mixer_.allocate(out.thrust_N, out.torque_B);
   for (int i = 0; i < 4; ++i) {

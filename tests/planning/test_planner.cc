@@ -39,16 +39,25 @@ TEST(TrajectorySegment, StaysWithinTheVehicleLimits) {
     const Vec3d b = a + Vec3d(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-1, 1)) *
                             (k % 3 == 0 ? 0.05 : 1.0);
     const TrajectorySegment s(a, rng.uniform(-M_PI, M_PI), b, rng.uniform(-M_PI, M_PI), lim);
-    double vmax = 0, amax = 0, wmax = 0;
+    double vmax = 0, amax = 0, wmax = 0, dwmax = 0;
     for (int i = 0; i <= 400; ++i) {
-      const TrajectoryPoint p = s.at(s.duration() * i / 400.0);
+      const double t = s.duration() * i / 400.0;
+      const TrajectoryPoint p = s.at(t);
       vmax = std::max(vmax, p.velocity_W.norm());
       amax = std::max(amax, p.acceleration_W.norm());
       wmax = std::max(wmax, std::abs(p.yaw_rate_rad_s));
+      dwmax = std::max(dwmax, std::abs(p.yaw_acceleration_rad_s2));
+      if (i > 0 && i < 400) {  // the yaw acceleration is the yaw rate's derivative
+        const double h = 1e-6 * s.duration();
+        EXPECT_NEAR(p.yaw_acceleration_rad_s2,
+                    (s.at(t + h).yaw_rate_rad_s - s.at(t - h).yaw_rate_rad_s) / (2 * h),
+                    1e-4 * (1 + std::abs(p.yaw_acceleration_rad_s2)));
+      }
     }
     EXPECT_LE(vmax, lim.max_speed_m_s * (1 + 1e-6));
     EXPECT_LE(amax, lim.max_acceleration_m_s2 * (1 + 1e-6));
     EXPECT_LE(wmax, lim.max_yaw_rate_rad_s * (1 + 1e-6));
+    EXPECT_LE(dwmax, lim.max_yaw_acceleration_rad_s2 * (1 + 1e-6));
     EXPECT_TRUE(s.at(0).position_W.isApprox(a));
     EXPECT_TRUE(s.at(s.duration()).position_W.isApprox(b));
     EXPECT_LT(s.at(s.duration()).velocity_W.norm(), 1e-12) << "rest to rest";
@@ -196,6 +205,12 @@ struct Hall {
   explicit Hall(const Vec3d& unknown_dir) {
     setMeasured(&measured, vox(-5, -5, -0.1), vox(5, 5, 2.5), VoxelState::kFree);
     setMeasured(&measured, vox(-5, -5, -0.2), vox(5, 5, -0.1), VoxelState::kOccupied);
+    // Closed by measured walls: beyond an open side the unknown outside the hall would be a
+    // gain 5 m away in every direction, and which one wins would hang on the turn's time.
+    setMeasured(&measured, vox(-5.2, -5.2, -0.1), vox(-5.1, 5.2, 2.5), VoxelState::kOccupied);
+    setMeasured(&measured, vox(5.1, -5.2, -0.1), vox(5.2, 5.2, 2.5), VoxelState::kOccupied);
+    setMeasured(&measured, vox(-5.2, -5.2, -0.1), vox(5.2, -5.1, 2.5), VoxelState::kOccupied);
+    setMeasured(&measured, vox(-5.2, 5.1, -0.1), vox(5.2, 5.2, 2.5), VoxelState::kOccupied);
     // Remove knowledge from a slab in the unknown direction (2.5 .. 5 m away).
     for (double s = 2.5; s <= 5.0; s += kV) {
       for (double l = -5; l <= 5; l += kV) {
@@ -298,10 +313,11 @@ struct FlownOnce {
   MapView view{MapViewKind::kMeasured, &hall.measured, nullptr};
   TsdfMap known{TsdfMapConfig{}};
   MapView known_view{MapViewKind::kMeasured, &known, nullptr};
-  InformativePlanner planner{PlannerConfig{}, CameraIntrinsics::fromHorizontalFov(640, 480, M_PI / 2), 7};
+  InformativePlanner planner;
   const Vec3d A{0, 0, 1.2};
   PlannerDecision first;
-  FlownOnce() {
+  explicit FlownOnce(uint64_t seed = 7)
+      : planner(PlannerConfig{}, CameraIntrinsics::fromHorizontalFov(640, 480, M_PI / 2), seed) {
     first = planner.plan(A, 0, hallMaps());
     knownRoom(&known);
   }
@@ -373,10 +389,30 @@ double segmentDistance(const Vec3d& p, const Vec3d& a, const Vec3d& b) {
   return (a + t * (b - a) - p).norm();
 }
 
+void shortcutPastABlockedLeg(uint64_t seed);
+
 TEST(InformativePlanner, AShortcutPastABlockedLegGetsTheFullCheck) {
   // Two explore segments A -> B -> C; then the leg C -> B is blocked (an obstacle on it) and the
   // straight line C -> A, which nobody flew, crosses unknown space: no backtrack at all.
-  FlownOnce f;
+  // The geometry needs C well away from A: the first planner seed whose two decisions give it.
+  for (uint64_t seed = 7;; ++seed) {
+    ASSERT_LT(seed, 40u) << "no seed gives two explore segments that leave room for the case";
+    FlownOnce probe(seed);
+    if (probe.first.kind != PlannerDecision::Kind::kExplore) continue;
+    const PlannerDecision next = probe.planner.plan(probe.B(), probe.first.segment.endYaw(),
+                                                    probe.hallMaps());
+    if (next.kind != PlannerDecision::Kind::kExplore) continue;
+    const Vec3d B = probe.B(), C = next.segment.end();
+    const Vec3d block = (voxelIndexOf(B + 0.3 * (C - B), kV).cast<double>() + Vec3d::Constant(0.5)) * kV;
+    if ((C - probe.A).norm() > 2.4 && segmentDistance(block, C, probe.A) > 0.35) {
+      shortcutPastABlockedLeg(seed);
+      return;
+    }
+  }
+}
+
+void shortcutPastABlockedLeg(uint64_t seed) {
+  FlownOnce f(seed);
   ASSERT_EQ(f.first.kind, PlannerDecision::Kind::kExplore);
   const Vec3d A = f.A, B = f.B();
   const PlannerDecision bc = f.planner.plan(B, f.first.segment.endYaw(), f.hallMaps());

@@ -283,6 +283,7 @@ void visitFields(A& a, VehicleLimits& l) {
   a("max_speed_m_s", &l.max_speed_m_s);
   a("max_acceleration_m_s2", &l.max_acceleration_m_s2);
   a("max_yaw_rate_rad_s", &l.max_yaw_rate_rad_s);
+  a("max_yaw_acceleration_rad_s2", &l.max_yaw_acceleration_rad_s2);
   a("min_duration_s", &l.min_duration_s);
 }
 

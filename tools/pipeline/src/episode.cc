@@ -1,11 +1,13 @@
 #include "foresight/pipeline/episode.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
 
 #include "foresight/mapping/map_views.h"
 #include "foresight/mapping/mesh_extraction.h"
@@ -130,7 +132,7 @@ EpisodeResult Episode::run(const std::function<void(const std::string&)>& progre
   bool have_segment = false;
   Vec3d plan_position = s.scene.T_W_start.translation();
   double plan_yaw = yawOf(s.scene.T_W_start);
-  s.sim->setReference([&](double t) {
+  const auto reference = [&](double t) {
     if (!have_segment) {
       TrajectoryPoint p;
       p.position_W = plan_position;
@@ -138,7 +140,8 @@ EpisodeResult Episode::run(const std::function<void(const std::string&)>& progre
       return p;
     }
     return segment.at(t - segment_t0);
-  });
+  };
+  s.sim->setReference(reference);
   auto evaluate = [&](double t) {
     const auto t0 = Clock::now();
     // Each distinct map view is scored once; the approach's views reuse the scores of the
@@ -192,7 +195,11 @@ EpisodeResult Episode::run(const std::function<void(const std::string&)>& progre
     const Transform T_W_B = s.sim->T_W_B();
     const VehicleState vs = s.sim->state();
     if (!r.trajectory.empty()) r.path_length_m += (vs.position_W - r.trajectory.back().position_W).norm();
-    r.trajectory.push_back({t, vs.position_W, vs.velocity_W, yawOf(T_W_B)});
+    {
+      const TrajectoryPoint ref = reference(t);
+      r.trajectory.push_back(
+          {t, vs.position_W, vs.velocity_W, yawOf(T_W_B), ref.position_W, ref.yaw_rad});
+    }
     s.perception->step(T_W_B, t, k);
     if (stamp_schedule.due(t)) {
       t0 = Clock::now();
@@ -235,6 +242,32 @@ EpisodeResult Episode::run(const std::function<void(const std::string&)>& progre
   if (r.samples.empty() || r.samples.back().time_s < r.sim_time_s - 1e-9) evaluate(r.sim_time_s);
   r.timing.total = since(wall0);
   return r;
+}
+
+TrackingStatistics trackingStatistics(const std::vector<TrajectorySample>& trajectory) {
+  TrackingStatistics ts;
+  if (trajectory.empty()) return ts;
+  std::vector<double> yaw, pos;
+  yaw.reserve(trajectory.size());
+  pos.reserve(trajectory.size());
+  for (const TrajectorySample& p : trajectory) {
+    yaw.push_back(std::abs(std::remainder(p.yaw_rad - p.ref_yaw_rad, 2 * M_PI)) * 180.0 / M_PI);
+    pos.push_back((p.position_W - p.ref_position_W).norm());
+  }
+  // Nearest-rank quantiles: the value of a frame that was flown, not an interpolation.
+  auto quantile = [](std::vector<double> v, double q) {
+    const size_t rank = size_t(std::ceil(q * double(v.size())));  // 1-based
+    const size_t k = std::min(v.size() - 1, rank > 0 ? rank - 1 : 0);
+    std::nth_element(v.begin(), v.begin() + long(k), v.end());
+    return v[k];
+  };
+  ts.yaw_error_deg_p50 = quantile(yaw, 0.5);
+  ts.yaw_error_deg_p95 = quantile(yaw, 0.95);
+  ts.yaw_error_deg_max = *std::max_element(yaw.begin(), yaw.end());
+  ts.position_error_m_p50 = quantile(pos, 0.5);
+  ts.position_error_m_p95 = quantile(pos, 0.95);
+  ts.position_error_m_max = *std::max_element(pos.begin(), pos.end());
+  return ts;
 }
 
 std::string episodeSummaryJson(const ForesightConfig& c, const EpisodeResult& r,
@@ -280,6 +313,15 @@ std::string episodeSummaryJson(const ForesightConfig& c, const EpisodeResult& r,
   }
   j["ssc_runs"] = r.ssc_runs;
   j["numerical_warnings"] = r.numerical_warnings;
+  {
+    const TrackingStatistics ts = trackingStatistics(r.trajectory);
+    j["tracking"] = {{"yaw_error_deg", {{"p50", ts.yaw_error_deg_p50},
+                                        {"p95", ts.yaw_error_deg_p95},
+                                        {"max", ts.yaw_error_deg_max}}},
+                     {"position_error_m", {{"p50", ts.position_error_m_p50},
+                                           {"p95", ts.position_error_m_p95},
+                                           {"max", ts.position_error_m_max}}}};
+  }
   nlohmann::ordered_json cov = nlohmann::ordered_json::array();
   for (const auto& [t, v] : r.coverage) cov.push_back({{"time_s", t}, {"coverage", num(v)}});
   j["coverage_over_time"] = cov;
@@ -351,11 +393,13 @@ void Episode::writeRecord(const std::filesystem::path& dir, const EpisodeResult&
   }
   writeFileAtomic(dir / "metrics.csv", m.str());
   std::ostringstream tr;
-  tr << "time_s,x_m,y_m,z_m,yaw_rad,vx_m_s,vy_m_s,vz_m_s\n";
+  tr << "time_s,x_m,y_m,z_m,yaw_rad,vx_m_s,vy_m_s,vz_m_s,ref_x_m,ref_y_m,ref_z_m,ref_yaw_rad\n";
   for (const TrajectorySample& p : r.trajectory) {
     tr << fixed(p.time_s, 3) << ',' << fixed(p.position_W.x()) << ',' << fixed(p.position_W.y()) << ','
        << fixed(p.position_W.z()) << ',' << fixed(p.yaw_rad) << ',' << fixed(p.velocity_W.x()) << ','
-       << fixed(p.velocity_W.y()) << ',' << fixed(p.velocity_W.z()) << '\n';
+       << fixed(p.velocity_W.y()) << ',' << fixed(p.velocity_W.z()) << ','
+       << fixed(p.ref_position_W.x()) << ',' << fixed(p.ref_position_W.y()) << ','
+       << fixed(p.ref_position_W.z()) << ',' << fixed(p.ref_yaw_rad) << '\n';
   }
   writeFileAtomic(dir / "trajectory.csv", tr.str());
   std::ostringstream co;

@@ -12,6 +12,7 @@ struct TrajectoryPoint {
   Vec3d jerk_W = Vec3d::Zero();
   double yaw_rad = 0.0;
   double yaw_rate_rad_s = 0.0;
+  double yaw_acceleration_rad_s2 = 0.0;
 };
 
 }  // namespace foresight

@@ -13,6 +13,12 @@ struct VehicleLimits {
   double max_speed_m_s = 3.0;
   double max_acceleration_m_s2 = 3.0;
   double max_yaw_rate_rad_s = 2.6;
+  /// What the vehicle's yaw torque can deliver with the room its thrust leaves. Rotor drag
+  /// torque is weak: 4 (k_m / k_f) f / J_z for a per-rotor thrust f, so 3.6 rad/s² at hover for
+  /// the default quadrotor and 2.5 at the lowest collective thrust a 3 m/s² reference asks
+  /// (f = m (g − 3) / 4). A turn planned faster is not flown: the yaw lags (79° seen), the
+  /// camera looks away from the view the planner scored, and the position error follows.
+  double max_yaw_acceleration_rad_s2 = 2.5;
   /// Shortest segment duration (a turn of a few degrees still takes this long).
   double min_duration_s = 0.5;
 
@@ -35,7 +41,7 @@ class TrajectorySegment {
   double endYaw() const;
   double length() const { return (p1_ - p0_).norm(); }
 
-  /// Peak values of the profile (minimum jerk: v = 1.875 d/T, a = 5.7735 d/T²).
+  /// Peak values of the profile (minimum jerk: v = 1.875 d/T, a = 5.7735 d/T², the same for yaw).
   static constexpr double kPeakVelocity = 1.875;
   static constexpr double kPeakAcceleration = 5.773502691896258;
 

@@ -29,7 +29,18 @@ struct TrajectorySample {
   double time_s = 0;
   Vec3d position_W = Vec3d::Zero(), velocity_W = Vec3d::Zero();
   double yaw_rad = 0;
+  /// The reference the controller was tracking at this time (the planner's segment).
+  Vec3d ref_position_W = Vec3d::Zero();
+  double ref_yaw_rad = 0;
 };
+
+/// How closely the vehicle flew its references, over the camera frames (summary.json
+/// "tracking"): the camera looks along the vehicle's yaw, the planner scored the reference's.
+struct TrackingStatistics {
+  double yaw_error_deg_p50 = 0, yaw_error_deg_p95 = 0, yaw_error_deg_max = 0;
+  double position_error_m_p50 = 0, position_error_m_p95 = 0, position_error_m_max = 0;
+};
+TrackingStatistics trackingStatistics(const std::vector<TrajectorySample>& trajectory);
 
 /// One planner decision, for decisions.csv (DESIGN.md §8 instrumentation).
 struct DecisionSample {
