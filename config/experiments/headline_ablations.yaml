@@ -10,7 +10,7 @@
 # group does not use the completion, so its variants fly the headline's conventional
 # trajectory and serve as the pairs' baseline in each variant).
 #
-# Why (session 10 traces, results/headline/README.md): cautiously optimistic + scx collided at
+# Why (session 10 traces, results/headline_yawlag_d223eb2/README.md): cautiously optimistic + scx collided at
 # 1.2 s in large_flat 1 seed 2 after trusting voxels that a single out-of-view prediction had
 # marked free (log-odds logit(0.45) = -0.2007, exactly hierarchical2's trust bound |L| >= 0.2007);
 # with fusion.region: view the same episode flew 10 s without collision. The shipped UNet2d's
