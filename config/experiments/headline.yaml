@@ -12,6 +12,12 @@
 # the TSDF's behind-surface limit and default frontier routing; its conventional baseline stalled
 # in a room whose doorways the map had closed. The study restarted in session 8 with today's
 # planner and map; no episode of the restart had run when the times below were (re)declared.
+# That run (85 of 120 episodes, results/headline_yawlag_d223eb2) was stopped in session 14 when
+# tracing its collisions showed that the vehicle could not fly the planner's turns (yaw lagging
+# its reference by up to 133 degrees; fixed by a yaw acceleration limit and feed-forward). The
+# study restarted in session 14 with the fix and with the network retrained for this testbed
+# (models/unet2d_v2.pt, issue 23); the scenes, seeds, groups, duration and times are unchanged,
+# and no episode of this run had run when this was written.
 #
 # Comparison times: 150, 300, 600 and 900 s (unchanged). Calibration behind them (tuning scene
 # large_flat 101, thesis regime, conventional, seed 1, 900 s, with the behind-surface limit and
@@ -22,12 +28,24 @@
 name: headline
 base_config: ../regimes/thesis.yaml
 config:
+  # One thread for every stage: run with `sweep --jobs 2` on two cores (3.93 simulated s per wall
+  # s against 3.80 for one episode on two threads, scripts/bench_throughput.sh, session 11).
+  # Thread counts do not change a record.
+  camera:
+    num_threads: 1
+  mapping:
+    integrator:
+      num_threads: 1
   ssc:
     model: unet2d
-    # The network the headline study began with (session 8), kept for every episode of this study
-    # family; the presets moved to the retrained models/unet2d_v2.pt later (models/README.md).
-    weights: ../../models/unet2d.pt
-    num_threads: 1                 # two episodes side by side on two cores (sweep --jobs 2)
+    # The shipped network, retrained for the testbed (models/README.md), for every episode of
+    # this study family; the first run used the first training, models/unet2d.pt.
+    weights: ../../models/unet2d_v2.pt
+    num_threads: 1
+    encoder:
+      num_threads: 1
+    grid_encoder:
+      num_threads: 1
 groups:
   - {approach: conventional, gain_set: conventional}
   - {approach: conservative, gain_set: ssc}

@@ -1,8 +1,8 @@
 # Ablations of the headline study (issue: scene completion that can change a decision), on a
 # subset of its pairs: what changes when the completion is fused only inside the camera's view
 # (fusion.region: view; the headline fuses the whole volume), when the network runs on every
-# frame (10 Hz; the headline runs it at 1 Hz), and with another network (the retrained UNet2d,
-# the thesis's PALNet). Same regime, scenes, seeds, duration and (but in the network variants) network as
+# frame (10 Hz; the headline runs it at 1 Hz), and with another network (the first training of
+# the UNet2d, the thesis's PALNet; the headline runs the retrained models/unet2d_v2.pt). Same regime, scenes, seeds, duration and (but in the network variants) network as
 # config/experiments/headline.yaml; the headline's own records are the `volume, 1 Hz` arm (same
 # config but for thread counts, which do not change a record; same seed: the same episode).
 # 3 groups x 4 variants x 3 scenes x 2 seeds = 72 episodes (the first two variants ~6 h on 2 cores,
@@ -10,10 +10,11 @@
 # group does not use the completion, so its variants fly the headline's conventional
 # trajectory and serve as the pairs' baseline in each variant).
 #
-# Why (session 10 traces, results/headline_yawlag_d223eb2/README.md): cautiously optimistic + scx collided at
+# Why (session 10 traces of the first headline run, results/headline_yawlag_d223eb2/README.md,
+# made before the session-14 flight fix): cautiously optimistic + scx collided at
 # 1.2 s in large_flat 1 seed 2 after trusting voxels that a single out-of-view prediction had
 # marked free (log-odds logit(0.45) = -0.2007, exactly hierarchical2's trust bound |L| >= 0.2007);
-# with fusion.region: view the same episode flew 10 s without collision. The shipped UNet2d's
+# with fusion.region: view the same episode flew 10 s without collision. The first UNet2d's
 # free precision out of view on these homes is 95.4 % (eval-ssc, scene seeds 1-3, 24 views).
 #
 # Seeds: as the headline (reported scenes large_flat 1-3, nothing tuned on them; tuning scenes
@@ -34,9 +35,9 @@ config:
       num_threads: 1
   ssc:
     model: unet2d
-    # The network the headline study began with (session 8), kept for every episode of this study
-    # family; the presets moved to the retrained models/unet2d_v2.pt later (models/README.md).
-    weights: ../../models/unet2d.pt
+    # The shipped network, retrained for the testbed (models/README.md), as in headline.yaml
+    # since its session-14 restart (the first headline run used models/unet2d.pt).
+    weights: ../../models/unet2d_v2.pt
     num_threads: 1
     encoder:
       num_threads: 1
@@ -53,14 +54,15 @@ variants:
   - name: volume_10hz
     config:
       ssc: {rate_hz: 10}
-  # The network (declared session 12, before any episode of this file ran): the retrained
-  # models/unet2d_v2.pt (trained for the testbed; models/README.md) and the thesis's NYU PALNet
-  # (../shared/models/, next to a clone made for this project; ~3 s a forward on one thread, so a
-  # 900 s episode takes ~45 min longer). The conventional group's trajectory does not depend on the
-  # network; its runs score the completed map and pair with each variant.
-  - name: unet2d_v2_1hz
+  # The network (declared session 12, before any episode of this file ran; re-declared session
+  # 14 for the restarted headline, which runs the retrained models/unet2d_v2.pt): the first
+  # training, models/unet2d.pt (the first headline run's network; models/README.md), and the
+  # thesis's NYU PALNet (../shared/models/, next to a clone made for this project; ~3 s a forward
+  # on one thread, so a 900 s episode takes ~45 min longer). The conventional group's trajectory
+  # does not depend on the network; its runs score the completed map and pair with each variant.
+  - name: unet2d_v1_1hz
     config:
-      ssc: {weights: ../../models/unet2d_v2.pt}
+      ssc: {weights: ../../models/unet2d.pt}
   - name: palnet_1hz
     config:
       ssc: {model: palnet, weights: ../../../shared/models/palnet_nyu.pt}

@@ -29,9 +29,9 @@ config:
       num_threads: 1
   ssc:
     model: unet2d
-    # The network the headline study began with (session 8), kept for every episode of this study
-    # family; the presets moved to the retrained models/unet2d_v2.pt later (models/README.md).
-    weights: ../../models/unet2d.pt
+    # The shipped network, retrained for the testbed (models/README.md), as in headline.yaml
+    # since its session-14 restart (the first headline run used models/unet2d.pt).
+    weights: ../../models/unet2d_v2.pt
     num_threads: 1
     encoder:
       num_threads: 1
