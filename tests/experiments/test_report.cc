@@ -182,6 +182,43 @@ TEST(ReportStatistics, TheInstrumentationIsSummedOverTheGroupsDecisions) {
             std::string::npos)
       << e;
 }
+// The tracking section: median of the runs' 95th percentiles, largest maximum; runs recorded
+// before the records held the reference are counted apart; an impossible record is an error.
+TEST(ReportStatistics, TrackingIsTheMedianOfTheRunsP95AndTheLargestMaximum) {
+  test::TempDir tmp;
+  const auto& d = tmp.path();
+  auto tracking = [](double y95, double ymax, double p95, double pmax) {
+    return ", \"tracking\": {\"yaw_error_deg\": {\"p50\": 0.1, \"p95\": " + std::to_string(y95) +
+           ", \"max\": " + std::to_string(ymax) + "}, \"position_error_m\": {\"p50\": 0.001, "
+           "\"p95\": " + std::to_string(p95) + ", \"max\": " + std::to_string(pmax) + "}}";
+  };
+  writeRun(d / "episodes/a1", {0.1, 0.4, 0.5}, 0, 10, tracking(1.0, 2.0, 0.01, 0.02));
+  writeRun(d / "episodes/a2", {0.1, 0.4, 0.5}, 0, 10, tracking(3.0, 9.5, 0.03, 0.25));
+  writeRun(d / "episodes/a3", {0.1, 0.4, 0.5}, 0, 10, tracking(2.0, 4.0, 0.02, 0.04));
+  writeRun(d / "episodes/a4", {0.1, 0.4, 0.5}, 0, 10);  // an older record
+  writeRun(d / "episodes/b1", {0.1, 0.4, 0.5}, 0, 10);
+  auto entry = [](const std::string& id, const std::string& approach, int seed) {
+    return "{\"id\": \"" + id + "\", \"approach\": \"" + approach +
+           "\", \"gain_set\": \"conventional\", \"variant\": \"default\", \"scene\": \"house_1\", "
+           "\"seed\": " + std::to_string(seed) + ", \"status\": \"done\", \"folder\": \"episodes/" +
+           id + "\"}";
+  };
+  writeFileAtomic(d / "sweep.json",
+                  "{\"episodes\": [" + entry("a1", "conventional", 1) + "," +
+                      entry("a2", "conventional", 2) + "," + entry("a3", "conventional", 3) + "," +
+                      entry("a4", "conventional", 4) + "," + entry("b1", "conservative", 1) + "]}\n");
+  const std::string md = writeReport(d, d / "report");
+  EXPECT_NE(md.find("| conventional+conventional | 3 | 2.0° | 9.5° | 0.020 m | 0.250 m | 1 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| conservative+conventional | 0 | – | – | – | – | 1 |"), std::string::npos)
+      << md;
+  writeRun(d / "episodes/a2", {0.1, 0.4, 0.5}, 0, 10, tracking(3.0, 2.5, 0.03, 0.25));
+  const std::string e = test::invalidArgumentMessage([&] { loadSweepRuns(d); });
+  EXPECT_NE(e.find("a2/summary.json: tracking: errors must be 0 <= p95 <= max"), std::string::npos)
+      << e;
+}
+
 // Damaged sweep folders: each is an error naming the file and the field, not a bare "stod",
 // a JSON type error, or a read outside the sweep folder.
 TEST(ReportStatistics, DamagedRecordsAreErrorsNamingTheFileAndField) {

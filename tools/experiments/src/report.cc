@@ -196,6 +196,22 @@ std::vector<ReportRun> loadSweepRuns(const std::filesystem::path& dir) {
           throw std::invalid_argument(where + ": the four counts must add up to explore_decisions");
         }
       }
+      if (s.contains("tracking")) {
+        const auto& k = s.at("tracking");
+        const std::string where = summary.string() + ": tracking";
+        ReportRun::Tracking& t = r.tracking;
+        t.recorded = true;
+        t.yaw_p95_deg = number(k.at("yaw_error_deg").at("p95"), where + ".yaw_error_deg.p95");
+        t.yaw_max_deg = number(k.at("yaw_error_deg").at("max"), where + ".yaw_error_deg.max");
+        t.position_p95_m =
+            number(k.at("position_error_m").at("p95"), where + ".position_error_m.p95");
+        t.position_max_m =
+            number(k.at("position_error_m").at("max"), where + ".position_error_m.max");
+        if (!(t.yaw_p95_deg >= 0 && t.yaw_p95_deg <= t.yaw_max_deg && t.yaw_max_deg <= 180 &&
+              t.position_p95_m >= 0 && t.position_p95_m <= t.position_max_m)) {
+          throw std::invalid_argument(where + ": errors must be 0 <= p95 <= max (yaw <= 180 deg)");
+        }
+      }
       for (const auto& c : s.at("coverage_over_time")) {
         r.coverage.emplace_back(number(c.at("time_s"), summary.string() + ": coverage_over_time"),
                                 number(c.at("coverage"), summary.string() + ": coverage_over_time"));
@@ -647,6 +663,47 @@ std::string writeReport(const std::filesystem::path& sweep_dir, const std::files
          << fixed(100.0 * t.completion_share_sum / n, 1) << " % | " << share(t.same) << " | "
          << share(t.same_start) << " | " << share(t.other) << " | " << share(t.would_not_fly)
          << " |\n";
+    }
+  }
+
+  // How the vehicle flew its references: the camera looks along the flown yaw, the planner
+  // scored the reference's; a run whose yaw lags far shows the planner's views were not taken.
+  bool any_tracked = false;
+  for (const ReportRun& r : runs) any_tracked |= r.tracking.recorded;
+  if (any_tracked) {
+    md << "\n## How the vehicle flew its references (tracking)\n\nPer run, over its camera "
+          "frames: the yaw error (the camera's heading against the one the planner scored) and "
+          "the position error against the reference, at the 95th percentile and at most; here the "
+          "median of the runs' 95th percentiles and the largest of their maxima. Runs recorded "
+          "before the records held the reference are counted apart.\n\n| group | runs with "
+          "tracking | yaw error p95 (median of runs) | yaw error (max) | position error p95 "
+          "(median of runs) | position error (max) | runs without |\n|---|---|---|---|---|---|---|\n";
+    for (const GroupStats& g : groups) {
+      std::vector<double> yaw95, pos95;
+      double yaw_max = 0, pos_max = 0;
+      int without = 0;
+      for (const ReportRun* r : by[g.group]) {
+        if (!r->tracking.recorded) {
+          ++without;
+          continue;
+        }
+        yaw95.push_back(r->tracking.yaw_p95_deg);
+        pos95.push_back(r->tracking.position_p95_m);
+        yaw_max = std::max(yaw_max, r->tracking.yaw_max_deg);
+        pos_max = std::max(pos_max, r->tracking.position_max_m);
+      }
+      auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        const size_t n = v.size();
+        return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+      };
+      md << "| " << g.group << " | " << yaw95.size() << " | ";
+      if (yaw95.empty()) {
+        md << "– | – | – | – | " << without << " |\n";
+        continue;
+      }
+      md << fixed(median(yaw95), 1) << "° | " << fixed(yaw_max, 1) << "° | "
+         << fixed(median(pos95), 3) << " m | " << fixed(pos_max, 3) << " m | " << without << " |\n";
     }
   }
 

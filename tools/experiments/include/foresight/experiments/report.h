@@ -41,6 +41,12 @@ struct ReportRun {
     int explore_decisions = 0, same = 0, same_start = 0, other = 0, would_not_fly = 0;
     double completion_share_sum = 0;
   } instrumentation;
+  /// summary.json's tracking (absent, `recorded` false, in records made before it existed): how
+  /// far the vehicle's yaw and position were from the reference it was flying, over its frames.
+  struct Tracking {
+    bool recorded = false;
+    double yaw_p95_deg = 0, yaw_max_deg = 0, position_p95_m = 0, position_max_m = 0;
+  } tracking;
 };
 
 /// The finished episodes of a sweep folder (sweep.json; episodes whose status is "done").
