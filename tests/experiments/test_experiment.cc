@@ -119,12 +119,12 @@ TEST(Experiment, TheHeadlineStudyFamilyKeepsItsNetworkAndTheAblationsDeclareTheO
   const auto dir = test::sourceDir() / "config" / "experiments";
   const auto v1 = (test::sourceDir() / "models" / "unet2d.pt").lexically_normal().string();
   const auto v2 = (test::sourceDir() / "models" / "unet2d_v2.pt").lexically_normal().string();
-  // Every episode of a study runs one network: the headline (begun with unet2d.pt) and its
-  // second regime keep it, whatever the presets ship.
+  // Every episode of a study runs one network: the headline (restarted in session 14 with the
+  // retrained unet2d_v2.pt) and its second regime name it, whatever the presets ship later.
   for (const char* name : {"headline.yaml", "headline_sc_explorer.yaml"}) {
     for (const auto& ep : expandExperiment(loadExperiment(dir / name))) {
       EXPECT_EQ(ep.config.ssc.network.model, "unet2d") << name << " " << ep.id;
-      EXPECT_EQ(ep.config.ssc.network.weights, v1) << name << " " << ep.id;
+      EXPECT_EQ(ep.config.ssc.network.weights, v2) << name << " " << ep.id;
     }
   }
   const auto ablations = expandExperiment(loadExperiment(dir / "headline_ablations.yaml"));
@@ -132,12 +132,12 @@ TEST(Experiment, TheHeadlineStudyFamilyKeepsItsNetworkAndTheAblationsDeclareTheO
   std::map<std::string, int> by_network;
   for (const auto& ep : ablations) {
     const auto& n = ep.config.ssc.network;
-    if (ep.variant == "unet2d_v2_1hz") {
-      EXPECT_EQ(n.weights, v2) << ep.id;
+    if (ep.variant == "unet2d_v1_1hz") {
+      EXPECT_EQ(n.weights, v1) << ep.id;
     } else if (ep.variant == "palnet_1hz") {
       EXPECT_EQ(n.model, "palnet") << ep.id;
     } else {
-      EXPECT_EQ(n.weights, v1) << ep.id;
+      EXPECT_EQ(n.weights, v2) << ep.id;
     }
     ++by_network[ep.variant];
   }
