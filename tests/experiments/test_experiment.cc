@@ -9,6 +9,7 @@
 #include "foresight/common/atomic_file.h"
 #include "foresight/experiments/experiment.h"
 #include "foresight/experiments/sweep.h"
+#include "foresight/pipeline/config.h"
 #include "test_paths.h"
 
 namespace foresight {
@@ -253,6 +254,109 @@ TEST(SweepRecord, AResumedSweepKeepsOnlyRecordsWhoseEveryKeptFileIsWhole) {
   write();
   std::filesystem::remove(d / "trajectory.csv");
   EXPECT_TRUE(validEpisodeRecord(d, config)) << "trajectories are not kept by committed studies";
+}
+
+// A complete record for `e` (what `foresight explore` leaves and export_study.sh keeps).
+void writeRecord(const std::filesystem::path& d, const std::string& config_yaml) {
+  std::filesystem::create_directories(d);
+  writeFileAtomic(d / "config.yaml", config_yaml);
+  writeFileAtomic(d / "summary.json", R"({"outcome": "completed", "coverage_over_time": []})");
+  writeFileAtomic(d / "timing.json", R"({"total_s": 1.0})");
+  writeFileAtomic(d / "metrics.csv", "time_s,map,coverage\n0.000,measured,0.1\n");
+  writeFileAtomic(d / "decisions.csv", "time_s,kind\n");
+  writeFileAtomic(d / "collisions.csv", "time_s,object\n");
+}
+
+// A checkout's experiment file at <root>/config/experiments/study.yaml naming its network as
+// <root>/models/<weights> and a scene mesh beside it.
+std::filesystem::path writeStudy(const std::filesystem::path& root, const std::string& weights) {
+  const auto file = root / "config/experiments/study.yaml";
+  std::filesystem::create_directories(file.parent_path());
+  writeFileAtomic(file, "name: study\napproaches: [conservative]\ngain_sets: [ssc]\n"
+                        "config:\n  ssc: {model: unet2d, weights: ../../models/" + weights + "}\n"
+                        "scenes:\n  - {preset: apartment, seed: 4}\nseeds: [1, 2]\nduration_s: 30\n");
+  return file;
+}
+
+TEST(SweepRecord, AStudyCommittedInOneCheckoutResumesInAnotherWithoutRerunningIt) {
+  // Before, a record counted only if its config.yaml equalled the episode's byte for byte; the
+  // weights' absolute path differs in another clone, so every record there was deleted and run
+  // again (results/headline, resumed from a clone at another path, would have been lost).
+  test::TempDir tmp;
+  const auto old_file = writeStudy(tmp.path() / "a/foresight", "net.pt");
+  const ExperimentSpec old_spec = loadExperiment(old_file);
+  const auto out = tmp.path() / "a/foresight/results/study";
+  for (const SweepEpisode& e : expandExperiment(old_spec)) {
+    EXPECT_NE(configToYaml(e.config).find((tmp.path() / "a/foresight/models/net.pt").string()),
+              std::string::npos);
+    writeRecord(out / "episodes" / e.id, configToYaml(e.config));
+  }
+  const auto no_exe = tmp.path() / "no-such-foresight";
+  auto quiet = [](const std::string&) {};
+  ASSERT_EQ(runSweep(old_spec, out, 1, no_exe, quiet).skipped, 2) << "the records as written";
+
+  // The same tree (the clone and its committed results) at another path.
+  std::filesystem::copy(tmp.path() / "a", tmp.path() / "b", std::filesystem::copy_options::recursive);
+  const ExperimentSpec spec = loadExperiment(tmp.path() / "b/foresight/config/experiments/study.yaml");
+  const auto moved = tmp.path() / "b/foresight/results/study";
+  const SweepPreview p = previewSweep(spec, moved);
+  EXPECT_EQ(p.summary.skipped, 2);
+  EXPECT_TRUE(p.to_run.empty());
+  EXPECT_EQ(p.other_checkouts, std::vector<std::filesystem::path>{old_file.parent_path()});
+  std::vector<std::string> lines;
+  const SweepSummary s = runSweep(spec, moved, 1, no_exe, [&](const std::string& l) { lines.push_back(l); });
+  EXPECT_EQ(s.skipped, 2);
+  EXPECT_EQ(s.failed, 0) << "nothing was run";
+  ASSERT_FALSE(lines.empty());
+  EXPECT_NE(lines[0].find("records written from other checkouts"), std::string::npos) << lines[0];
+  for (const SweepEpisode& e : expandExperiment(spec)) {
+    EXPECT_TRUE(std::filesystem::exists(moved / "episodes" / e.id / "summary.json")) << e.id;
+  }
+  // The manifest now names this checkout's file and keeps the other, which the records name:
+  // a further resume here still reads them.
+  EXPECT_EQ(previewSweep(spec, moved).summary.skipped, 2);
+  EXPECT_EQ(runSweep(spec, moved, 1, no_exe, quiet).skipped, 2);
+
+  // Rebasing maps the layout, not any file: another network at the same place is another config.
+  const ExperimentSpec other = loadExperiment(writeStudy(tmp.path() / "c/foresight", "other.pt"));
+  std::filesystem::copy(tmp.path() / "a/foresight/results", tmp.path() / "c/foresight/results",
+                        std::filesystem::copy_options::recursive);
+  EXPECT_EQ(previewSweep(other, tmp.path() / "c/foresight/results/study").summary.skipped, 0);
+}
+
+TEST(SweepRecord, ARecordForAnotherConfigIsMovedAsideNotDeleted) {
+  // Before, an experiment edited after some episodes ran had their whole records deleted when
+  // the sweep reran them; now each is kept under superseded/<id> (a broken one is still removed).
+  test::TempDir tmp;
+  const ExperimentSpec spec = loadExperiment(writeStudy(tmp.path(), "net.pt"));
+  const auto out = tmp.path() / "sweep";
+  const auto eps = expandExperiment(spec);
+  writeRecord(out / "episodes" / eps[0].id, "seed: 1\n");  // another config, complete
+  std::filesystem::create_directories(out / "episodes" / eps[1].id);
+  writeFileAtomic(out / "episodes" / eps[1].id / "config.yaml", configToYaml(eps[1].config));
+  const SweepPreview p = previewSweep(spec, out);
+  EXPECT_EQ(p.summary.skipped, 0);
+  ASSERT_EQ(p.to_run.size(), 2u);
+  ASSERT_EQ(p.superseded, std::vector<std::string>{eps[0].id});
+  EXPECT_FALSE(std::filesystem::exists(out / "sweep.json")) << "a preview writes nothing";
+  EXPECT_FALSE(std::filesystem::exists(out / "experiment.yaml")) << "a preview writes nothing";
+
+  std::vector<std::string> lines;
+  const SweepSummary s = runSweep(spec, out, 1, tmp.path() / "no-such-foresight",
+                                  [&](const std::string& l) { lines.push_back(l); });
+  EXPECT_EQ(s.failed, 2);  // no executable: both runs fail, and nothing is lost
+  EXPECT_EQ(readFile(out / "superseded" / eps[0].id / "config.yaml"), "seed: 1\n");
+  EXPECT_TRUE(std::filesystem::exists(out / "superseded" / eps[0].id / "summary.json"));
+  EXPECT_FALSE(std::filesystem::exists(out / "superseded" / eps[1].id)) << "not a record";
+  std::string all;
+  for (const auto& l : lines) all += l + "\n";
+  EXPECT_NE(all.find("1 episodes hold complete records for another config"), std::string::npos) << all;
+  EXPECT_NE(all.find("moved to " + (out / "superseded" / eps[0].id).string()), std::string::npos) << all;
+  // Superseded twice: the earlier one stays.
+  writeRecord(out / "episodes" / eps[0].id, "seed: 2\n");
+  runSweep(spec, out, 1, tmp.path() / "no-such-foresight", [](const std::string&) {});
+  EXPECT_EQ(readFile(out / "superseded" / eps[0].id / "config.yaml"), "seed: 1\n");
+  EXPECT_EQ(readFile(out / "superseded" / (eps[0].id + ".2") / "config.yaml"), "seed: 2\n");
 }
 
 TEST(SweepRecord, ACorruptedManifestIsAnErrorNotAReset) {

@@ -49,6 +49,10 @@ TEST(Sweep, SmokeExperimentRunsEveryEpisodeAndReports) {
   }
   const std::string log = readFile(tmp.path() / "sweep.log");
   EXPECT_NE(log.find("4/4 (0 failed"), std::string::npos) << log;
+  // After the first episode ends the line counts the one started in its place (it said
+  // "1 running" while two ran: it was printed before the refill).
+  EXPECT_NE(log.find("1/4 (0 failed, 2 running)"), std::string::npos) << log;
+  EXPECT_EQ(log.find("1/4 (0 failed, 1 running)"), std::string::npos) << log;
   // Rerunning a finished sweep runs nothing.
   ASSERT_EQ(run("sweep " + smoke() + " --jobs 2 --out " + out.string(), tmp.path() / "again.log"), 0);
   EXPECT_NE(readFile(tmp.path() / "again.log").find("4 of 4 episodes already have valid records"),

@@ -22,6 +22,7 @@ void registerSweepCommands(CLI::App& app, Action* run) {
     auto wait = std::make_shared<bool>(false);
     auto status = std::make_shared<bool>(false);
     auto poll = std::make_shared<double>(5.0);
+    auto dry_run = std::make_shared<bool>(false);
     auto slurm = std::make_shared<SlurmOptions>();
     cmd->add_option("experiment", *experiment, "experiment file (config/experiments/*.yaml)")
         ->required();
@@ -33,6 +34,9 @@ void registerSweepCommands(CLI::App& app, Action* run) {
     auto* jobs_opt = cmd->add_option("--jobs,-j", *jobs,
                                      "local: episodes run at the same time (worker processes)")
                          ->check(CLI::Range(1, 256));
+    cmd->add_flag("--dry-run", *dry_run,
+                  "say which episodes have valid records and which would run (and in what order), "
+                  "from the folder alone; run, submit and write nothing");
     auto* g = cmd->add_option_group("slurm", "with --backend slurm (over the experiment's slurm: section)");
     auto* wait_opt = g->add_flag("--wait", *wait, "follow the array until every task has ended");
     auto* status_opt = g->add_flag("--status", *status, "refresh sweep.json from Slurm; submit nothing");
@@ -65,6 +69,24 @@ void registerSweepCommands(CLI::App& app, Action* run) {
       }
       *run = [=] {
         const ExperimentSpec spec = loadExperiment(*experiment);
+        if (*dry_run) {
+          const SweepPreview p = previewSweep(spec, *out);
+          for (const std::filesystem::path& from : p.other_checkouts) {
+            std::printf("records written from another checkout (%s) are read with their file "
+                        "paths as under %s\n",
+                        from.string().c_str(), spec.file.parent_path().string().c_str());
+          }
+          std::printf("%d of %d episodes have valid records; %zu would run%s\n", p.summary.skipped,
+                      p.summary.total, p.to_run.size(), p.to_run.empty() ? "" : ", in this order:");
+          for (const std::string& id : p.to_run) std::printf("  %s\n", id.c_str());
+          if (!p.superseded.empty()) {
+            std::printf("%zu of them hold complete records for another config, which would be "
+                        "moved to %s/superseded/<id>:\n",
+                        p.superseded.size(), out->c_str());
+            for (const std::string& id : p.superseded) std::printf("  %s\n", id.c_str());
+          }
+          return;
+        }
         const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe");
         const bool tty = isatty(fileno(stdout));
         auto print = [tty](const std::string& line) {

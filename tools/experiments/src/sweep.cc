@@ -9,6 +9,7 @@
 
 #include "foresight/common/atomic_file.h"
 #include "foresight/experiments/process_pool.h"
+#include "foresight/pipeline/config.h"
 #include "sweep_internal.h"
 
 namespace foresight {
@@ -48,9 +49,11 @@ bool completeCsv(const std::filesystem::path& file, size_t min_rows) {
 
 }  // namespace
 
-bool validEpisodeRecord(const std::filesystem::path& dir, const std::string& config_yaml) {
+namespace {
+
+// Everything a kept record must hold, whatever its config.
+bool completeRecordFiles(const std::filesystem::path& dir) {
   try {
-    if (readFile(dir / "config.yaml") != config_yaml) return false;
     const auto j = nlohmann::json::parse(readFile(dir / "summary.json"));
     if (!(j.contains("outcome") && j["outcome"].is_string() && j.contains("coverage_over_time"))) {
       return false;
@@ -58,16 +61,51 @@ bool validEpisodeRecord(const std::filesystem::path& dir, const std::string& con
     // The other small files a study keeps (scripts/export_study.sh) must be there and whole;
     // the summary is written last, but a record copied or pruned by hand may lack them.
     if (!nlohmann::json::parse(readFile(dir / "timing.json")).is_object()) return false;
-    return completeCsv(dir / "metrics.csv", 1) && completeCsv(dir / "decisions.csv", 0) &&
-           completeCsv(dir / "collisions.csv", 0);
+    return readFile(dir / "config.yaml").size() > 0 && completeCsv(dir / "metrics.csv", 1) &&
+           completeCsv(dir / "decisions.csv", 0) && completeCsv(dir / "collisions.csv", 0);
   } catch (const std::exception&) {
     return false;
   }
 }
 
+// `path` (absolute, under rebase.from) as the same path under rebase.to; other paths unchanged.
+std::string rebased(const std::string& path, const RecordPathRebase& rebase) {
+  const std::filesystem::path p(path);
+  if (path.empty() || !p.is_absolute()) return path;
+  const std::filesystem::path rel = p.lexically_normal().lexically_relative(rebase.from);
+  if (rel.empty()) return path;
+  return (rebase.to / rel).lexically_normal().string();
+}
+
+}  // namespace
+
+bool validEpisodeRecord(const std::filesystem::path& dir, const std::string& config_yaml,
+                        const std::vector<RecordPathRebase>& rebases) {
+  try {
+    const std::string recorded = readFile(dir / "config.yaml");
+    bool same = recorded == config_yaml;
+    if (!same && !rebases.empty()) {
+      const ForesightConfig c = parseConfig(recorded, (dir / "config.yaml").string());
+      for (const RecordPathRebase& r : rebases) {
+        ForesightConfig moved = c;
+        moved.ssc.network.weights = rebased(c.ssc.network.weights, r);
+        moved.scene.file = rebased(c.scene.file, r);
+        if (configToYaml(moved) == config_yaml) {
+          same = true;
+          break;
+        }
+      }
+    }
+    if (!same) return false;
+  } catch (const std::exception&) {
+    return false;
+  }
+  return completeRecordFiles(dir);
+}
+
 namespace sweep_detail {
 
-SweepPlan planSweep(const ExperimentSpec& spec, const std::filesystem::path& out_dir) {
+SweepPlan planSweep(const ExperimentSpec& spec, const std::filesystem::path& out_dir, bool dry) {
   SweepPlan plan;
   plan.out_dir = out_dir;
   plan.episodes = expandExperiment(spec);
@@ -79,6 +117,23 @@ SweepPlan planSweep(const ExperimentSpec& spec, const std::filesystem::path& out
     try {
       const auto j = nlohmann::json::parse(readFile(manifest));
       plan.previous_backend = j.value("backend", "local");
+      // Runs from other checkouts: their records name those checkouts' files.
+      std::vector<std::string> files;
+      if (j.contains("earlier_experiment_files")) {
+        files = j["earlier_experiment_files"].get<std::vector<std::string>>();
+      }
+      files.push_back(j.value("experiment_file", ""));
+      const std::filesystem::path to = spec.file.parent_path().lexically_normal();
+      for (const std::string& f : files) {
+        const std::filesystem::path from = std::filesystem::path(f).parent_path().lexically_normal();
+        if (!from.is_absolute() || from == to ||
+            std::find(plan.earlier_experiment_files.begin(), plan.earlier_experiment_files.end(),
+                      f) != plan.earlier_experiment_files.end()) {
+          continue;
+        }
+        plan.earlier_experiment_files.push_back(f);
+        plan.rebases.push_back(RecordPathRebase{from, to});
+      }
       for (const auto& e : j.at("episodes")) {
         SweepEpisodeStatus st;
         st.id = e.at("id");
@@ -96,8 +151,10 @@ SweepPlan planSweep(const ExperimentSpec& spec, const std::filesystem::path& out
     }
   }
 
-  ensureDirectory(out_dir / "episodes");
-  writeFileAtomic(out_dir / "experiment.yaml", readFile(spec.file));
+  if (!dry) {
+    ensureDirectory(out_dir / "episodes");
+    writeFileAtomic(out_dir / "experiment.yaml", readFile(spec.file));
+  }
 
   SweepSummary& summary = plan.summary;
   summary.total = int(plan.episodes.size());
@@ -110,7 +167,8 @@ SweepPlan planSweep(const ExperimentSpec& spec, const std::filesystem::path& out
     if (prev != previous.end()) st = prev->second;
     st.id = e.id;
     if (st.status.empty()) st.status = "pending";
-    if (validEpisodeRecord(out_dir / "episodes" / e.id, plan.yaml[i])) {
+    const std::filesystem::path dir = out_dir / "episodes" / e.id;
+    if (validEpisodeRecord(dir, plan.yaml[i], plan.rebases)) {
       st.status = "done";
       st.reason.clear();
       ++summary.done;
@@ -118,6 +176,7 @@ SweepPlan planSweep(const ExperimentSpec& spec, const std::filesystem::path& out
     } else {
       if (st.status == "done") st.status = "pending";  // its record went away or broke
       plan.pending.push_back(i);
+      if (completeRecordFiles(dir)) plan.superseded.push_back(i);
     }
     summary.episodes.push_back(st);
   }
@@ -135,10 +194,38 @@ SweepPlan planSweep(const ExperimentSpec& spec, const std::filesystem::path& out
   return plan;
 }
 
-void prepareEpisodeFolder(const std::filesystem::path& dir, const std::string& yaml) {
-  std::filesystem::remove_all(dir);  // a broken or stale record is rerun from scratch
+std::filesystem::path prepareEpisodeFolder(const std::filesystem::path& dir, const std::string& yaml) {
+  std::filesystem::path moved;
+  if (completeRecordFiles(dir)) {
+    // A whole record for another config (the experiment changed since it ran): kept, not lost.
+    const std::filesystem::path base = dir.parent_path().parent_path() / "superseded" / dir.filename();
+    moved = base;
+    for (int k = 2; std::filesystem::exists(moved); ++k) moved = base.string() + "." + std::to_string(k);
+    ensureDirectory(moved.parent_path());
+    std::filesystem::rename(dir, moved);
+  } else {
+    std::filesystem::remove_all(dir);  // a broken record, or a run cut short, is rerun afresh
+  }
   ensureDirectory(dir);
   writeFileAtomic(dir / "episode.yaml", yaml);
+  return moved;
+}
+
+std::vector<std::string> planNotes(const SweepPlan& plan) {
+  std::vector<std::string> notes;
+  if (!plan.rebases.empty() && plan.summary.skipped > 0) {
+    std::string from;
+    for (const RecordPathRebase& r : plan.rebases) from += (from.empty() ? "" : ", ") + r.from.string();
+    notes.push_back("records written from other checkouts (" + from +
+                    ") are read with their file paths as under " + plan.rebases[0].to.string());
+  }
+  if (!plan.superseded.empty()) {
+    notes.push_back(std::to_string(plan.superseded.size()) +
+                    " episodes hold complete records for another config (the experiment changed "
+                    "since they ran); each is moved to superseded/<id> before it runs again:");
+    for (size_t i : plan.superseded) notes.push_back("  " + plan.episodes[i].id);
+  }
+  return notes;
 }
 
 void writeManifest(const ExperimentSpec& spec, const SweepPlan& plan, const std::string& backend,
@@ -147,6 +234,9 @@ void writeManifest(const ExperimentSpec& spec, const SweepPlan& plan, const std:
   nlohmann::ordered_json j;
   j["experiment"] = spec.name;
   j["experiment_file"] = spec.file.string();
+  if (!plan.earlier_experiment_files.empty()) {
+    j["earlier_experiment_files"] = plan.earlier_experiment_files;  // their records' paths
+  }
   j["backend"] = backend;
   if (backend == "local") j["jobs"] = jobs;
   j["total"] = summary.total;
@@ -238,6 +328,9 @@ SweepSummary runSweep(const ExperimentSpec& spec, const std::filesystem::path& o
     if (progress) progress(progressLine(summary, pool.running(), "", elapsed(), finished_now));
   };
   writeManifest(spec, plan, "local", jobs);
+  if (progress) {
+    for (const std::string& note : planNotes(plan)) progress(note);
+  }
   if (summary.skipped > 0 && progress) {
     progress(std::to_string(summary.skipped) + " of " + std::to_string(summary.total) +
              " episodes already have valid records; " + std::to_string(plan.pending.size()) +
@@ -251,7 +344,11 @@ SweepSummary runSweep(const ExperimentSpec& spec, const std::filesystem::path& o
     while (next < plan.pending.size() && !pool.full()) {
       const size_t i = plan.pending[next++];
       const std::filesystem::path dir = out_dir / "episodes" / plan.episodes[i].id;
-      prepareEpisodeFolder(dir, plan.yaml[i]);
+      const std::filesystem::path moved = prepareEpisodeFolder(dir, plan.yaml[i]);
+      if (!moved.empty() && progress) {
+        progress("episode " + plan.episodes[i].id + ": its record for another config moved to " +
+                 moved.string());
+      }
       pool.start(i,
                  {foresight_exe.string(), "explore", "--config", (dir / "episode.yaml").string(),
                   "--out", dir.string()},
@@ -263,7 +360,10 @@ SweepSummary runSweep(const ExperimentSpec& spec, const std::filesystem::path& o
       st.slurm_state.clear();
       spawned = true;
     }
-    if (spawned) writeManifest(spec, plan, "local", jobs);
+    if (spawned) {
+      writeManifest(spec, plan, "local", jobs);
+      if (finished_now > 0) report();  // the refill: the line now counts the episodes started
+    }
     const ProcessExit exit = pool.waitAny();
     const size_t i = exit.tag;
     SweepEpisodeStatus& st = summary.episodes[i];
@@ -283,9 +383,19 @@ SweepSummary runSweep(const ExperimentSpec& spec, const std::filesystem::path& o
     }
     ++finished_now;
     writeManifest(spec, plan, "local", jobs);
-    report();
+    if (next >= plan.pending.size()) report();  // nothing to refill: the line is final as is
   }
   return summary;
+}
+
+SweepPreview previewSweep(const ExperimentSpec& spec, const std::filesystem::path& out_dir) {
+  const SweepPlan plan = planSweep(spec, out_dir, /*dry=*/true);
+  SweepPreview p;
+  p.summary = plan.summary;
+  for (size_t i : plan.pending) p.to_run.push_back(plan.episodes[i].id);
+  for (size_t i : plan.superseded) p.superseded.push_back(plan.episodes[i].id);
+  for (const RecordPathRebase& r : plan.rebases) p.other_checkouts.push_back(r.from);
+  return p;
 }
 
 }  // namespace foresight

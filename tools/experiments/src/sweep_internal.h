@@ -18,15 +18,29 @@ struct SweepPlan {
   /// Episodes without a valid record, pairs first: seed by seed, scene by scene.
   std::vector<size_t> pending;
   std::string previous_backend;   ///< of the manifest found, if any
+  /// Where the folder's records may come from other checkouts (see RecordPathRebase): the
+  /// experiment directories of earlier runs on it, this one's excluded.
+  std::vector<RecordPathRebase> rebases;
+  /// The experiment files of earlier runs on the folder other than this one (kept in sweep.json).
+  std::vector<std::string> earlier_experiment_files;
+  /// Pending episodes whose folder holds a complete record for another config.
+  std::vector<size_t> superseded;
 };
 
 /// Reads the experiment's episodes and the folder: a valid record is done; every other episode
 /// keeps what the last manifest said of it (runs; status, reason and Slurm task for the slurm
-/// back end). Creates out_dir/episodes and copies the experiment file in.
-SweepPlan planSweep(const ExperimentSpec& spec, const std::filesystem::path& out_dir);
+/// back end). Unless `dry`, creates out_dir/episodes and copies the experiment file in.
+SweepPlan planSweep(const ExperimentSpec& spec, const std::filesystem::path& out_dir,
+                    bool dry = false);
 
-/// Removes a broken or stale record and writes the episode's config for a fresh run.
-void prepareEpisodeFolder(const std::filesystem::path& dir, const std::string& yaml);
+/// Writes the episode's config for a fresh run into an emptied folder: a broken record is
+/// removed; a complete one (written for another config) is moved to
+/// <out_dir>/superseded/<id>[.N] first, and that path is returned (else empty).
+std::filesystem::path prepareEpisodeFolder(const std::filesystem::path& dir, const std::string& yaml);
+
+/// The lines a sweep prints before it starts: records read from another checkout, complete
+/// records that will be superseded.
+std::vector<std::string> planNotes(const SweepPlan& plan);
 
 /// The log's last line (at most 300 characters), or "".
 std::string lastLine(const std::filesystem::path& log);

@@ -68,7 +68,7 @@ void refresh(SweepPlan& plan) {
       if (t->second.run_s > 0) st.wall_s = t->second.run_s;
     }
     const bool live = t != tasks.end() && slurmStateIsLive(t->second.state);
-    if (st.status != "done" && !live && validEpisodeRecord(dir, plan.yaml[i])) {
+    if (st.status != "done" && !live && validEpisodeRecord(dir, plan.yaml[i], plan.rebases)) {
       st.status = "done";
       st.reason.clear();
     } else if (st.status == "done") {
@@ -177,6 +177,9 @@ SweepSummary runSlurmSweep(const ExperimentSpec& spec, const std::filesystem::pa
   // Array tasks run elsewhere, in another working directory: absolute paths only.
   const std::filesystem::path out_dir = std::filesystem::absolute(out_dir_arg);
   SweepPlan plan = planSweep(spec, out_dir);
+  if (progress && !request.status_only) {
+    for (const std::string& note : planNotes(plan)) progress(note);
+  }
   if (plan.previous_backend == "local") {
     for (const SweepEpisodeStatus& st : plan.summary.episodes) {
       if (st.status == "running") {

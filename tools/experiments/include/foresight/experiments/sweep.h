@@ -34,11 +34,35 @@ struct SweepSummary {
   std::vector<SweepEpisodeStatus> episodes;
 };
 
+/// A sweep folder written from another checkout (a study's results committed or copied, then
+/// resumed from a clone elsewhere): its records name files (weights, scene meshes) by absolute
+/// paths under `from`, the directory of the experiment file that wrote them (sweep.json's
+/// `experiment_file`, and `earlier_experiment_files` of the runs before); read as the same paths
+/// relative to `to`, this run's experiment directory.
+struct RecordPathRebase {
+  std::filesystem::path from, to;
+};
+
 /// True if `dir` holds a complete record whose config.yaml equals `config_yaml`: summary.json
 /// (written last) parses and has an outcome, timing.json parses, and metrics.csv (with at least
 /// one row), decisions.csv and collisions.csv are whole (every row as wide as the header). Maps,
 /// snapshots and trajectory.csv are not required: committed study results do not keep them.
-bool validEpisodeRecord(const std::filesystem::path& dir, const std::string& config_yaml);
+/// A recorded config whose file paths differ is also compared with them rebased by each of
+/// `rebases` in turn.
+bool validEpisodeRecord(const std::filesystem::path& dir, const std::string& config_yaml,
+                        const std::vector<RecordPathRebase>& rebases = {});
+
+/// What a sweep would do on `out_dir`, read without writing anything (`sweep --dry-run`).
+struct SweepPreview {
+  SweepSummary summary;              ///< done: episodes with a valid record
+  std::vector<std::string> to_run;   ///< in the order they would start (pairs first)
+  /// Episodes whose folder holds a complete record for another config: moved to
+  /// `superseded/<id>` before they are run again, never deleted.
+  std::vector<std::string> superseded;
+  /// The other checkouts' experiment directories the folder's records may come from.
+  std::vector<std::filesystem::path> other_checkouts;
+};
+SweepPreview previewSweep(const ExperimentSpec& spec, const std::filesystem::path& out_dir);
 
 /// Runs the sweep into `out_dir` (episodes/<id>/ with the record and log.txt, sweep.json,
 /// experiment.yaml) with `jobs` worker processes of the executable `foresight_exe`. Episodes
