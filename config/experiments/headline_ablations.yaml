@@ -5,8 +5,9 @@
 # the UNet2d, the thesis's PALNet; the headline runs the retrained models/unet2d_v2.pt). Same regime, scenes, seeds, duration and (but in the network variants) network as
 # config/experiments/headline.yaml; the headline's own records are the `volume, 1 Hz` arm (same
 # config but for thread counts, which do not change a record; same seed: the same episode).
-# 3 groups x 4 variants x 3 scenes x 2 seeds = 72 episodes (the first two variants ~6 h on 2 cores,
-# the network variants below ~12 h more; the conventional
+# 3 groups x 5 variants x 3 scenes x 2 seeds = 90 episodes (timed in session 14 on a slower
+# machine: the first two variants ~6 h on 2 cores, the network variants below ~12 h more; session
+# 15 measured 900 s episodes at ~225 s wall, two at a time, so about 2.5x less); the conventional
 # group does not use the completion, so its variants fly the headline's conventional
 # trajectory and serve as the pairs' baseline in each variant).
 #
@@ -66,6 +67,17 @@ variants:
   - name: palnet_1hz
     config:
       ssc: {model: palnet, weights: ../../../shared/models/palnet_nyu.pt}
+  # The scx gain's weight for unknown space (declared session 15, before any episode of this
+  # file ran). The headline's scx runs DESIGN.md's default 0, as SC-Explorer's own planner config
+  # does (ssc_planning/cfg/planners/sc_explorer.yaml: unobserved_weight 0.0; its evaluator's code
+  # default is 1.0). With 0, a voxel neither measured nor predicted is worth nothing: in the
+  # headline's first 40 episodes only 4.6 % / 6.7 % / 19.8 % of the measured map's unknown
+  # explorable space had a prediction at 30 / 60 / 150 s (conservative + scx, metrics.csv's
+  # predicted_unmeasured rows), so the gain was blind to the rest. This variant weighs unknown
+  # space 1, like a predicted voxel: if the headline's scx lag is that blindness, it goes here.
+  - name: scx_unknown_1
+    config:
+      planner: {gain: {scx: {unknown_weight: 1.0}}}
 scenes:
   - {preset: large_flat, seed: 1}
   - {preset: large_flat, seed: 2}

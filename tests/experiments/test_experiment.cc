@@ -129,7 +129,7 @@ TEST(Experiment, TheHeadlineStudyFamilyKeepsItsNetworkAndTheAblationsDeclareTheO
     }
   }
   const auto ablations = expandExperiment(loadExperiment(dir / "headline_ablations.yaml"));
-  ASSERT_EQ(ablations.size(), 3u * 4u * 3u * 2u);
+  ASSERT_EQ(ablations.size(), 3u * 5u * 3u * 2u);
   std::map<std::string, int> by_network;
   for (const auto& ep : ablations) {
     const auto& n = ep.config.ssc.network;
@@ -138,11 +138,14 @@ TEST(Experiment, TheHeadlineStudyFamilyKeepsItsNetworkAndTheAblationsDeclareTheO
     } else if (ep.variant == "palnet_1hz") {
       EXPECT_EQ(n.model, "palnet") << ep.id;
     } else {
+      // The gain variant changes the unknown weight and nothing else of the scx gain.
+      EXPECT_EQ(ep.config.planner.gain.scx.unknown_weight, ep.variant == "scx_unknown_1" ? 1.0 : 0.0)
+          << ep.id;
       EXPECT_EQ(n.weights, v2) << ep.id;
     }
     ++by_network[ep.variant];
   }
-  EXPECT_EQ(by_network.size(), 4u);
+  EXPECT_EQ(by_network.size(), 5u);
   for (const auto& [variant, count] : by_network) EXPECT_EQ(count, 18) << variant;
 }
 

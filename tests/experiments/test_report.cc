@@ -219,6 +219,53 @@ TEST(ReportStatistics, TrackingIsTheMedianOfTheRunsP95AndTheLargestMaximum) {
       << e;
 }
 
+TEST(ReportStatistics, ThePredictedShareOfTheUnknownIsTheLastEvaluationAtOrBeforeEachTime) {
+  test::TempDir tmp;
+  const auto& d = tmp.path();
+  // Runs of 900 s (31 evaluations); b1 and b2 have predicted_unmeasured rows, a1 has none.
+  std::vector<double> cov(31);
+  for (size_t i = 0; i < cov.size(); ++i) cov[i] = 0.03 * double(i);
+  writeRun(d / "episodes/a1", cov, 0, 10);
+  auto withShare = [&](const std::string& id, double slope) {
+    writeRun(d / "episodes" / id, cov, 0, 10);
+    std::string m = readFile(d / "episodes" / id / "metrics.csv");
+    for (size_t i = 0; i < cov.size(); ++i) {
+      const double share = std::min(1.0, slope * double(i));
+      m += std::to_string(30.0 * double(i)) + ",predicted_unmeasured,0.1,0.9,0.5,0,0.3,0.2," +
+           std::to_string(share) + ",0,0,0,0,0,0\n";
+    }
+    writeFileAtomic(d / "episodes" / id / "metrics.csv", m);
+  };
+  withShare("b1", 0.01);
+  withShare("b2", 0.03);
+  auto entry = [](const std::string& id, const std::string& gain, int seed) {
+    return "{\"id\": \"" + id + "\", \"approach\": \"conservative\", \"gain_set\": \"" + gain +
+           "\", \"variant\": \"default\", \"scene\": \"house_1\", \"seed\": " +
+           std::to_string(seed) + ", \"status\": \"done\", \"folder\": \"episodes/" + id + "\"}";
+  };
+  writeFileAtomic(d / "sweep.json", "{\"episodes\": [" + entry("a1", "conventional", 1) + "," +
+                                        entry("b1", "scx", 1) + "," + entry("b2", "scx", 2) + "]}\n");
+  const auto runs = loadSweepRuns(d);
+  ASSERT_EQ(runs.size(), 3u);
+  EXPECT_TRUE(std::isnan(predictedShareOfUnknown(runs[0], 300.0))) << "no completion";
+  EXPECT_DOUBLE_EQ(predictedShareOfUnknown(runs[1], 45.0), 0.01);   // the 30 s evaluation
+  EXPECT_DOUBLE_EQ(predictedShareOfUnknown(runs[1], 60.0), 0.02);
+  EXPECT_DOUBLE_EQ(predictedShareOfUnknown(runs[2], 900.0), 0.9);
+  EXPECT_TRUE(std::isnan(predictedShareOfUnknown(runs[1], -1.0)));
+  const std::string md = writeReport(d, d / "report");
+  // At 30, 60, 150, 300, 600, 900 s: means of (1 %, 3 %), (2, 6), (5, 15), (10, 30), (20, 60),
+  // (30, 90); 95 % half-width of two runs = 12.7062 × |a − b| / 2.
+  EXPECT_NE(md.find("| group | runs | at 30 s | at 60 s | at 150 s | at 300 s | at 600 s | at 900 s |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| conservative+scx | 2 | 2.0 ± 12.7 % | 4.0 ± 25.4 % | 10.0 ± 63.5 % | "
+                    "20.0 ± 127.1 % | 40.0 ± 254.1 % | 60.0 ± 381.2 % |"),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("| conservative+conventional | 1 |"), md.rfind("| conservative+conventional | 1 |"))
+      << "the group without a completion has no row in that table";
+}
+
 // Damaged sweep folders: each is an error naming the file and the field, not a bare "stod",
 // a JSON type error, or a read outside the sweep folder.
 TEST(ReportStatistics, DamagedRecordsAreErrorsNamingTheFileAndField) {

@@ -243,6 +243,18 @@ double coverageAt(const ReportRun& run, double time_s) {
   return c;
 }
 
+double predictedShareOfUnknown(const ReportRun& run, double time_s) {
+  const auto map = run.series.find("predicted_unmeasured");
+  if (map == run.series.end()) return kNaN;
+  const auto s = map->second.find("observed_fraction");
+  if (s == map->second.end()) return kNaN;
+  double v = kNaN;
+  for (const auto& [t, x] : s->second) {
+    if (t <= time_s + 1e-9) v = x;
+  }
+  return v;
+}
+
 std::vector<GroupStats> groupStatistics(const std::vector<ReportRun>& runs) {
   const double longest = longestRun(runs);
   std::vector<std::string> order;
@@ -663,6 +675,43 @@ std::string writeReport(const std::filesystem::path& sweep_dir, const std::files
          << fixed(100.0 * t.completion_share_sum / n, 1) << " % | " << share(t.same) << " | "
          << share(t.same_start) << " | " << share(t.other) << " | " << share(t.would_not_fly)
          << " |\n";
+    }
+  }
+
+  // What the completion could see: how much of the unknown space had a prediction over time.
+  // The scx gain (unknown weight 0, SC-Explorer's configuration) values nothing else.
+  {
+    const std::vector<double> fractions = {1.0 / 30, 1.0 / 15, 1.0 / 6, 1.0 / 3, 2.0 / 3, 1.0};
+    std::ostringstream rows;
+    for (const GroupStats& g : groups) {
+      std::vector<MeanCi> at;
+      bool any = false;
+      for (double f : fractions) {
+        std::vector<double> v;
+        for (const ReportRun* r : by[g.group]) {
+          const double x = predictedShareOfUnknown(*r, f * longest);
+          if (std::isfinite(x)) v.push_back(x);
+        }
+        any |= !v.empty();
+        at.push_back(meanConfidence95(v));
+      }
+      if (!any) continue;
+      rows << "| " << g.group << " | " << at.front().n;
+      for (const MeanCi& m : at) rows << " | " << meanCi(m, 1, 100) << (m.n ? " %" : "");
+      rows << " |\n";
+    }
+    if (!rows.str().empty()) {
+      md << "\n## What the completion could see (predicted share of the unknown)\n\nPer run, at "
+            "its last evaluation at or before each time: the share of the measured map's unknown "
+            "explorable voxels that the predicted map covers (metrics.csv, `predicted_unmeasured` "
+            "rows, observed fraction); mean ± 95 % over the runs (runs: those with a sample at the "
+            "first time). With the `scx` gain's unknown weight 0 (SC-Explorer's configuration, "
+            "DESIGN.md's default) this is all of the unknown space the gain can value; the rest "
+            "is worth nothing to it.\n\n| group | runs";
+      for (double f : fractions) md << " | at " << fixed(f * longest, 0) << " s";
+      md << " |\n|---|---";
+      for (size_t k = 0; k < fractions.size(); ++k) md << "|---";
+      md << "|\n" << rows.str();
     }
   }
 

@@ -84,6 +84,11 @@ double timeToCoverage(const ReportRun& run, double fraction);
 double longestRun(const std::vector<ReportRun>& runs);
 /// The run's coverage at the last sample at or before `time_s` (NaN if none).
 double coverageAt(const ReportRun& run, double time_s);
+/// The share of the measured map's unknown explorable space that the predicted map covers, at
+/// the run's last evaluation at or before `time_s`: metrics.csv's `predicted_unmeasured`
+/// observed fraction (NaN for a run without a completion, or before its first evaluation). With
+/// the `scx` gain's unknown weight 0 this is all of the unknown space the gain can value.
+double predictedShareOfUnknown(const ReportRun& run, double time_s);
 
 /// One metric of a paired comparison: per pair (same variant, scene and seed) the group's value
 /// minus the baseline's, over the pairs where both are finite.
