@@ -222,21 +222,25 @@ TEST(Experiment, AComparisonIsDeclaredAgainstOneOfItsGroupsAtTimesWithinTheEpiso
             std::string::npos);
 }
 
+// A complete record with `config_yaml` (the files `foresight explore` leaves that
+// scripts/export_study.sh keeps).
+void writeRecord(const std::filesystem::path& d, const std::string& config_yaml) {
+  std::filesystem::create_directories(d);
+  writeFileAtomic(d / "config.yaml", config_yaml);
+  writeFileAtomic(d / "summary.json", R"({"outcome": "completed", "coverage_over_time": []})");
+  writeFileAtomic(d / "timing.json", R"({"total_s": 1.0})");
+  writeFileAtomic(d / "metrics.csv", "time_s,map,coverage\n0.000,measured,0.1\n");
+  writeFileAtomic(d / "decisions.csv", "time_s,kind\n");
+  writeFileAtomic(d / "collisions.csv", "time_s,object\n");
+}
+
 TEST(SweepRecord, AResumedSweepKeepsOnlyRecordsWhoseEveryKeptFileIsWhole) {
   // Before, a record counted as done on its config.yaml and summary.json alone: one missing
   // metrics.csv (pruned or copied by hand) was never repaired, and report read it as empty.
   test::TempDir tmp;
   const std::filesystem::path d = tmp.path() / "episode";
   const std::string config = "seed: 1\n";
-  auto write = [&] {
-    std::filesystem::create_directories(d);
-    writeFileAtomic(d / "config.yaml", config);
-    writeFileAtomic(d / "summary.json", R"({"outcome": "completed", "coverage_over_time": []})");
-    writeFileAtomic(d / "timing.json", R"({"total_s": 1.0})");
-    writeFileAtomic(d / "metrics.csv", "time_s,map,coverage\n0.000,measured,0.1\n");
-    writeFileAtomic(d / "decisions.csv", "time_s,kind\n");
-    writeFileAtomic(d / "collisions.csv", "time_s,object\n");
-  };
+  auto write = [&] { writeRecord(d, config); };
   write();
   EXPECT_TRUE(validEpisodeRecord(d, config));
   EXPECT_FALSE(validEpisodeRecord(d, "seed: 2\n")) << "another episode's config";
@@ -257,17 +261,6 @@ TEST(SweepRecord, AResumedSweepKeepsOnlyRecordsWhoseEveryKeptFileIsWhole) {
   write();
   std::filesystem::remove(d / "trajectory.csv");
   EXPECT_TRUE(validEpisodeRecord(d, config)) << "trajectories are not kept by committed studies";
-}
-
-// A complete record for `e` (what `foresight explore` leaves and export_study.sh keeps).
-void writeRecord(const std::filesystem::path& d, const std::string& config_yaml) {
-  std::filesystem::create_directories(d);
-  writeFileAtomic(d / "config.yaml", config_yaml);
-  writeFileAtomic(d / "summary.json", R"({"outcome": "completed", "coverage_over_time": []})");
-  writeFileAtomic(d / "timing.json", R"({"total_s": 1.0})");
-  writeFileAtomic(d / "metrics.csv", "time_s,map,coverage\n0.000,measured,0.1\n");
-  writeFileAtomic(d / "decisions.csv", "time_s,kind\n");
-  writeFileAtomic(d / "collisions.csv", "time_s,object\n");
 }
 
 // A checkout's experiment file at <root>/config/experiments/study.yaml naming its network as
