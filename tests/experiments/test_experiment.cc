@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "foresight/common/atomic_file.h"
@@ -353,6 +354,95 @@ TEST(SweepRecord, ARecordForAnotherConfigIsMovedAsideNotDeleted) {
   runSweep(spec, out, 1, tmp.path() / "no-such-foresight", [](const std::string&) {});
   EXPECT_EQ(readFile(out / "superseded" / eps[0].id / "config.yaml"), "seed: 1\n");
   EXPECT_EQ(readFile(out / "superseded" / (eps[0].id + ".2") / "config.yaml"), "seed: 2\n");
+}
+
+TEST(SweepRecord, OnlyTheSelectedEpisodesRunAndTheOthersAreLeftAsTheyWere) {
+  // `sweep --only`: a study's cheap variants first (an ablation file interleaves a ~45 min
+  // PALNet episode with every pair otherwise), the rest by a later call on the same folder.
+  test::TempDir tmp;
+  const auto file = tmp.path() / "abl.yaml";
+  writeFileAtomic(file, "name: abl\napproaches: [conservative]\ngain_sets: [ssc, scx]\n"
+                        "config:\n  ssc: {model: unet2d, weights: net.pt}\n"
+                        "variants:\n  - {name: cheap, config: {ssc: {rate_hz: 1}}}\n"
+                        "  - {name: dear, config: {ssc: {rate_hz: 2}}}\n"
+                        "scenes:\n  - {preset: apartment, seed: 4}\nseeds: [1, 2]\nduration_s: 30\n");
+  const ExperimentSpec spec = loadExperiment(file);
+  const auto eps = expandExperiment(spec);
+  ASSERT_EQ(eps.size(), 8u);
+  const auto out = tmp.path() / "sweep";
+  auto id = [&](const std::string& gain, const std::string& variant, uint64_t seed) {
+    for (const SweepEpisode& e : eps) {
+      if (e.gain_set == gain && e.variant == variant && e.seed == seed) return e.id;
+    }
+    ADD_FAILURE() << "no episode " << gain << " " << variant << " " << seed;
+    return std::string();
+  };
+  auto yaml = [&](const std::string& episode) {
+    for (const SweepEpisode& e : eps) {
+      if (e.id == episode) return configToYaml(e.config);
+    }
+    return std::string();
+  };
+  const std::string done = id("ssc", "cheap", 1);
+  writeRecord(out / "episodes" / done, yaml(done));
+  // A broken folder of an episode left out: the selection does not touch it.
+  std::filesystem::create_directories(out / "episodes" / id("scx", "dear", 2));
+  writeFileAtomic(out / "episodes" / id("scx", "dear", 2) / "log.txt", "cut short\n");
+
+  const EpisodeSelection cheap = parseEpisodeSelection(spec, {"variant=cheap"});
+  const SweepPreview p = previewSweep(spec, out, cheap);
+  EXPECT_EQ(p.summary.skipped, 1);
+  EXPECT_EQ(p.to_run, (std::vector<std::string>{id("scx", "cheap", 1), id("ssc", "cheap", 2),
+                                                id("scx", "cheap", 2)}));
+  EXPECT_EQ(p.unselected.size(), 4u);
+
+  std::vector<std::string> lines;
+  const SweepSummary s = runSweep(spec, out, 1, tmp.path() / "no-such-foresight",
+                                  [&](const std::string& l) { lines.push_back(l); }, cheap);
+  EXPECT_EQ(s.skipped, 1);
+  EXPECT_EQ(s.failed, 3) << "no executable: the three selected runs fail";
+  EXPECT_EQ(s.unselected, 4);
+  std::string all;
+  for (const auto& l : lines) all += l + "\n";
+  EXPECT_NE(all.find("1 of 8 episodes already have valid records; 3 to run, 4 more not selected (--only)"),
+            std::string::npos) << all;
+  EXPECT_NE(all.find("4/8 (3 failed, 0 running, 4 not selected)"), std::string::npos) << all;
+  EXPECT_EQ(readFile(out / "episodes" / id("scx", "dear", 2) / "log.txt"), "cut short\n");
+  const auto manifest = nlohmann::json::parse(readFile(out / "sweep.json"));
+  EXPECT_EQ(manifest.at("only"), nlohmann::json::array({"variant=cheap"}));
+  for (const auto& e : manifest.at("episodes")) {
+    const std::string episode = e.at("id");
+    const bool ran = e.at("variant") == "cheap" && episode != done;
+    EXPECT_EQ(e.at("runs").get<int>(), ran ? 1 : 0) << episode;
+    EXPECT_EQ(e.at("status").get<std::string>(), ran ? "failed" : episode == done ? "done" : "pending")
+        << episode;
+  }
+
+  // Fields combine; values of one field are alternatives.
+  const EpisodeSelection both = parseEpisodeSelection(
+      spec, {"variant=dear", "seed=2", "group=conservative+scx", "group=conservative+ssc"});
+  EXPECT_EQ(previewSweep(spec, out, both).to_run,
+            (std::vector<std::string>{id("ssc", "dear", 2), id("scx", "dear", 2)}));
+  // Without a selection every episode without a valid record runs again.
+  EXPECT_EQ(previewSweep(spec, out).to_run.size(), 7u);
+
+  auto error = [&](const std::vector<std::string>& terms) {
+    try {
+      parseEpisodeSelection(spec, terms);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error({"variant=palnet"}).find("--only 'variant=palnet': " + file.string() +
+                                           " has no variant 'palnet'; its variants: cheap, dear"),
+            std::string::npos) << error({"variant=palnet"});
+  EXPECT_NE(error({"colour=red"}).find("expected FIELD=VALUE with FIELD one of variant, group, scene, seed"),
+            std::string::npos);
+  EXPECT_NE(error({"seed"}).find("--only 'seed'"), std::string::npos);
+  EXPECT_NE(error({"seed="}).find("--only 'seed='"), std::string::npos);
+  EXPECT_NE(error({"scene=apartment_5"}).find("its scenes: apartment_4"), std::string::npos)
+      << error({"scene=apartment_5"});
 }
 
 TEST(SweepRecord, ACorruptedManifestIsAnErrorNotAReset) {

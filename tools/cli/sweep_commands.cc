@@ -23,6 +23,7 @@ void registerSweepCommands(CLI::App& app, Action* run) {
     auto status = std::make_shared<bool>(false);
     auto poll = std::make_shared<double>(5.0);
     auto dry_run = std::make_shared<bool>(false);
+    auto only = std::make_shared<std::vector<std::string>>();
     auto slurm = std::make_shared<SlurmOptions>();
     cmd->add_option("experiment", *experiment, "experiment file (config/experiments/*.yaml)")
         ->required();
@@ -37,6 +38,12 @@ void registerSweepCommands(CLI::App& app, Action* run) {
     cmd->add_flag("--dry-run", *dry_run,
                   "say which episodes have valid records and which would run (and in what order), "
                   "from the folder alone; run, submit and write nothing");
+    cmd->add_option("--only", *only,
+                    "run only these episodes, FIELD=VALUE with FIELD variant, group "
+                    "(APPROACH+GAIN_SET), scene or seed; repeat it: values of one field are "
+                    "alternatives, fields combine (--only variant=a --only seed=1); the others "
+                    "keep their records and state for a later run")
+        ->allow_extra_args(false);
     auto* g = cmd->add_option_group("slurm", "with --backend slurm (over the experiment's slurm: section)");
     auto* wait_opt = g->add_flag("--wait", *wait, "follow the array until every task has ended");
     auto* status_opt = g->add_flag("--status", *status, "refresh sweep.json from Slurm; submit nothing");
@@ -69,15 +76,21 @@ void registerSweepCommands(CLI::App& app, Action* run) {
       }
       *run = [=] {
         const ExperimentSpec spec = loadExperiment(*experiment);
+        const EpisodeSelection selection = parseEpisodeSelection(spec, *only);
         if (*dry_run) {
-          const SweepPreview p = previewSweep(spec, *out);
+          const SweepPreview p = previewSweep(spec, *out, selection);
           for (const std::filesystem::path& from : p.other_checkouts) {
             std::printf("records written from another checkout (%s) are read with their file "
                         "paths as under %s\n",
                         from.string().c_str(), spec.file.parent_path().string().c_str());
           }
-          std::printf("%d of %d episodes have valid records; %zu would run%s\n", p.summary.skipped,
-                      p.summary.total, p.to_run.size(), p.to_run.empty() ? "" : ", in this order:");
+          const std::string unselected =
+              p.unselected.empty() ? ""
+                                   : " (" + std::to_string(p.unselected.size()) +
+                                         " more without a valid record not selected by --only)";
+          std::printf("%d of %d episodes have valid records; %zu would run%s%s\n", p.summary.skipped,
+                      p.summary.total, p.to_run.size(), unselected.c_str(),
+                      p.to_run.empty() ? "" : ", in this order:");
           for (const std::string& id : p.to_run) std::printf("  %s\n", id.c_str());
           if (!p.superseded.empty()) {
             std::printf("%zu of them hold complete records for another config, which would be "
@@ -103,6 +116,7 @@ void registerSweepCommands(CLI::App& app, Action* run) {
           request.wait = *wait;
           request.status_only = *status;
           request.poll_s = *poll;
+          request.only = selection;
           const SweepSummary s = runSlurmSweep(spec, *out, self, request, print);
           std::printf("%s%d episodes: %d done, %d failed, %d running, %d queued; manifest %s/sweep.json\n",
                       tty ? "\n" : "", s.total, s.done, s.failed, s.running, s.queued, out->c_str());
@@ -120,9 +134,11 @@ void registerSweepCommands(CLI::App& app, Action* run) {
           }
           return;
         }
-        const SweepSummary s = runSweep(spec, *out, *jobs, self, print);
-        std::printf("%s%d episodes: %d done (%d already), %d failed; manifest %s/sweep.json\n",
-                    tty ? "\n" : "", s.total, s.done, s.skipped, s.failed, out->c_str());
+        const SweepSummary s = runSweep(spec, *out, *jobs, self, print, selection);
+        std::printf("%s%d episodes: %d done (%d already), %d failed%s; manifest %s/sweep.json\n",
+                    tty ? "\n" : "", s.total, s.done, s.skipped, s.failed,
+                    s.unselected > 0 ? (", " + std::to_string(s.unselected) + " not selected").c_str() : "",
+                    out->c_str());
         if (s.failed > 0) {
           throw std::runtime_error(std::to_string(s.failed) +
                                    " episodes failed (see their log.txt); rerun to retry them");

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iterator>
 #include <map>
+#include <stdexcept>
 #include <tuple>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -103,11 +105,73 @@ bool validEpisodeRecord(const std::filesystem::path& dir, const std::string& con
   return completeRecordFiles(dir);
 }
 
+namespace {
+
+// An episode's value of a selection field.
+std::string selectionValue(const SweepEpisode& e, const std::string& field) {
+  if (field == "variant") return e.variant;
+  if (field == "group") return e.approach + "+" + e.gain_set;
+  if (field == "scene") return e.scene;
+  return std::to_string(e.seed);  // "seed"
+}
+
+constexpr const char* kSelectionFields[] = {"variant", "group", "scene", "seed"};
+
+}  // namespace
+
+bool EpisodeSelection::selects(const SweepEpisode& e) const {
+  for (const auto& [field, accepted] : values) {
+    if (std::find(accepted.begin(), accepted.end(), selectionValue(e, field)) == accepted.end()) {
+      return false;
+    }
+  }
+  return true;
+}
+
+EpisodeSelection parseEpisodeSelection(const ExperimentSpec& spec,
+                                       const std::vector<std::string>& terms) {
+  EpisodeSelection selection;
+  if (terms.empty()) return selection;
+  const std::vector<SweepEpisode> episodes = expandExperiment(spec);
+  for (const std::string& term : terms) {
+    const size_t eq = term.find('=');
+    const std::string field = term.substr(0, eq);
+    const std::string value = eq == std::string::npos ? "" : term.substr(eq + 1);
+    const bool known_field = std::find_if(std::begin(kSelectionFields), std::end(kSelectionFields),
+                                          [&](const char* f) { return field == f; }) !=
+                             std::end(kSelectionFields);
+    if (eq == std::string::npos || !known_field || value.empty()) {
+      throw std::invalid_argument("--only '" + term +
+                                  "': expected FIELD=VALUE with FIELD one of variant, group, "
+                                  "scene, seed");
+    }
+    std::vector<std::string> allowed;  // the experiment's values of the field, in its order
+    for (const SweepEpisode& e : episodes) {
+      const std::string v = selectionValue(e, field);
+      if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) allowed.push_back(v);
+    }
+    if (std::find(allowed.begin(), allowed.end(), value) == allowed.end()) {
+      std::string list;
+      for (const std::string& v : allowed) list += (list.empty() ? "" : ", ") + v;
+      throw std::invalid_argument("--only '" + term + "': " + spec.file.string() + " has no " +
+                                  field + " '" + value + "'; its " + field + "s: " + list);
+    }
+    std::vector<std::string>& accepted = selection.values[field];
+    if (std::find(accepted.begin(), accepted.end(), value) == accepted.end()) {
+      accepted.push_back(value);
+    }
+    selection.terms.push_back(term);
+  }
+  return selection;
+}
+
 namespace sweep_detail {
 
-SweepPlan planSweep(const ExperimentSpec& spec, const std::filesystem::path& out_dir, bool dry) {
+SweepPlan planSweep(const ExperimentSpec& spec, const std::filesystem::path& out_dir, bool dry,
+                    const EpisodeSelection& only) {
   SweepPlan plan;
   plan.out_dir = out_dir;
+  plan.only_terms = only.terms;
   plan.episodes = expandExperiment(spec);
   // What earlier invocations on this folder recorded. A manifest that exists but does not
   // parse is an error: reading on would silently reset every count.
@@ -175,8 +239,12 @@ SweepPlan planSweep(const ExperimentSpec& spec, const std::filesystem::path& out
       ++summary.skipped;
     } else {
       if (st.status == "done") st.status = "pending";  // its record went away or broke
-      plan.pending.push_back(i);
-      if (completeRecordFiles(dir)) plan.superseded.push_back(i);
+      if (!only.selects(e)) {
+        plan.unselected.push_back(i);  // keeps its state; a later call without --only runs it
+      } else {
+        plan.pending.push_back(i);
+        if (completeRecordFiles(dir)) plan.superseded.push_back(i);
+      }
     }
     summary.episodes.push_back(st);
   }
@@ -191,6 +259,7 @@ SweepPlan planSweep(const ExperimentSpec& spec, const std::filesystem::path& out
   };
   std::stable_sort(plan.pending.begin(), plan.pending.end(),
                    [&](size_t a, size_t b) { return key(a) < key(b); });
+  summary.unselected = int(plan.unselected.size());
   return plan;
 }
 
@@ -239,6 +308,10 @@ void writeManifest(const ExperimentSpec& spec, const SweepPlan& plan, const std:
   }
   j["backend"] = backend;
   if (backend == "local") j["jobs"] = jobs;
+  if (!plan.only_terms.empty()) {
+    j["only"] = plan.only_terms;  // this call's selection (sweep --only)
+    j["unselected"] = summary.unselected;
+  }
   j["total"] = summary.total;
   j["done"] = summary.done;
   j["failed"] = summary.failed;
@@ -284,8 +357,10 @@ std::string progressLine(const SweepSummary& s, size_t running, const std::strin
   std::ostringstream line;
   line << "[" << std::string(size_t(filled), '#') << std::string(size_t(width - filled), '-')
        << "] " << finished << "/" << total << " (" << s.failed << " failed, " << running
-       << " running" << extra << "), " << formatDuration(elapsed_s) << " elapsed";
-  const int left = total - finished;
+       << " running" << extra;
+  if (s.unselected > 0) line << ", " << s.unselected << " not selected";
+  line << "), " << formatDuration(elapsed_s) << " elapsed";
+  const int left = total - finished - s.unselected;
   if (finished_now > 0 && left > 0) {
     line << ", ETA " << formatDuration(elapsed_s / finished_now * left);
   }
@@ -298,9 +373,10 @@ using namespace sweep_detail;
 
 SweepSummary runSweep(const ExperimentSpec& spec, const std::filesystem::path& out_dir, int jobs,
                       const std::filesystem::path& foresight_exe,
-                      const std::function<void(const std::string&)>& progress) {
+                      const std::function<void(const std::string&)>& progress,
+                      const EpisodeSelection& only) {
   if (jobs < 1) throw std::invalid_argument("--jobs: must be at least 1");
-  SweepPlan plan = planSweep(spec, out_dir);
+  SweepPlan plan = planSweep(spec, out_dir, /*dry=*/false, only);
   SweepSummary& summary = plan.summary;
   // Two back ends writing one folder would run an episode twice and interleave its record.
   if (plan.previous_backend == "slurm") {
@@ -331,10 +407,13 @@ SweepSummary runSweep(const ExperimentSpec& spec, const std::filesystem::path& o
   if (progress) {
     for (const std::string& note : planNotes(plan)) progress(note);
   }
-  if (summary.skipped > 0 && progress) {
+  if ((summary.skipped > 0 || summary.unselected > 0) && progress) {
     progress(std::to_string(summary.skipped) + " of " + std::to_string(summary.total) +
              " episodes already have valid records; " + std::to_string(plan.pending.size()) +
-             " to run");
+             " to run" +
+             (summary.unselected > 0 ? ", " + std::to_string(summary.unselected) +
+                                           " more not selected (--only)"
+                                     : std::string()));
   }
   report();
 
@@ -388,12 +467,14 @@ SweepSummary runSweep(const ExperimentSpec& spec, const std::filesystem::path& o
   return summary;
 }
 
-SweepPreview previewSweep(const ExperimentSpec& spec, const std::filesystem::path& out_dir) {
-  const SweepPlan plan = planSweep(spec, out_dir, /*dry=*/true);
+SweepPreview previewSweep(const ExperimentSpec& spec, const std::filesystem::path& out_dir,
+                          const EpisodeSelection& only) {
+  const SweepPlan plan = planSweep(spec, out_dir, /*dry=*/true, only);
   SweepPreview p;
   p.summary = plan.summary;
   for (size_t i : plan.pending) p.to_run.push_back(plan.episodes[i].id);
   for (size_t i : plan.superseded) p.superseded.push_back(plan.episodes[i].id);
+  for (size_t i : plan.unselected) p.unselected.push_back(plan.episodes[i].id);
   for (const RecordPathRebase& r : plan.rebases) p.other_checkouts.push_back(r.from);
   return p;
 }

@@ -25,13 +25,17 @@ struct SweepPlan {
   std::vector<std::string> earlier_experiment_files;
   /// Pending episodes whose folder holds a complete record for another config.
   std::vector<size_t> superseded;
+  /// Episodes without a valid record that the selection leaves out (not in `pending`).
+  std::vector<size_t> unselected;
+  std::vector<std::string> only_terms;  ///< the selection, as given (kept in sweep.json)
 };
 
 /// Reads the experiment's episodes and the folder: a valid record is done; every other episode
 /// keeps what the last manifest said of it (runs; status, reason and Slurm task for the slurm
-/// back end). Unless `dry`, creates out_dir/episodes and copies the experiment file in.
+/// back end). Only episodes that `only` selects are pending; the others without a valid record
+/// are `unselected`. Unless `dry`, creates out_dir/episodes and copies the experiment file in.
 SweepPlan planSweep(const ExperimentSpec& spec, const std::filesystem::path& out_dir,
-                    bool dry = false);
+                    bool dry = false, const EpisodeSelection& only = {});
 
 /// Writes the episode's config for a fresh run into an emptied folder: a broken record is
 /// removed; a complete one (written for another config) is moved to
@@ -49,7 +53,8 @@ std::string lastLine(const std::filesystem::path& log);
 void writeManifest(const ExperimentSpec& spec, const SweepPlan& plan, const std::string& backend,
                    int jobs);
 
-/// "[#####-----] 3/8 (1 failed, 2 running), 4m elapsed, ETA 9m" (`extra`: after "running").
+/// "[#####-----] 3/8 (1 failed, 2 running), 4m elapsed, ETA 9m" (`extra`: after "running"; with
+/// episodes not selected, ", N not selected" after it, and the ETA counts the selected only).
 std::string progressLine(const SweepSummary& s, size_t running, const std::string& extra,
                          double elapsed_s, int finished_now);
 

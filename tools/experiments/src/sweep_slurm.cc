@@ -95,6 +95,14 @@ void refresh(SweepPlan& plan) {
     if (st.status == "queued") ++summary.queued;
     if (st.status == "running") ++summary.running;
   }
+  // Left out by --only and not counted above (an earlier call's failure or live task is).
+  summary.unselected = 0;
+  for (size_t i : plan.unselected) {
+    const std::string& status = summary.episodes[i].status;
+    if (status != "done" && status != "failed" && status != "queued" && status != "running") {
+      ++summary.unselected;
+    }
+  }
 }
 
 std::string liveArrays(const SweepSummary& s) {
@@ -176,7 +184,7 @@ SweepSummary runSlurmSweep(const ExperimentSpec& spec, const std::filesystem::pa
   options.validate("command line / " + spec.file.string());
   // Array tasks run elsewhere, in another working directory: absolute paths only.
   const std::filesystem::path out_dir = std::filesystem::absolute(out_dir_arg);
-  SweepPlan plan = planSweep(spec, out_dir);
+  SweepPlan plan = planSweep(spec, out_dir, /*dry=*/false, request.only);
   if (progress && !request.status_only) {
     for (const std::string& note : planNotes(plan)) progress(note);
   }
@@ -220,12 +228,22 @@ SweepSummary runSlurmSweep(const ExperimentSpec& spec, const std::filesystem::pa
       if (summary.episodes[i].status != "done") to_submit.push_back(i);
     }
     if (to_submit.empty()) {
-      if (progress) progress("all " + std::to_string(summary.total) + " episodes have valid records; nothing to submit");
+      if (progress) {
+        progress(summary.unselected > 0
+                     ? "every selected episode has a valid record (" +
+                           std::to_string(summary.unselected) +
+                           " more not selected by --only); nothing to submit"
+                     : "all " + std::to_string(summary.total) +
+                           " episodes have valid records; nothing to submit");
+      }
     } else {
       if (progress && summary.done > 0) {
         progress(std::to_string(summary.done) + " of " + std::to_string(summary.total) +
                  " episodes already have valid records; " + std::to_string(to_submit.size()) +
-                 " to submit");
+                 " to submit" +
+                 (summary.unselected > 0 ? ", " + std::to_string(summary.unselected) +
+                                               " more not selected (--only)"
+                                         : std::string()));
       }
       try {
         summary.submitted_job = submit(spec, plan, to_submit, foresight_exe, options);

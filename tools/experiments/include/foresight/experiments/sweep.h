@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -30,9 +31,29 @@ struct SweepEpisodeStatus {
 struct SweepSummary {
   int total = 0, done = 0, failed = 0, skipped = 0;
   int queued = 0, running = 0;  ///< slurm back end: tasks Slurm still holds
+  /// Episodes without a valid record that this call leaves alone: not selected by `--only`.
+  int unselected = 0;
   std::string submitted_job;    ///< slurm back end: the array job this call submitted, if any
   std::vector<SweepEpisodeStatus> episodes;
 };
+
+/// Which of an experiment's episodes a sweep call runs (`sweep --only FIELD=VALUE`, repeated):
+/// an episode is selected when, for every field named, its value is one of those given for it
+/// (values of one field: any of them; several fields: all of them). Episodes left out keep their
+/// records and state and are run by a later call without the selection. Empty: every episode.
+struct EpisodeSelection {
+  std::vector<std::string> terms;                          ///< as given, for the manifest
+  std::map<std::string, std::vector<std::string>> values;  ///< field -> accepted values
+  bool empty() const { return values.empty(); }
+  bool selects(const SweepEpisode& e) const;
+};
+
+/// Parses FIELD=VALUE terms. Fields: `variant` (its name; `default` without variants), `group`
+/// (APPROACH+GAIN_SET, as the report names groups), `scene` (PRESET_SEED, or the scene folder's
+/// name, as in episode ids) and `seed`. A field or value the experiment does not have is a
+/// std::invalid_argument naming the term and what is allowed.
+EpisodeSelection parseEpisodeSelection(const ExperimentSpec& spec,
+                                       const std::vector<std::string>& terms);
 
 /// A sweep folder written from another checkout (a study's results committed or copied, then
 /// resumed from a clone elsewhere): its records name files (weights, scene meshes) by absolute
@@ -59,19 +80,24 @@ struct SweepPreview {
   /// Episodes whose folder holds a complete record for another config: moved to
   /// `superseded/<id>` before they are run again, never deleted.
   std::vector<std::string> superseded;
+  /// Episodes without a valid record that the selection leaves out.
+  std::vector<std::string> unselected;
   /// The other checkouts' experiment directories the folder's records may come from.
   std::vector<std::filesystem::path> other_checkouts;
 };
-SweepPreview previewSweep(const ExperimentSpec& spec, const std::filesystem::path& out_dir);
+SweepPreview previewSweep(const ExperimentSpec& spec, const std::filesystem::path& out_dir,
+                          const EpisodeSelection& only = {});
 
 /// Runs the sweep into `out_dir` (episodes/<id>/ with the record and log.txt, sweep.json,
 /// experiment.yaml) with `jobs` worker processes of the executable `foresight_exe`. Episodes
 /// with a valid record are skipped; the others are (re)run. `progress` gets a progress line
 /// (done / failed / running, elapsed, ETA) after every change.
-/// The local back end refuses a folder whose manifest has episodes queued or running on Slurm.
+/// With a selection (`only`), only the selected episodes run. The local back end refuses a
+/// folder whose manifest has episodes queued or running on Slurm.
 SweepSummary runSweep(const ExperimentSpec& spec, const std::filesystem::path& out_dir, int jobs,
                       const std::filesystem::path& foresight_exe,
-                      const std::function<void(const std::string&)>& progress);
+                      const std::function<void(const std::string&)>& progress,
+                      const EpisodeSelection& only = {});
 
 /// What `foresight sweep --backend slurm` is asked to do.
 struct SlurmSweepRequest {
@@ -79,6 +105,7 @@ struct SlurmSweepRequest {
   bool wait = false;      ///< follow the array until every task has ended
   bool status_only = false;  ///< refresh sweep.json from Slurm; submit nothing
   double poll_s = 5;      ///< seconds between refreshes while following
+  EpisodeSelection only;  ///< submit only these episodes (`--only`)
 };
 
 /// The slurm back end. Refreshes every episode's state from Slurm (scontrol, sacct) and the
