@@ -304,6 +304,59 @@ TEST(ReportStatistics, DamagedRecordsAreErrorsNamingTheFileAndField) {
             std::string::npos) << error();
 }
 
+TEST(ReportStatistics, ThePairedAreaIsBrokenDownByScene) {
+  // A pooled improvement can come from one scene: per scene, the relative change of the mean
+  // AUC and the pairs ahead / behind. Constant curves: a run's AUC is its coverage.
+  test::TempDir tmp;
+  const auto& d = tmp.path();
+  std::string entries;
+  auto run = [&](const std::string& id, const std::string& approach, const std::string& scene,
+                 int seed, double coverage) {
+    writeRun(d / "episodes" / id, {coverage, coverage, coverage}, 0, 10);
+    entries += std::string(entries.empty() ? "" : ",") + "{\"id\": \"" + id +
+               "\", \"approach\": \"" + approach +
+               "\", \"gain_set\": \"scx\", \"variant\": \"default\", \"scene\": \"" + scene +
+               "\", \"seed\": " + std::to_string(seed) + ", \"status\": \"done\", \"folder\": "
+               "\"episodes/" + id + "\"}";
+  };
+  // flat_1: baseline 0.5, 0.4; group 0.6, 0.5 (both ahead). flat_2: baseline 0.5, 0.3; group
+  // 0.4 (behind), 0.3 (a tie).
+  run("a1", "conventional", "flat_1", 1, 0.5);
+  run("b1", "conservative", "flat_1", 1, 0.6);
+  run("a2", "conventional", "flat_1", 2, 0.4);
+  run("b2", "conservative", "flat_1", 2, 0.5);
+  run("a3", "conventional", "flat_2", 1, 0.5);
+  run("b3", "conservative", "flat_2", 1, 0.4);
+  run("a4", "conventional", "flat_2", 2, 0.3);
+  run("b4", "conservative", "flat_2", 2, 0.3);
+  writeFileAtomic(d / "sweep.json",
+                  "{\"comparison\": {\"baseline\": {\"approach\": \"conventional\", "
+                  "\"gain_set\": \"scx\"}, \"times_s\": [30], \"resamples\": 200, "
+                  "\"seed\": 1}, \"episodes\": [" + entries + "]}\n");
+  const std::vector<PairedComparison> p = pairedStatistics(loadSweepRuns(d), loadComparison(d));
+  ASSERT_EQ(p.size(), 1u);
+  ASSERT_EQ(p[0].by_scene.size(), 2u);
+  const auto& s1 = p[0].by_scene[0];
+  const auto& s2 = p[0].by_scene[1];
+  EXPECT_EQ(s1.scene, "flat_1");
+  EXPECT_EQ(s1.pairs, 2);
+  EXPECT_NEAR(s1.baseline_mean, 0.45, 1e-9);
+  EXPECT_NEAR(s1.group_mean, 0.55, 1e-9);
+  EXPECT_NEAR(s1.relative_pct, 100.0 * (0.55 / 0.45 - 1.0), 1e-6);
+  EXPECT_EQ(s1.ahead, 2);
+  EXPECT_EQ(s1.behind, 0);
+  EXPECT_EQ(s2.scene, "flat_2");
+  EXPECT_NEAR(s2.relative_pct, 100.0 * (0.35 / 0.4 - 1.0), 1e-6);
+  EXPECT_EQ(s2.ahead, 0);
+  EXPECT_EQ(s2.behind, 1) << "a tie is neither";
+  const std::string md = writeReport(d, d / "report");
+  EXPECT_NE(md.find("| flat_1 | 2 | 0.4500 | 0.5500 | +22.2 % | 2 / 0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| flat_2 | 2 | 0.4000 | 0.3500 | -12.5 % | 0 / 1 |"), std::string::npos) << md;
+  const std::string csv = readFile(d / "report" / "paired_by_scene.csv");
+  EXPECT_NE(csv.find("conservative+scx,conventional+scx,all,flat_1,2,0.450000,0.550000,22.222222,2,0\n"),
+            std::string::npos) << csv;
+}
+
 TEST(ReportStatistics, PairedComparisonAgainstTheDeclaredBaseline) {
   test::TempDir tmp;
   const auto& d = tmp.path();

@@ -541,6 +541,26 @@ std::vector<PairedComparison> pairedStatistics(const std::vector<ReportRun>& run
       m.relative_high = percentile(rels, 0.975);
       pc.metrics.push_back(m);
     }
+    std::map<std::string, PairedComparison::SceneAuc> scenes;
+    for (const auto& [a, b] : ps) {
+      const auto ca = held.find({a, "measured"}), cb = held.find({b, "measured"});
+      if (ca == held.end() || cb == held.end()) continue;
+      const double va = coverageAuc(ca->second), vb = coverageAuc(cb->second);
+      if (!std::isfinite(va) || !std::isfinite(vb)) continue;
+      PairedComparison::SceneAuc& s = scenes[a->scene];
+      s.scene = a->scene;
+      ++s.pairs;
+      s.group_mean += va;  // sums until divided below
+      s.baseline_mean += vb;
+      if (va > vb) ++s.ahead;
+      if (va < vb) ++s.behind;
+    }
+    for (auto& [name, s] : scenes) {
+      s.group_mean /= s.pairs;
+      s.baseline_mean /= s.pairs;
+      s.relative_pct = s.baseline_mean != 0 ? 100.0 * (s.group_mean / s.baseline_mean - 1.0) : kNaN;
+      pc.by_scene.push_back(s);
+    }
     for (const auto& [a, b] : ps) {
       const auto ta = readTrajectory(a->dir / "trajectory.csv");
       const auto tb = readTrajectory(b->dir / "trajectory.csv");
@@ -767,6 +787,8 @@ std::string writeReport(const std::filesystem::path& sweep_dir, const std::files
        << "). Relative: change of the means (for times, % sooner). Pairs: those where both "
           "values exist (a time is missing where a run never reached that coverage). A run "
           "stopped by a collision keeps its last coverage to the end of the longest run.\n\n";
+    std::ostringstream scsv;
+    scsv << "group,baseline,subset,scene,pairs,baseline_auc,group_auc,relative_pct,ahead,behind\n";
     std::ostringstream pcsv;
     pcsv << "group,baseline,map,metric,pairs,pairs_total,baseline_mean,group_mean,diff_mean,"
             "diff_low,diff_high,relative_pct,relative_low,relative_high,subset\n";
@@ -803,9 +825,23 @@ std::string writeReport(const std::filesystem::path& sweep_dir, const std::files
              << ',' << fixed(m.relative_pct) << ',' << fixed(m.relative_low) << ','
              << fixed(m.relative_high) << ',' << pc.subset << '\n';
       }
+      if (pc.by_scene.size() > 1) {
+        md << "\nBy scene, the measured map's mean coverage (AUC): relative change of the means, "
+              "and the pairs in which the group was ahead of / behind its baseline.\n\n"
+              "| scene | pairs | baseline | group | relative | ahead / behind |\n|---|---|---|---|---|---|\n";
+        for (const PairedComparison::SceneAuc& sc : pc.by_scene) {
+          scsv << pc.group << ',' << pc.baseline << ',' << pc.subset << ',' << sc.scene << ','
+               << sc.pairs << ',' << fixed(sc.baseline_mean) << ',' << fixed(sc.group_mean) << ','
+               << fixed(sc.relative_pct) << ',' << sc.ahead << ',' << sc.behind << '\n';
+          md << "| " << sc.scene << " | " << sc.pairs << " | " << fixed(sc.baseline_mean, 4) << " | "
+             << fixed(sc.group_mean, 4) << " | " << (sc.relative_pct >= 0 ? "+" : "")
+             << fixed(sc.relative_pct, 1) << " % | " << sc.ahead << " / " << sc.behind << " |\n";
+        }
+      }
       md << "\n";
     }
     writeFileAtomic(out_dir / "paired.csv", pcsv.str());
+    writeFileAtomic(out_dir / "paired_by_scene.csv", scsv.str());
   }
 
   // Coverage over time with bands; map quality over time; collisions per group.

@@ -116,6 +116,15 @@ struct PairedComparison {
   /// Per pair, the first time the two trajectories are more than 0.1 m apart (from
   /// trajectory.csv where the records hold it; NaN where not, or never).
   std::vector<double> divergence_s;
+  /// Per scene (in name order), the measured map's mean coverage (AUC) of the pairs on it: the
+  /// relative change of the means, and in how many pairs the group's was larger (ahead) or
+  /// smaller (behind) than its baseline's — whether a pooled figure holds on every scene.
+  struct SceneAuc {
+    std::string scene;
+    int pairs = 0, ahead = 0, behind = 0;
+    double baseline_mean = 0, group_mean = 0, relative_pct = 0;
+  };
+  std::vector<SceneAuc> by_scene;
 };
 
 /// The comparison of every group with `c`'s baseline, pair by pair (DESIGN.md §7): coverage at
@@ -129,7 +138,8 @@ std::vector<PairedComparison> pairedStatistics(const std::vector<ReportRun>& run
 /// The comparison a sweep folder's sweep.json declares (not declared() if none).
 ExperimentComparison loadComparison(const std::filesystem::path& sweep_dir);
 
-/// Writes into `out_dir`: report.md, groups.csv, coverage_over_time.csv, coverage.png,
+/// Writes into `out_dir`: report.md, groups.csv, coverage_over_time.csv, (with a declared
+/// comparison) paired.csv and paired_by_scene.csv, coverage.png,
 /// map_quality.png, collisions.png and snapshots/ (median run of each group: measured and
 /// predicted maps with the path; each scene once). Returns the Markdown.
 std::string writeReport(const std::filesystem::path& sweep_dir, const std::filesystem::path& out_dir);
