@@ -1,7 +1,10 @@
 // The fusion study's parts that need no network: the scripted tour, plots and map snapshots.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <string>
 
 #include "foresight/io/map_snapshot.h"
 #include "foresight/io/plot.h"
@@ -19,6 +22,7 @@ TEST(ScriptedTour, VisitsEveryRoomWithinTheLimitsAndClearOfObstacles) {
     const Scene scene = generateHouse(g, 2);
     const GroundTruth gt = computeGroundTruth(scene, GroundTruthConfig{});
     ScriptedTourConfig cfg;
+    cfg.extra_turn_heights_m = {0.6, 2.1};  // the vertical moves keep the clearance too
     const ScriptedTour tour(scene, gt, cfg);
     EXPECT_EQ(tour.visitedRooms().size() + tour.skippedRooms().size(), scene.rooms.size());
     EXPECT_GE(tour.visitedRooms().size(), scene.rooms.size() - 1) << housePresetName(preset);
@@ -53,6 +57,85 @@ TEST(ScriptedTour, VisitsEveryRoomWithinTheLimitsAndClearOfObstacles) {
       EXPECT_LT((segs[k].motion.start() - segs[k - 1].motion.end()).norm(), 1e-9);
       EXPECT_NEAR(segs[k].t0, segs[k - 1].t0 + segs[k - 1].motion.duration(), 1e-9);
     }
+  }
+}
+
+TEST(ScriptedTour, ExtraTurnHeightsAddAFullTurnAtEachHeightThatCanBeReachedInAVisitedRoom) {
+  HouseGeneratorConfig g;
+  g.preset = HousePreset::kApartment;
+  const Scene scene = generateHouse(g, 1);
+  const GroundTruth gt = computeGroundTruth(scene, GroundTruthConfig{});
+  ScriptedTourConfig one;
+  ScriptedTourConfig three = one;
+  three.extra_turn_heights_m = {0.6, 2.1};
+  const ScriptedTour a(scene, gt, one), b(scene, gt, three);
+  ASSERT_EQ(a.visitedRooms(), b.visitedRooms());
+  // Yaw swept while holding still at each height, by brute force over the segments.
+  auto turned = [](const ScriptedTour& t, double z) {
+    double yaw = 0;
+    for (const TourSegment& s : t.segments()) {
+      const Vec3d p0 = s.motion.start(), p1 = s.motion.end();
+      if ((p1 - p0).norm() > 1e-9 || std::abs(p0.z() - z) > 1e-9) continue;
+      yaw += std::abs(std::remainder(
+          s.motion.at(s.motion.duration()).yaw_rad - s.motion.at(0).yaw_rad, 2 * M_PI));
+    }
+    return yaw;
+  };
+  // Brute force: the rooms whose centre column from the tour height to z keeps the clearance
+  // from every occupied cube.
+  const double v = gt.occupancy.voxel_size_m;
+  auto clearance = [&](const Vec3d& p) {
+    double best = 1e9;
+    const Vec3i c = voxelIndexOf(p, v);
+    for (int x = -6; x <= 6; ++x) {
+      for (int y = -6; y <= 6; ++y) {
+        for (int zz = -6; zz <= 6; ++zz) {
+          const Vec3i i = c + Vec3i(x, y, zz);
+          if (!gt.occupancy.isOccupied(i)) continue;
+          const Vec3d lo = i.cast<double>() * v, hi = lo + Vec3d::Constant(v);
+          best = std::min(best, (lo - p).cwiseMax(p - hi).cwiseMax(Vec3d::Zero()).norm());
+        }
+      }
+    }
+    return best;
+  };
+  auto reachable = [&](double z) {
+    int n = 0;
+    for (const Room& room : scene.rooms) {
+      if (std::find(a.visitedRooms().begin(), a.visitedRooms().end(), room.name) ==
+          a.visitedRooms().end()) {
+        continue;
+      }
+      const Vec3d c = room.interior.center();
+      bool clear = true;
+      for (double h = std::min(z, one.height_m); h <= std::max(z, one.height_m); h += 0.01) {
+        clear = clear && clearance(Vec3d(c.x(), c.y(), h)) >= one.clearance_m;
+      }
+      n += clear;
+    }
+    return n;
+  };
+  EXPECT_NEAR(turned(a, 0.6), 0.0, 1e-9);
+  for (double z : {0.6, 2.1}) {
+    EXPECT_GE(reachable(z), 1) << z;
+    EXPECT_NEAR(turned(b, z), reachable(z) * 2 * M_PI, 1e-6) << z;
+  }
+  EXPECT_GT(b.duration(), a.duration());
+  // Every tour ends each room's extra turns back at the tour height before it moves on.
+  for (const TourSegment& s : b.segments()) {
+    const Vec3d p0 = s.motion.start(), p1 = s.motion.end();
+    if (Vec2d(p1.x() - p0.x(), p1.y() - p0.y()).norm() > 1e-6 && p0.z() > 0.9) {
+      EXPECT_NEAR(p0.z(), one.height_m, 1e-9);
+    }
+  }
+  ScriptedTourConfig bad = one;
+  bad.extra_turn_heights_m = {1.0, 9.0};
+  try {
+    ScriptedTour(scene, gt, bad);
+    ADD_FAILURE() << "a height of 9 m was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("tour.extra_turn_heights_m[1]"), std::string::npos)
+        << e.what();
   }
 }
 

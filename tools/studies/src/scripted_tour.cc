@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <string>
 
 #include "foresight/common/check.h"
 
@@ -15,6 +16,10 @@ void ScriptedTourConfig::validate(const std::string& prefix) const {
   requireInRange(prefix + ".yaw_rate_rad_s", yaw_rate_rad_s, 0.05, 5.0);
   requireInRange(prefix + ".door_approach_m", door_approach_m, 0.1, 3.0);
   requireInRange(prefix + ".clearance_m", clearance_m, 0.0, 1.0);
+  for (size_t i = 0; i < extra_turn_heights_m.size(); ++i) {
+    requireInRange(prefix + ".extra_turn_heights_m[" + std::to_string(i) + "]",
+                   extra_turn_heights_m[i], 0.3, 5.0);
+  }
 }
 
 namespace {
@@ -101,8 +106,17 @@ ScriptedTour::ScriptedTour(const Scene& scene, const GroundTruth& gt,
     if (pathClear({centre})) {
       moveTo(centre);
       visited_.push_back(scene.rooms[size_t(r)].name);
-      // A full turn, in four quarter turns so every heading is seen.
+      // A full turn, in four quarter turns so every heading is seen; again at each further
+      // height that can be reached straight up or down, then back to the tour height.
       for (int q = 0; q < 4; ++q) push(position_, yaw_ + M_PI / 2);
+      for (const double z : config.extra_turn_heights_m) {
+        Vec3d p = centre;
+        p.z() = z;
+        if (!segmentClear(gt, centre, p, config.clearance_m)) continue;
+        moveTo(p);
+        for (int q = 0; q < 4; ++q) push(position_, yaw_ + M_PI / 2);
+        moveTo(centre);
+      }
     } else {
       skipped_.push_back(scene.rooms[size_t(r)].name + " (centre not reachable)");
     }

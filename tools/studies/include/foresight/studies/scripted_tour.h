@@ -21,6 +21,10 @@ struct ScriptedTourConfig {
   /// Every straight move keeps at least this distance from occupied ground-truth voxels; rooms
   /// that cannot be reached that way are skipped (and listed).
   double clearance_m = 0.25;
+  /// Heights of further full turns at every room centre, after the one at `height_m` (the
+  /// camera has no gimbal: from one height it misses the floor and ceiling near the walls).
+  /// A height whose vertical move is not clear of occupied voxels is left out for that room.
+  std::vector<double> extra_turn_heights_m;
 
   void validate(const std::string& prefix) const;
 };
