@@ -1,6 +1,8 @@
 // --model / --weights / --threads, shared by the commands that run a scene-completion network.
 #include "common_options.h"
 
+#include <algorithm>
+
 namespace foresight::cli {
 
 void addModelOptions(CLI::App* cmd, ModelOptions* o) {
@@ -23,11 +25,18 @@ std::vector<SscEvalModel> resolveModels(const ModelOptions& o, const ForesightCo
     }
     out.push_back({c.ssc.network.model, c.ssc.network});
   } else {
-    if (o.weights.size() != o.models.size()) {
-      throw std::invalid_argument("--weights: give one weight file per --model (" +
+    // One weight file per --model, or one per network with 'none' taking none (`explore
+    // --model none` alone needs no --weights).
+    const size_t networks = size_t(std::count_if(o.models.begin(), o.models.end(),
+                                                 [](const std::string& m) { return m != "none"; }));
+    const bool per_model = o.weights.size() == o.models.size();
+    if (!per_model && o.weights.size() != networks) {
+      throw std::invalid_argument("--weights: give one weight file per --model other than 'none' (" +
                                   std::to_string(o.models.size()) + " models, " +
+                                  std::to_string(networks) + " of them networks, " +
                                   std::to_string(o.weights.size()) + " weight files)");
     }
+    size_t next_weight = 0;
     for (size_t i = 0; i < o.models.size(); ++i) {
       if (network_required && o.models[i] == "none") {
         throw std::invalid_argument("--model: 'none' runs no network; this command times or "
@@ -35,7 +44,13 @@ std::vector<SscEvalModel> resolveModels(const ModelOptions& o, const ForesightCo
       }
       SceneCompletionModelConfig m = c.ssc.network;
       m.model = o.models[i];
-      m.weights = o.weights[i];
+      if (per_model) {
+        m.weights = o.weights[i];
+      } else if (o.models[i] != "none") {
+        m.weights = o.weights[next_weight++];
+      } else {
+        m.weights.clear();
+      }
       std::string label = o.models[i];
       for (const auto& prev : out) {
         if (prev.label == label) label += "#" + std::to_string(i + 1);
