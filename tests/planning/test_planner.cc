@@ -528,6 +528,38 @@ TEST(Gain, ScxPrefersLookingIntoAPredictedRoomWhereTheThesisGainLooksAtUnknownSp
   EXPECT_GT(scx_gain.at(M_PI).conventional, scx_gain.at(0).conventional);
 }
 
+TEST(Gain, ScxWithEveryWeightOneAndMeasuredOcclusionIsTheConventionalGain) {
+  // Every visible unmeasured voxel worth 1, predicted or not, rays stopped by the measured map
+  // only: the conventional planner's count on the measured map, whatever the prediction says.
+  // (The headline ablation `scx_unknown_1` flew conservative + scx exactly on the conventional
+  // trajectory, 6 of 6.)
+  const DoorwayScene scene;
+  const MapView measured(MapViewKind::kMeasured, &scene.measured, nullptr);
+  const MapView info(MapViewKind::kHierarchical, &scene.measured, &scene.predicted);
+  const PlanningMaps conventional_maps{&scene.measured, nullptr, &measured, &measured};
+  const PlanningMaps maps{&scene.measured, &scene.predicted, &measured, &info};  // conservative
+  GainConfig conventional;
+  conventional.set = GainSet::kConventional;
+  GainConfig scx;
+  scx.set = GainSet::kScx;
+  scx.scx.unknown_weight = 1.0;
+  ASSERT_EQ(scx.scx.predicted_free_weight, 1.0);
+  ASSERT_EQ(scx.scx.predicted_occupied_weight, 1.0);
+  ASSERT_EQ(scx.scx.occlusion, GainOcclusion::kMeasured);
+  const ViewpointGain a(conventional_maps, scene.camera, kK, conventional),
+      b(maps, scene.camera, kK, scx);
+  for (int k = 0; k < 16; ++k) {
+    const double yaw = k * M_PI / 8;
+    EXPECT_EQ(a.at(yaw).total(conventional), b.at(yaw).total(scx)) << yaw;
+  }
+  EXPECT_GT(a.at(0.0).total(conventional), 100) << "the doorway east";
+  EXPECT_GT(a.at(M_PI).total(conventional), 100) << "the window west";
+  // With the default unknown weight 0 the unknown west window is worth nothing to scx.
+  scx.scx.unknown_weight = 0.0;
+  const ViewpointGain c(maps, scene.camera, kK, scx);
+  EXPECT_LT(c.at(M_PI).total(scx), 0.1 * a.at(M_PI).total(conventional));
+}
+
 TEST(Gain, ScxRaysPassPredictedWallsUnlessOccludedByTheInformationView) {
   // With occlusion `measured`, the predicted partition does not hide the predicted space behind
   // it; with `information` (the hierarchical view) it does, and the count equals that of a map
