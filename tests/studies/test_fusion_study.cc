@@ -15,6 +15,25 @@
 namespace foresight {
 namespace {
 
+// Distance from p to the nearest occupied ground-truth voxel cube within `reach` voxels, by
+// brute force (1e9 if none).
+double clearanceToOccupied(const GroundTruth& gt, const Vec3d& p, int reach) {
+  const double v = gt.occupancy.voxel_size_m;
+  const Vec3i c = voxelIndexOf(p, v);
+  double best = 1e9;
+  for (int x = -reach; x <= reach; ++x) {
+    for (int y = -reach; y <= reach; ++y) {
+      for (int z = -reach; z <= reach; ++z) {
+        const Vec3i i = c + Vec3i(x, y, z);
+        if (!gt.occupancy.isOccupied(i)) continue;
+        const Vec3d lo = i.cast<double>() * v, hi = lo + Vec3d::Constant(v);
+        best = std::min(best, (lo - p).cwiseMax(p - hi).cwiseMax(Vec3d::Zero()).norm());
+      }
+    }
+  }
+  return best;
+}
+
 TEST(ScriptedTour, VisitsEveryRoomWithinTheLimitsAndClearOfObstacles) {
   for (HousePreset preset : {HousePreset::kApartment, HousePreset::kHouse}) {
     HouseGeneratorConfig g;
@@ -27,24 +46,11 @@ TEST(ScriptedTour, VisitsEveryRoomWithinTheLimitsAndClearOfObstacles) {
     EXPECT_EQ(tour.visitedRooms().size() + tour.skippedRooms().size(), scene.rooms.size());
     EXPECT_GE(tour.visitedRooms().size(), scene.rooms.size() - 1) << housePresetName(preset);
     double max_speed = 0, max_yaw_rate = 0, min_clearance = 1e9;
-    const double v = gt.occupancy.voxel_size_m;
     for (double t = 0; t <= tour.duration(); t += 0.05) {
       const TrajectoryPoint p = tour.at(t);
       max_speed = std::max(max_speed, p.velocity_W.norm());
       max_yaw_rate = std::max(max_yaw_rate, std::abs(p.yaw_rate_rad_s));
-      // Distance to the nearest occupied voxel cube, by brute force around the point.
-      const Vec3i c = voxelIndexOf(p.position_W, v);
-      for (int x = -5; x <= 5; ++x) {
-        for (int y = -5; y <= 5; ++y) {
-          for (int z = -5; z <= 5; ++z) {
-            const Vec3i i = c + Vec3i(x, y, z);
-            if (!gt.occupancy.isOccupied(i)) continue;
-            const Vec3d lo = i.cast<double>() * v, hi = lo + Vec3d::Constant(v);
-            const Vec3d d = (lo - p.position_W).cwiseMax(p.position_W - hi).cwiseMax(Vec3d::Zero());
-            min_clearance = std::min(min_clearance, d.norm());
-          }
-        }
-      }
+      min_clearance = std::min(min_clearance, clearanceToOccupied(gt, p.position_W, 5));
     }
     EXPECT_LE(max_speed, cfg.speed_m_s + 1e-6);
     EXPECT_LE(max_yaw_rate, cfg.yaw_rate_rad_s + 1e-6);
@@ -83,22 +89,6 @@ TEST(ScriptedTour, ExtraTurnHeightsAddAFullTurnAtEachHeightThatCanBeReachedInAVi
   };
   // Brute force: the rooms whose centre column from the tour height to z keeps the clearance
   // from every occupied cube.
-  const double v = gt.occupancy.voxel_size_m;
-  auto clearance = [&](const Vec3d& p) {
-    double best = 1e9;
-    const Vec3i c = voxelIndexOf(p, v);
-    for (int x = -6; x <= 6; ++x) {
-      for (int y = -6; y <= 6; ++y) {
-        for (int zz = -6; zz <= 6; ++zz) {
-          const Vec3i i = c + Vec3i(x, y, zz);
-          if (!gt.occupancy.isOccupied(i)) continue;
-          const Vec3d lo = i.cast<double>() * v, hi = lo + Vec3d::Constant(v);
-          best = std::min(best, (lo - p).cwiseMax(p - hi).cwiseMax(Vec3d::Zero()).norm());
-        }
-      }
-    }
-    return best;
-  };
   auto reachable = [&](double z) {
     int n = 0;
     for (const Room& room : scene.rooms) {
@@ -109,7 +99,7 @@ TEST(ScriptedTour, ExtraTurnHeightsAddAFullTurnAtEachHeightThatCanBeReachedInAVi
       const Vec3d c = room.interior.center();
       bool clear = true;
       for (double h = std::min(z, one.height_m); h <= std::max(z, one.height_m); h += 0.01) {
-        clear = clear && clearance(Vec3d(c.x(), c.y(), h)) >= one.clearance_m;
+        clear = clear && clearanceToOccupied(gt, Vec3d(c.x(), c.y(), h), 6) >= one.clearance_m;
       }
       n += clear;
     }
