@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <map>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -148,6 +149,22 @@ TEST(Experiment, TheHeadlineStudyFamilyKeepsItsNetworkAndTheAblationsDeclareTheO
   }
   EXPECT_EQ(by_network.size(), 5u);
   for (const auto& [variant, count] : by_network) EXPECT_EQ(count, 18) << variant;
+}
+
+TEST(Experiment, TheStopValueTuningRunsOnTheCalibrationScenesOnly) {
+  // Science rule: nothing is tuned on the scenes a study reports (large_flat 1-3).
+  const auto eps = expandExperiment(
+      loadExperiment(test::sourceDir() / "config/experiments/stall_tuning.yaml"));
+  ASSERT_EQ(eps.size(), 4u * 3u);
+  std::set<double> stops;
+  for (const auto& ep : eps) {
+    EXPECT_GE(ep.config.scene.seed, 101u) << ep.id;
+    EXPECT_EQ(ep.config.scene.generator.preset, HousePreset::kLargeFlat) << ep.id;
+    EXPECT_EQ(ep.config.approach, "conventional") << ep.id;
+    EXPECT_EQ(ep.variant, "stop_" + std::to_string(int(ep.config.planner.min_value))) << ep.id;
+    stops.insert(ep.config.planner.min_value);
+  }
+  EXPECT_EQ(stops, (std::set<double>{1.0, 25.0, 100.0, 400.0}));
 }
 
 TEST(Experiment, AVariantNamesARegimeFileAndItsOwnOverrides) {
