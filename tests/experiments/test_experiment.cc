@@ -281,6 +281,30 @@ TEST(SweepRecord, AResumedSweepKeepsOnlyRecordsWhoseEveryKeptFileIsWhole) {
   EXPECT_TRUE(validEpisodeRecord(d, config)) << "trajectories are not kept by committed studies";
 }
 
+TEST(SweepRecord, ARecordWrittenBeforeAConfigKeyExistedStaysValidWhileTheKeyIsAtItsDefault) {
+  // Before, a record counted only if its config.yaml equalled the episode's text: any key added
+  // to the config later (at a default that keeps the old behaviour) made every committed record
+  // of every study "written for another config", to be run again.
+  test::TempDir tmp;
+  const std::filesystem::path d = tmp.path() / "episode";
+  ForesightConfig c;
+  c.seed = 3;
+  const std::string now = configToYaml(c);
+  const std::string key = "  min_value: ";
+  const size_t at = now.find("\n" + key);
+  ASSERT_NE(at, std::string::npos) << now;
+  const std::string before = now.substr(0, at + 1) + now.substr(now.find('\n', at + 1) + 1);
+  ASSERT_EQ(before.find(key), std::string::npos);
+  writeRecord(d, before);
+  EXPECT_TRUE(validEpisodeRecord(d, now)) << "the key at its default";
+  ForesightConfig other = c;
+  other.planner.min_value = 25.0;
+  EXPECT_FALSE(validEpisodeRecord(d, configToYaml(other))) << "the key at another value";
+  other = c;
+  other.seed = 4;
+  EXPECT_FALSE(validEpisodeRecord(d, configToYaml(other))) << "another episode";
+}
+
 // A checkout's experiment file at <root>/config/experiments/study.yaml naming its network as
 // <root>/models/<weights> and a scene mesh beside it.
 std::filesystem::path writeStudy(const std::filesystem::path& root, const std::string& weights) {

@@ -86,16 +86,19 @@ bool validEpisodeRecord(const std::filesystem::path& dir, const std::string& con
   try {
     const std::string recorded = readFile(dir / "config.yaml");
     bool same = recorded == config_yaml;
-    if (!same && !rebases.empty()) {
+    if (!same) {
       const ForesightConfig c = parseConfig(recorded, (dir / "config.yaml").string());
-      for (const RecordPathRebase& r : rebases) {
+      // A record written before a config key existed has no line for it: read back, the key
+      // takes its default, which keeps the behaviour from before the key (the rule for every
+      // new key). Written out again, the record's config is the episode's if nothing else
+      // differs, and the record stays valid instead of running again.
+      same = configToYaml(c) == config_yaml;
+      for (size_t k = 0; k < rebases.size() && !same; ++k) {
+        const RecordPathRebase& r = rebases[k];
         ForesightConfig moved = c;
         moved.ssc.network.weights = rebased(c.ssc.network.weights, r);
         moved.scene.file = rebased(c.scene.file, r);
-        if (configToYaml(moved) == config_yaml) {
-          same = true;
-          break;
-        }
+        same = configToYaml(moved) == config_yaml;
       }
     }
     if (!same) return false;
