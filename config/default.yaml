@@ -140,6 +140,8 @@ planner:                           # RRT*-inspired informative planner (DESIGN.m
   min_height_m: 0.5
   max_height_m: 2.0
   min_value: 1.0                   # gain per second below which the vehicle turns / backtracks
+  crumb_value: -1                  # no frontier route after the turns: fly a branch worth this
+                                   #   before backtracking; < 0: none below min_value
   max_tree_nodes: 400
   global_sampling: false           # nothing worth flying nearby: sample the whole explored volume
   global_expansions_per_decision: 120  #   while turning in place, keeping that tree (DESIGN.md §8);

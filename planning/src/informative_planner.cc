@@ -20,6 +20,7 @@ void PlannerConfig::validate(const std::string& prefix) const {
   requireInRange(prefix + ".min_height_m", min_height_m, 0.0, 20.0);
   requireAbove(prefix + ".max_height_m", max_height_m, min_height_m);
   requireInRange(prefix + ".min_value", min_value, 0.0, 1e9);
+  if (crumb_value >= 0) requireInRange(prefix + ".crumb_value", crumb_value, 0.0, min_value);
   requireInRange(prefix + ".max_tree_nodes", max_tree_nodes, 2, 1000000);
   requireInRange(prefix + ".global_expansions_per_decision", global_expansions_per_decision, 1,
                  100000);
@@ -282,7 +283,7 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
     const double value = n.branch_gain / n.branch_time;
     if (value > best_value) best_value = value, best = int(i);
   }
-  if (best >= 0 && best_value >= config_.min_value) {
+  auto takeBranch = [&] {
     int child = best;
     while (nodes_[size_t(child)].parent != 0) child = nodes_[size_t(child)].parent;
     const Node c = nodes_[size_t(child)];
@@ -296,7 +297,8 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
     route_.clear();
     executed_child_ = child;  // its subtree is kept, re-checked at the next decision
     return d;
-  }
+  };
+  if (best >= 0 && best_value >= config_.min_value) return takeBranch();
   // Nothing worth flying. A straight leg to `target`, heading along it (backtracks, routes).
   auto flyTo = [&](const Vec3d& target, PlannerDecision::Kind kind) {
     d.kind = kind;
@@ -351,6 +353,8 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
       return d;
     }
   }
+  // No route: a crumb still worth crumb_value before going back.
+  if (best >= 0 && best_value >= config_.crumbValue()) return takeBranch();
   // Back along the flown path. The line to the last history point is the reverse of an
   // executed explore segment (the vehicle stands where that segment ended, or where a backtrack
   // to it ended), so it is checked as flown space: no OCCUPIED voxel within the collision

@@ -11,6 +11,7 @@
 #include "foresight/mapping/voxel_ray.h"
 #include "foresight/planning/frontier_route.h"
 #include "foresight/planning/informative_planner.h"
+#include "test_paths.h"
 
 namespace foresight {
 namespace {
@@ -458,6 +459,60 @@ TEST(InformativePlanner, SamplesTheExploredVolumeWhenNothingNearbyIsWorthFlying)
   EXPECT_GT(with.segment.end().x(), 1.0) << "down the corridor, towards the unknown";
   const PlannerDecision without = run(false);
   EXPECT_NE(without.kind, PlannerDecision::Kind::kExplore);
+}
+
+// A closed room of known free space with an unknown pocket 1 m deep at its east end; a stop
+// value (min_value) above anything the pocket is worth, no frontier routing. With crumb_value
+// the planner turns four times, then flies towards the pocket; without, it has nothing to do
+// (the stall_tuning run's failure: min_value 100 on large_flat 102 turned and backtracked in
+// place for 610 s).
+TEST(InformativePlanner, WithNoRouteACrumbWorthTheCrumbValueIsFlownBeforeGivingUp) {
+  TsdfMap m{TsdfMapConfig{}};
+  setMeasured(&m, vox(-3.3, -1.8, -0.2), vox(4.3, 1.8, 2.6), VoxelState::kOccupied);
+  setMeasured(&m, vox(-3, -1.5, 0.0), vox(4.0, 1.5, 2.3), VoxelState::kFree);
+  for (int z = vox(0, 0, 0.0).z(); z <= vox(0, 0, 2.3).z(); ++z) {
+    for (int y = vox(0, -1.5, 0).y(); y <= vox(0, 1.5, 0).y(); ++y) {
+      for (int x = vox(3.0, 0, 0).x(); x <= vox(4.0, 0, 0).x(); ++x) {
+        m.layer().allocateVoxel(Vec3i(x, y, z)).weight = 0.0f;
+      }
+    }
+  }
+  const MapView view(MapViewKind::kMeasured, &m, nullptr);
+  const PlanningMaps maps{&m, nullptr, &view, &view};
+  const auto K = CameraIntrinsics::fromHorizontalFov(640, 480, M_PI / 2);
+  auto run = [&](double crumb, std::vector<PlannerDecision::Kind>* kinds) {
+    PlannerConfig c;
+    c.min_value = 1e9;
+    c.crumb_value = crumb;
+    c.frontier_routing = false;
+    InformativePlanner planner(c, K, 3);
+    double yaw = M_PI;  // facing away from the pocket
+    for (int k = 0; k < 5; ++k) {
+      const PlannerDecision d = planner.plan(Vec3d(0, 0, 1.2), yaw, maps);
+      kinds->push_back(d.kind);
+      if (d.kind != PlannerDecision::Kind::kRotate) return d;
+      yaw = d.segment.endYaw();
+    }
+    return PlannerDecision{};
+  };
+  std::vector<PlannerDecision::Kind> with_kinds, without_kinds;
+  const PlannerDecision with = run(1.0, &with_kinds);
+  ASSERT_EQ(with_kinds.size(), 5u);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(with_kinds[size_t(k)], PlannerDecision::Kind::kRotate);
+  EXPECT_EQ(with.kind, PlannerDecision::Kind::kExplore);
+  EXPECT_GE(with.value, 1.0);
+  EXPECT_LT(with.value, 1e9);
+  EXPECT_GT(with.segment.end().x(), 0.5) << "towards the pocket";
+  const PlannerDecision without = run(-1.0, &without_kinds);
+  ASSERT_EQ(without_kinds.size(), 5u);
+  EXPECT_EQ(without.kind, PlannerDecision::Kind::kDone) << "the default: nothing below min_value";
+  // Refused: a crumb value above the stop value.
+  PlannerConfig bad;
+  bad.min_value = 10.0;
+  bad.crumb_value = 20.0;
+  EXPECT_NE(test::invalidArgumentMessage([&] { bad.validate("planner"); })
+                .find("planner.crumb_value"),
+            std::string::npos);
 }
 
 // A measured room 3.84 m square (interior voxels x, y ∈ [−24, 23], z ∈ [0, 29]) closed by

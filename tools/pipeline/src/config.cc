@@ -340,6 +340,7 @@ void visitFields(A& a, PlannerConfig& p) {
   a("min_height_m", &p.min_height_m);
   a("max_height_m", &p.max_height_m);
   a("min_value", &p.min_value);
+  a("crumb_value", &p.crumb_value);
   a("max_tree_nodes", &p.max_tree_nodes);
   a("global_sampling", &p.global_sampling);
   a("global_expansions_per_decision", &p.global_expansions_per_decision);

@@ -29,6 +29,13 @@ struct PlannerConfig {
   /// Below this value (gain per second) the best branch is not worth flying: turn, then
   /// backtrack.
   double min_value = 1.0;
+  /// With nothing worth min_value after the four turns and no frontier route to take, a branch
+  /// worth at least this (a crumb of unknown space) is flown before backtracking; < 0: none
+  /// below min_value (the behaviour before this key). With a raised min_value the planner
+  /// otherwise turns and backtracks in place while small gains are all that is left
+  /// (large_flat 102, min_value 100: no gain for 610 s; config/experiments/stall_tuning.yaml).
+  double crumb_value = -1.0;
+  double crumbValue() const { return crumb_value < 0 ? min_value : crumb_value; }
   int max_tree_nodes = 400;
   /// When the local tree has nothing worth flying, the decisions that turn in place before a
   /// backtrack sample over the whole explored volume (the measured map's extent) instead of
