@@ -139,7 +139,9 @@ planner:                           # RRT*-inspired informative planner (DESIGN.m
   yaw_samples: 16                  # candidate yaws per viewpoint
   min_height_m: 0.5
   max_height_m: 2.0
-  min_value: 1.0                   # gain per second below which the vehicle turns / backtracks
+  min_value: 25.0                  # gain per second below which the vehicle turns, then routes to a
+                                   #   frontier or backtracks (stall_tuning.yaml, session 17: 25
+                                   #   over 1, 100, 400 on the calibration scenes)
   crumb_value: -1                  # no frontier route after the turns: fly a branch worth this
                                    #   before backtracking; < 0: none below min_value
   max_tree_nodes: 400

@@ -28,6 +28,10 @@
 name: headline
 base_config: ../regimes/thesis.yaml
 config:
+  # The planner's stop value this study ran with (planner.min_value 1, the default until
+  # session 17's config/experiments/stall_tuning.yaml chose 25 for the studies that follow).
+  planner:
+    min_value: 1.0
   # One thread for every stage: run with `sweep --jobs 2` on two cores (3.93 simulated s per wall
   # s against 3.80 for one episode on two threads, scripts/bench_throughput.sh, session 11).
   # Thread counts do not change a record.

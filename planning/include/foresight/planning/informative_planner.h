@@ -26,9 +26,12 @@ struct PlannerConfig {
   int yaw_samples = 16;           ///< candidate yaws per viewpoint
   double min_height_m = 0.5;
   double max_height_m = 2.0;
-  /// Below this value (gain per second) the best branch is not worth flying: turn, then
-  /// backtrack.
-  double min_value = 1.0;
+  /// Below this value (gain per second) the best branch is not worth flying: turn, then route
+  /// to a frontier (frontier_routing) or backtrack. 25: config/experiments/stall_tuning.yaml
+  /// (session 17, conventional planner, calibration scenes large_flat 101-103, 900 s): mean
+  /// coverage AUC 0.761 against 0.717 for the earlier 1 (0.726 for 100, 0.717 for 400), longest
+  /// stall below 90 % 70 s against 240 s; 100 and 400 stalled 430-610 s on one scene each.
+  double min_value = 25.0;
   /// With nothing worth min_value after the four turns and no frontier route to take, a branch
   /// worth at least this (a crumb of unknown space) is flown before backtracking; < 0: none
   /// below min_value (the behaviour before this key). With a raised min_value the planner
