@@ -298,7 +298,7 @@ TEST(SweepRecord, ARecordWrittenBeforeAConfigKeyExistedStaysValidWhileTheKeyIsAt
   writeRecord(d, before);
   EXPECT_TRUE(validEpisodeRecord(d, now)) << "the key at its default";
   ForesightConfig other = c;
-  other.planner.min_value = 25.0;
+  other.planner.min_value = c.planner.min_value + 5.0;
   EXPECT_FALSE(validEpisodeRecord(d, configToYaml(other))) << "the key at another value";
   other = c;
   other.seed = 4;
