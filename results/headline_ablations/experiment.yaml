@@ -24,6 +24,10 @@
 name: headline_ablations
 base_config: ../regimes/thesis.yaml
 config:
+  # The planner's stop value this study ran with (planner.min_value 1, the default until
+  # session 17's config/experiments/stall_tuning.yaml chose 25 for the studies that follow).
+  planner:
+    min_value: 1.0
   # One thread for every stage: run with `sweep --jobs 2` on two cores. Measured (session 11,
   # scripts/bench_throughput.sh, the same two 120 s large_flat episodes): 3.93 simulated s per
   # wall s for (jobs, threads) = (2, 1), 3.80 for (2, 2), 2.84 for (1, 2). Thread counts do not
