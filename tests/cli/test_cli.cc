@@ -109,6 +109,25 @@ TEST(Cli, EvalSscNeedsAModelAndReadableWeights) {
   EXPECT_FALSE(std::filesystem::exists(out)) << "nothing is written before the inputs are valid";
 }
 
+TEST(Cli, ModelNoneTakesNoWeightFile) {
+  // `--model none` alone runs the episode without a network (it asked for one weight file per
+  // --model before); a network beside it still needs its file.
+  test::TempDir tmp;
+  const auto out = tmp.path() / "ep";
+  auto r = run("explore --preset apartment --size-scale 0.8 --model none --duration 0.5 --out " +
+               out.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(out / "summary.json")) << r.output;
+  std::filesystem::remove_all(out);
+  r = run("explore --model none --model unet2d --duration 0.5 --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--weights: give one weight file per --model other than 'none' (2 "
+                          "models, 1 of them networks, 0 weight files)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 TEST(Cli, ExploreRejectsBadApproachesAndMissingModelsBeforeWriting) {
   test::TempDir tmp;
   const auto out = tmp.path() / "ep";
@@ -123,20 +142,6 @@ TEST(Cli, ExploreRejectsBadApproachesAndMissingModelsBeforeWriting) {
                           "a scene-completion model"),
             std::string::npos)
       << r.output;
-  // 'none' takes no weight file: `--model none` alone runs the episode without a network
-  // (it asked for one weight file per --model before); a network still needs its file.
-  r = run("explore --preset apartment --size-scale 0.8 --model none --duration 0.5 --out " +
-          out.string());
-  EXPECT_EQ(r.code, 0) << r.output;
-  EXPECT_TRUE(std::filesystem::exists(out / "summary.json")) << r.output;
-  std::filesystem::remove_all(out);
-  r = run("explore --model none --model unet2d --duration 0.5 --out " + out.string());
-  EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("--weights: give one weight file per --model other than 'none' (2 "
-                          "models, 1 of them networks, 0 weight files)"),
-            std::string::npos)
-      << r.output;
-  EXPECT_FALSE(std::filesystem::exists(out));
   r = run("explore --gain curious --out " + out.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("--gain: got 'curious', allowed: conventional, ssc"), std::string::npos)
