@@ -615,6 +615,55 @@ TEST(Gain, ScxWithEveryWeightOneAndMeasuredOcclusionIsTheConventionalGain) {
   EXPECT_LT(c.at(M_PI).total(scx), 0.1 * a.at(M_PI).total(conventional));
 }
 
+TEST(Gain, ScxAtItsDefaultsSeesWherePredictionsLieNotWhatTheySay) {
+  // SC-Explorer's weights (predicted occupied 1, predicted free 1, unknown 0), no confidence
+  // weighting and rays stopped by the measured map: a voxel's worth is whether a volume was fused
+  // over it, not what the network said there. Another network over the same voxels (walls and
+  // room swapped, other confidences) scores every viewpoint the same. (The headline ablation
+  // `unet2d_v1_1hz` flew conservative + scx on the headline's trajectory exactly, 6 of 6 pairs,
+  // with another training of the network.)
+  const DoorwayScene scene;
+  PredictedMap other(kV, FusionConfig{});
+  std::vector<VoxelPrediction> in;  // DoorwayScene's voxels, each with the other label
+  for (int z = -1; z <= 30; ++z) {
+    for (int y = -26; y <= 25; ++y) {
+      for (int x = 25; x <= 63; ++x) {
+        const bool wall_here = x == 63 || y == -26 || y == 25 || z == -1 || z == 30 || x == 42;
+        in.push_back({Vec3i(x, y, z), wall_here ? 0.3f : 0.7f, 3, 1.0f});
+      }
+    }
+  }
+  ASSERT_GT(in.size(), 1000u);
+  other.fuse(in);
+  ASSERT_EQ(other.observedVoxelCount(), scene.predicted.observedVoxelCount());
+  const MapView measured(MapViewKind::kMeasured, &scene.measured, nullptr);
+  const MapView info(MapViewKind::kHierarchical, &scene.measured, &scene.predicted),
+      other_info(MapViewKind::kHierarchical, &scene.measured, &other);
+  const PlanningMaps maps{&scene.measured, &scene.predicted, &measured, &info},
+      other_maps{&scene.measured, &other, &measured, &other_info};
+  GainConfig scx;
+  scx.set = GainSet::kScx;
+  ASSERT_FALSE(scx.scx.confidence_weighting);
+  ASSERT_EQ(scx.scx.unknown_weight, 0.0);
+  auto totals = [&](const PlanningMaps& m, const GainConfig& g) {
+    const ViewpointGain gain(m, scene.camera, kK, g);
+    std::vector<double> out;
+    for (int k = 0; k < 16; ++k) out.push_back(gain.at(k * M_PI / 8).total(g));
+    return out;
+  };
+  const auto a = totals(maps, scx), b = totals(other_maps, scx);
+  EXPECT_EQ(a, b);
+  EXPECT_GT(a[0], 100) << "the predicted room east is worth something";
+  // The network's content reaches this gain only through confidence weighting (or weights that
+  // differ between the labels, or occlusion by the information view).
+  GainConfig confident = scx;
+  confident.scx.confidence_weighting = true;
+  EXPECT_NE(totals(maps, confident)[0], totals(other_maps, confident)[0]);
+  GainConfig free_only = scx;
+  free_only.scx.predicted_occupied_weight = 0.0;
+  EXPECT_NE(totals(maps, free_only)[0], totals(other_maps, free_only)[0]);
+}
+
 TEST(Gain, ScxRaysPassPredictedWallsUnlessOccludedByTheInformationView) {
   // With occlusion `measured`, the predicted partition does not hide the predicted space behind
   // it; with `information` (the hierarchical view) it does, and the count equals that of a map
