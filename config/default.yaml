@@ -142,13 +142,15 @@ planner:                           # RRT*-inspired informative planner (DESIGN.m
   min_value: 25.0                  # gain per second below which the vehicle turns, then routes to a
                                    #   frontier or backtracks (stall_tuning.yaml, session 17: 25
                                    #   over 1, 100, 400 on the calibration scenes)
+  turns_before_route: 4            # quarter turns in place, nothing worth min_value, before a
+                                   #   frontier route or backtrack (4: a full turn)
   crumb_value: -1                  # no frontier route after the turns: fly a branch worth this
                                    #   before backtracking; < 0: none below min_value
   max_tree_nodes: 400
   global_sampling: false           # nothing worth flying nearby: sample the whole explored volume
   global_expansions_per_decision: 120  #   while turning in place, keeping that tree (DESIGN.md §8);
                                    #   off: measured slower on large_flat (planner config comment)
-  frontier_routing: true           # nothing worth flying after four turns: fly a route through
+  frontier_routing: true           # nothing worth flying after the turns: fly a route through
                                    #   known free space to the best frontier cluster, before
                                    #   backtracking (frontier_route.h); off, the conventional
                                    #   planner reached 0.78 instead of 0.98 on large_flat 101

@@ -21,6 +21,7 @@ void PlannerConfig::validate(const std::string& prefix) const {
   requireAbove(prefix + ".max_height_m", max_height_m, min_height_m);
   requireInRange(prefix + ".min_value", min_value, 0.0, 1e9);
   if (crumb_value >= 0) requireInRange(prefix + ".crumb_value", crumb_value, 0.0, min_value);
+  requireInRange(prefix + ".turns_before_route", turns_before_route, 0, 64);
   requireInRange(prefix + ".max_tree_nodes", max_tree_nodes, 2, 1000000);
   requireInRange(prefix + ".global_expansions_per_decision", global_expansions_per_decision, 1,
                  100000);
@@ -324,9 +325,9 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
     }
     route_.clear();  // blocked by what was measured since: plan afresh
   }
-  // Turn in place a quarter, four times; then route to a frontier (if enabled) or go back one
-  // viewpoint.
-  if (rotations_without_gain_ < 4) {
+  // Turn in place a quarter, turns_before_route times (four: a full turn); then route to a
+  // frontier (if enabled) or go back one viewpoint.
+  if (rotations_without_gain_ < config_.turns_before_route) {
     ++rotations_without_gain_;
     d.kind = PlannerDecision::Kind::kRotate;
     d.segment = TrajectorySegment(position, yaw, position, yaw + M_PI / 2, config_.limits);

@@ -2,6 +2,7 @@
 // expansion into the cross product of episodes; every shipped experiment file loads.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -165,6 +166,33 @@ TEST(Experiment, TheStopValueTuningRunsOnTheCalibrationScenesOnly) {
     stops.insert(ep.config.planner.min_value);
   }
   EXPECT_EQ(stops, (std::set<double>{1.0, 25.0, 100.0, 400.0}));
+}
+
+TEST(Experiment, TheTurnTuningRunsOnTheCalibrationScenesOnlyAtTheStopValueItTunesFrom) {
+  const auto eps = expandExperiment(
+      loadExperiment(test::sourceDir() / "config/experiments/turn_tuning.yaml"));
+  ASSERT_EQ(eps.size(), 4u * 3u);
+  std::set<int> turns;
+  for (const auto& ep : eps) {
+    EXPECT_GE(ep.config.scene.seed, 101u) << ep.id;
+    EXPECT_EQ(ep.config.scene.generator.preset, HousePreset::kLargeFlat) << ep.id;
+    EXPECT_EQ(ep.config.approach, "conventional") << ep.id;
+    EXPECT_EQ(ep.config.planner.min_value, 25.0) << ep.id;
+    EXPECT_EQ(ep.variant, "turns_" + std::to_string(ep.config.planner.turns_before_route)) << ep.id;
+    turns.insert(ep.config.planner.turns_before_route);
+  }
+  EXPECT_EQ(turns, (std::set<int>{0, 1, 2, 4}));
+  // turns_4 repeats stall_tuning's stop_25 runs: the same configuration.
+  const auto stall = expandExperiment(
+      loadExperiment(test::sourceDir() / "config/experiments/stall_tuning.yaml"));
+  for (const auto& ep : eps) {
+    if (ep.variant != "turns_4") continue;
+    const auto same = std::find_if(stall.begin(), stall.end(), [&](const auto& s) {
+      return s.variant == "stop_25" && s.config.scene.seed == ep.config.scene.seed;
+    });
+    ASSERT_NE(same, stall.end()) << ep.id;
+    EXPECT_EQ(configToYaml(same->config), configToYaml(ep.config)) << ep.id;
+  }
 }
 
 TEST(Experiment, AVariantNamesARegimeFileAndItsOwnOverrides) {

@@ -759,6 +759,53 @@ TEST(InformativePlanner, RoutesThroughADoorwayToAFrontierBeyondTheLocalBox) {
   EXPECT_EQ(std::find(without.begin(), without.end(), PlannerDecision::Kind::kRoute), without.end());
 }
 
+TEST(InformativePlanner, TurnsInPlaceTheConfiguredNumberOfQuarterTurnsBeforeARoute) {
+  // The room and corridor of the test above: nothing worth flying from the room's centre, a
+  // frontier 14 m up the corridor. The planner turns turns_before_route quarter turns, then
+  // routes; 0 routes at once.
+  TsdfMap m{TsdfMapConfig{}};
+  setMeasured(&m, vox(-3.3, -3.3, -0.2), vox(5.3, 14, 2.6), VoxelState::kOccupied);
+  setMeasured(&m, vox(-3, -3, 0.0), vox(3, 3, 2.3), VoxelState::kFree);
+  setMeasured(&m, vox(3, -0.5, 0.0), vox(3.5, 0.5, 2.3), VoxelState::kFree);
+  setMeasured(&m, vox(3.5, -0.5, 0.0), vox(5, 14, 2.3), VoxelState::kFree);
+  const MapView view(MapViewKind::kMeasured, &m, nullptr);
+  const PlanningMaps maps{&m, nullptr, &view, &view};
+  auto firstKinds = [&](int turns) {
+    PlannerConfig c;
+    c.turns_before_route = turns;
+    InformativePlanner planner(c, kK, 3);
+    Vec3d p(0, 0, 1.2);
+    double yaw = 0;
+    std::vector<PlannerDecision::Kind> kinds;
+    for (int k = 0; k < 6; ++k) {
+      const PlannerDecision d = planner.plan(p, yaw, maps);
+      kinds.push_back(d.kind);
+      if (d.kind == PlannerDecision::Kind::kRotate) {
+        EXPECT_NEAR(std::remainder(d.segment.endYaw() - yaw - M_PI / 2, 2 * M_PI), 0.0, 1e-9);
+        EXPECT_NEAR((d.segment.end() - p).norm(), 0.0, 1e-9) << "turns in place";
+      }
+      p = d.segment.end();
+      yaw = d.segment.endYaw();
+    }
+    return kinds;
+  };
+  using K = PlannerDecision::Kind;
+  EXPECT_EQ(firstKinds(4), (std::vector<K>{K::kRotate, K::kRotate, K::kRotate, K::kRotate,
+                                            K::kRoute, K::kRoute}))
+      << "the default: a full turn";
+  const auto two = firstKinds(2);
+  EXPECT_EQ(std::vector<K>(two.begin(), two.begin() + 3), (std::vector<K>{K::kRotate, K::kRotate, K::kRoute}));
+  EXPECT_EQ(firstKinds(0).front(), K::kRoute);
+  PlannerConfig bad;
+  bad.turns_before_route = -1;
+  try {
+    bad.validate("planner");
+    ADD_FAILURE() << "a negative number of turns was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("planner.turns_before_route"), std::string::npos) << e.what();
+  }
+}
+
 TEST(FrontierRoute, ChoosesTheFrontierSeeingMoreUnknownPerRouteLengthAndSkipsReachedGoals) {
   // A known hall 20 × 4 m; unknown space beyond its open west end (4 m wide) and beyond a 1 m
   // gap in its east wall: the wide frontier wins although it is farther (its cells see more

@@ -341,6 +341,7 @@ void visitFields(A& a, PlannerConfig& p) {
   a("max_height_m", &p.max_height_m);
   a("min_value", &p.min_value);
   a("crumb_value", &p.crumb_value);
+  a("turns_before_route", &p.turns_before_route);
   a("max_tree_nodes", &p.max_tree_nodes);
   a("global_sampling", &p.global_sampling);
   a("global_expansions_per_decision", &p.global_expansions_per_decision);

@@ -32,7 +32,14 @@ struct PlannerConfig {
   /// coverage AUC 0.761 against 0.717 for the earlier 1 (0.726 for 100, 0.717 for 400), longest
   /// stall below 90 % 70 s against 240 s; 100 and 400 stalled 430-610 s on one scene each.
   double min_value = 25.0;
-  /// With nothing worth min_value after the four turns and no frontier route to take, a branch
+  /// Quarter turns in place, with nothing worth min_value, before a frontier route or a
+  /// backtrack is taken; after every route that arrives where the tree finds nothing too. 4 (a
+  /// full turn: the camera has no gimbal) is the behaviour before this key. At stop value 25 on
+  /// the calibration scenes the turns took 94 s of the 517 s until 90 % coverage
+  /// (results/stall_tuning/README.md); fewer is not measured yet. 0: route (or backtrack) at
+  /// once; global_sampling then never runs (it samples during the turns).
+  int turns_before_route = 4;
+  /// With nothing worth min_value after the turns and no frontier route to take, a branch
   /// worth at least this (a crumb of unknown space) is flown before backtracking; < 0: none
   /// below min_value (the behaviour before this key). With a raised min_value the planner
   /// otherwise turns and backtracks in place while small gains are all that is left
