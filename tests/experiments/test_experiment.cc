@@ -152,16 +152,23 @@ TEST(Experiment, TheHeadlineStudyFamilyKeepsItsNetworkAndTheAblationsDeclareTheO
   for (const auto& [variant, count] : by_network) EXPECT_EQ(count, 18) << variant;
 }
 
-TEST(Experiment, TheStopValueTuningRunsOnTheCalibrationScenesOnly) {
-  // Science rule: nothing is tuned on the scenes a study reports (large_flat 1-3).
-  const auto eps = expandExperiment(
-      loadExperiment(test::sourceDir() / "config/experiments/stall_tuning.yaml"));
-  ASSERT_EQ(eps.size(), 4u * 3u);
-  std::set<double> stops;
+// A tuning file's 12 episodes: the conventional planner on the calibration scenes only (science
+// rule: nothing is tuned on the scenes a study reports, large_flat 1-3).
+std::vector<SweepEpisode> calibrationTuning(const std::string& file) {
+  const auto eps = expandExperiment(loadExperiment(test::sourceDir() / "config/experiments" / file));
+  EXPECT_EQ(eps.size(), 4u * 3u) << file;
   for (const auto& ep : eps) {
     EXPECT_GE(ep.config.scene.seed, 101u) << ep.id;
     EXPECT_EQ(ep.config.scene.generator.preset, HousePreset::kLargeFlat) << ep.id;
     EXPECT_EQ(ep.config.approach, "conventional") << ep.id;
+  }
+  return eps;
+}
+
+TEST(Experiment, TheStopValueTuningRunsOnTheCalibrationScenesOnly) {
+  const auto eps = calibrationTuning("stall_tuning.yaml");
+  std::set<double> stops;
+  for (const auto& ep : eps) {
     EXPECT_EQ(ep.variant, "stop_" + std::to_string(int(ep.config.planner.min_value))) << ep.id;
     stops.insert(ep.config.planner.min_value);
   }
@@ -169,14 +176,9 @@ TEST(Experiment, TheStopValueTuningRunsOnTheCalibrationScenesOnly) {
 }
 
 TEST(Experiment, TheTurnTuningRunsOnTheCalibrationScenesOnlyAtTheStopValueItTunesFrom) {
-  const auto eps = expandExperiment(
-      loadExperiment(test::sourceDir() / "config/experiments/turn_tuning.yaml"));
-  ASSERT_EQ(eps.size(), 4u * 3u);
+  const auto eps = calibrationTuning("turn_tuning.yaml");
   std::set<int> turns;
   for (const auto& ep : eps) {
-    EXPECT_GE(ep.config.scene.seed, 101u) << ep.id;
-    EXPECT_EQ(ep.config.scene.generator.preset, HousePreset::kLargeFlat) << ep.id;
-    EXPECT_EQ(ep.config.approach, "conventional") << ep.id;
     EXPECT_EQ(ep.config.planner.min_value, 25.0) << ep.id;
     EXPECT_EQ(ep.variant, "turns_" + std::to_string(ep.config.planner.turns_before_route)) << ep.id;
     turns.insert(ep.config.planner.turns_before_route);
