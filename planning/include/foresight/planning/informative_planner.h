@@ -36,8 +36,10 @@ struct PlannerConfig {
   /// backtrack is taken; after every route that arrives where the tree finds nothing too. 4 (a
   /// full turn: the camera has no gimbal) is the behaviour before this key. At stop value 25 on
   /// the calibration scenes the turns took 94 s of the 517 s until 90 % coverage
-  /// (results/stall_tuning/README.md); fewer is not measured yet. 0: route (or backtrack) at
-  /// once; global_sampling then never runs (it samples during the turns).
+  /// (results/stall_tuning/README.md). Fewer (0, 1, 2) gave +2.9 to +3.9 % mean AUC there
+  /// (results/turn_tuning/, session 18), not kept by that file's declared rule: 0, the best,
+  /// stalled 90 s against 70 s. 0: route (or backtrack) at once; global_sampling then never
+  /// runs (it samples during the turns).
   int turns_before_route = 4;
   /// With nothing worth min_value after the turns and no frontier route to take, a branch
   /// worth at least this (a crumb of unknown space) is flown before backtracking; < 0: none
