@@ -523,7 +523,9 @@ struct DoorwayScene {
   TsdfMap measured{TsdfMapConfig{}};
   PredictedMap predicted{kV, FusionConfig{}};
   const Vec3d camera = Vec3d(0.04, 0.04, 1.24);
-  explicit DoorwayScene(bool partition = true, bool behind_partition = true) {
+  /// `wall_p` / `room_p`: the predicted occupancy of the shell and partition / of the room.
+  explicit DoorwayScene(bool partition = true, bool behind_partition = true, float wall_p = 0.9f,
+                        float room_p = 0.2f) {
     setMeasured(&measured, Vec3i(-24, -24, 0), Vec3i(23, 23, 29), VoxelState::kFree);
     auto wall = [&](const Vec3i& lo, const Vec3i& hi, const Vec3i& gap_lo, const Vec3i& gap_hi) {
       for (int z = lo.z(); z <= hi.z(); ++z) {
@@ -550,7 +552,7 @@ struct DoorwayScene {
           const bool shell = x == 63 || y == -26 || y == 25 || z == -1 || z == 30;
           const bool wall_here = shell || (partition && x == 42);
           if (!behind_partition && x > 42 && !shell) continue;
-          in.push_back({Vec3i(x, y, z), wall_here ? 0.9f : 0.2f, 3, 1.0f});
+          in.push_back({Vec3i(x, y, z), wall_here ? wall_p : room_p, 3, 1.0f});
         }
       }
     }
@@ -622,19 +624,8 @@ TEST(Gain, ScxAtItsDefaultsSeesWherePredictionsLieNotWhatTheySay) {
   // room swapped, other confidences) scores every viewpoint the same. (The headline ablation
   // `unet2d_v1_1hz` flew conservative + scx on the headline's trajectory exactly, 6 of 6 pairs,
   // with another training of the network.)
-  const DoorwayScene scene;
-  PredictedMap other(kV, FusionConfig{});
-  std::vector<VoxelPrediction> in;  // DoorwayScene's voxels, each with the other label
-  for (int z = -1; z <= 30; ++z) {
-    for (int y = -26; y <= 25; ++y) {
-      for (int x = 25; x <= 63; ++x) {
-        const bool wall_here = x == 63 || y == -26 || y == 25 || z == -1 || z == 30 || x == 42;
-        in.push_back({Vec3i(x, y, z), wall_here ? 0.3f : 0.7f, 3, 1.0f});
-      }
-    }
-  }
-  ASSERT_GT(in.size(), 1000u);
-  other.fuse(in);
+  const DoorwayScene scene, swapped(true, true, 0.3f, 0.7f);  // walls free, room occupied
+  const PredictedMap& other = swapped.predicted;
   ASSERT_EQ(other.observedVoxelCount(), scene.predicted.observedVoxelCount());
   const MapView measured(MapViewKind::kMeasured, &scene.measured, nullptr);
   const MapView info(MapViewKind::kHierarchical, &scene.measured, &scene.predicted),
@@ -720,14 +711,20 @@ TEST(InformativePlanner, RecordsTheCompletionShareAndTheConventionalChoiceOnTheS
   EXPECT_EQ(e.conventional, PlannerDecision::Counterfactual::kSame);
 }
 
+// A known room (6 × 6 m), a 1 m doorway east onto a known corridor that turns north and runs
+// to y = 14 m, where unknown space begins.
+void roomAndCorridor(TsdfMap* m) {
+  setMeasured(m, vox(-3.3, -3.3, -0.2), vox(5.3, 14, 2.6), VoxelState::kOccupied);
+  setMeasured(m, vox(-3, -3, 0.0), vox(3, 3, 2.3), VoxelState::kFree);
+  setMeasured(m, vox(3, -0.5, 0.0), vox(3.5, 0.5, 2.3), VoxelState::kFree);  // doorway
+  setMeasured(m, vox(3.5, -0.5, 0.0), vox(5, 14, 2.3), VoxelState::kFree);   // corridor
+}
+
 TEST(InformativePlanner, RoutesThroughADoorwayToAFrontierBeyondTheLocalBox) {
   // A known room (6 × 6 m), a 1 m doorway east onto a known corridor that turns north and runs
   // to y = 14 m, where unknown space begins: 9 m beyond the sampling box around the vehicle.
   TsdfMap m{TsdfMapConfig{}};
-  setMeasured(&m, vox(-3.3, -3.3, -0.2), vox(5.3, 14, 2.6), VoxelState::kOccupied);
-  setMeasured(&m, vox(-3, -3, 0.0), vox(3, 3, 2.3), VoxelState::kFree);
-  setMeasured(&m, vox(3, -0.5, 0.0), vox(3.5, 0.5, 2.3), VoxelState::kFree);  // doorway
-  setMeasured(&m, vox(3.5, -0.5, 0.0), vox(5, 14, 2.3), VoxelState::kFree);   // corridor
+  roomAndCorridor(&m);
   const MapView view(MapViewKind::kMeasured, &m, nullptr);
   const PlanningMaps maps{&m, nullptr, &view, &view};
   auto run = [&](bool routing, std::vector<PlannerDecision::Kind>* kinds) {
@@ -764,10 +761,7 @@ TEST(InformativePlanner, TurnsInPlaceTheConfiguredNumberOfQuarterTurnsBeforeARou
   // frontier 14 m up the corridor. The planner turns turns_before_route quarter turns, then
   // routes; 0 routes at once.
   TsdfMap m{TsdfMapConfig{}};
-  setMeasured(&m, vox(-3.3, -3.3, -0.2), vox(5.3, 14, 2.6), VoxelState::kOccupied);
-  setMeasured(&m, vox(-3, -3, 0.0), vox(3, 3, 2.3), VoxelState::kFree);
-  setMeasured(&m, vox(3, -0.5, 0.0), vox(3.5, 0.5, 2.3), VoxelState::kFree);
-  setMeasured(&m, vox(3.5, -0.5, 0.0), vox(5, 14, 2.3), VoxelState::kFree);
+  roomAndCorridor(&m);
   const MapView view(MapViewKind::kMeasured, &m, nullptr);
   const PlanningMaps maps{&m, nullptr, &view, &view};
   auto firstKinds = [&](int turns) {
