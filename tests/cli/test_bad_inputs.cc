@@ -265,6 +265,27 @@ TEST_F(BadInputs, EachClassExitsTwoNamingFileAndFieldAndLeavesOutUntouched) {
          return "report " + (d / "s").string() + " --out " + o.string();
        },
        {"metrics.csv: row 2, column coverage: 'zero' is not a number"}},
+      {"report with a baseline group that is not APPROACH:GAIN_SET",
+       [&](const fs::path& d, const fs::path& o) {
+         write(d / "s" / "sweep.json", R"({"episodes": []})");
+         return "report " + (d / "s").string() + " --baseline conventional --out " + o.string();
+       },
+       {"--baseline: expected APPROACH:GAIN_SET", "got 'conventional'"}},
+      {"report with a baseline folder that holds no run of the group",
+       [&](const fs::path& d, const fs::path& o) {
+         const std::string entry =
+             R"({"episodes": [{"id": "a", "approach": "conventional", "gain_set": "conventional", )"
+             R"("scene": "h", "seed": 1, "status": "done", "folder": "episodes/a"}]})";
+         for (const char* s : {"s", "b"}) {
+           write(d / s / "sweep.json", entry);
+           write(d / s / "episodes/a/summary.json",
+                 R"({"sim_time_s": 1, "path_length_m": 1, "collisions": 0, "coverage_over_time": []})");
+           write(d / s / "episodes/a/metrics.csv", "time_s,map,coverage\n");
+         }
+         return "report " + (d / "s").string() + " --baseline-from " + (d / "b").string() +
+                " --baseline conservative:ssc --out " + o.string();
+       },
+       {"b/sweep.json: no finished run of conservative+ssc to pair with"}},
       // ---- the Slurm back end
       {"experiment with a time limit Slurm cannot read",
        [&](const fs::path& d, const fs::path& o) {

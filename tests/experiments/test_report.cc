@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "foresight/common/atomic_file.h"
 #include "foresight/experiments/report.h"
@@ -457,6 +458,117 @@ TEST(ReportStatistics, PairedComparisonAgainstTheDeclaredBaseline) {
             std::string::npos)
       << md;
   EXPECT_TRUE(std::filesystem::exists(d / "report" / "paired.csv"));
+}
+
+// A study can be read against a baseline that an earlier study flew (report --baseline-from):
+// every variant of the study pairs with the other folder's baseline runs by scene and seed; the
+// study's own runs of the baseline's group are a group like any other.
+TEST(ReportStatistics, ABaselineFromAnotherSweepPairsWithEveryVariantBySceneAndSeed) {
+  test::TempDir tmp;
+  const std::filesystem::path ref = tmp.path() / "earlier", study = tmp.path() / "study";
+  // Sweep entries; `entries` collects them per folder.
+  auto add = [](std::string* entries, const std::filesystem::path& dir, const std::string& id,
+                const std::string& approach, const std::string& variant, int seed,
+                const std::vector<double>& coverage) {
+    writeRun(dir / "episodes" / id, coverage, 0, 10);
+    *entries += std::string(entries->empty() ? "" : ",") + "{\"id\": \"" + id +
+                "\", \"approach\": \"" + approach + "\", \"gain_set\": \"scx\", \"variant\": \"" +
+                variant + "\", \"scene\": \"flat_1\", \"seed\": " + std::to_string(seed) +
+                ", \"status\": \"done\", \"folder\": \"episodes/" + id + "\"}";
+  };
+  std::string r, s;
+  add(&r, ref, "a1", "conventional", "default", 1, {0.1, 0.4, 0.5});
+  add(&r, ref, "a2", "conventional", "default", 2, {0.2, 0.5, 0.6});
+  add(&r, ref, "c1", "conservative", "default", 1, {0.3, 0.3, 0.3});
+  writeFileAtomic(ref / "sweep.json",
+                  "{\"comparison\": {\"baseline\": {\"approach\": \"conventional\", "
+                  "\"gain_set\": \"scx\"}, \"times_s\": [30], \"resamples\": 200, "
+                  "\"seed\": 1}, \"episodes\": [" + r + "]}\n");
+  // The study: two variants of conservative, 0.1 and 0.2 above the earlier conventional runs at
+  // every sample, and a conventional run of its own. It declares no comparison.
+  add(&s, study, "b1", "conservative", "v1", 1, {0.2, 0.5, 0.6});
+  add(&s, study, "b2", "conservative", "v1", 2, {0.3, 0.6, 0.7});
+  add(&s, study, "d1", "conservative", "v2", 1, {0.3, 0.6, 0.7});
+  add(&s, study, "d2", "conservative", "v2", 2, {0.4, 0.7, 0.8});
+  add(&s, study, "a1", "conventional", "v1", 1, {0.9, 0.9, 0.9});
+  writeFileAtomic(study / "sweep.json", "{\"episodes\": [" + s + "]}\n");
+
+  const ExperimentComparison c = loadComparison(ref);
+  std::vector<ReportRun> runs = loadSweepRuns(study);
+  const std::vector<ReportRun> baseline = loadBaselineRuns(ref, c);
+  ASSERT_EQ(baseline.size(), 2u) << "only the baseline group's runs";
+  EXPECT_EQ(baseline[0].group, "conventional+scx (earlier)");
+  EXPECT_TRUE(baseline[0].reference);
+  runs.insert(runs.end(), baseline.begin(), baseline.end());
+  const std::vector<PairedComparison> p = pairedStatistics(runs, c);
+  ASSERT_EQ(p.size(), 3u);
+  auto at30 = [](const PairedComparison& pc) {
+    for (const PairedMetric& m : pc.metrics) {
+      if (m.map == "measured" && m.name == "coverage at 30 s") return m;
+    }
+    ADD_FAILURE() << "no coverage at 30 s";
+    return PairedMetric{};
+  };
+  EXPECT_EQ(p[0].group, "conservative+scx/v1");
+  EXPECT_EQ(p[0].baseline, "conventional+scx (earlier)");
+  EXPECT_EQ(p[0].pairs, 2);
+  EXPECT_NEAR(at30(p[0]).diff_mean, 0.1, 1e-12);
+  EXPECT_EQ(p[1].group, "conservative+scx/v2");
+  EXPECT_EQ(p[1].pairs, 2);
+  EXPECT_NEAR(at30(p[1]).diff_mean, 0.2, 1e-12);
+  // The study's own conventional run is compared, not taken as the baseline.
+  EXPECT_EQ(p[2].group, "conventional+scx/v1");
+  EXPECT_EQ(p[2].pairs, 1);
+  EXPECT_NEAR(at30(p[2]).diff_mean, 0.9 - 0.4, 1e-12);
+
+  // The report: the comparison as the earlier sweep declared it; its runs in the tables.
+  ReportOptions options;
+  options.baseline_from = ref;
+  const std::string md = writeReport(study, study / "report", options);
+  EXPECT_NE(md.find("5 finished episodes, and 2 baseline runs of conventional+scx read from"),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("(as that sweep declared it)"), std::string::npos) << md;
+  EXPECT_NE(md.find("### conservative+scx/v2 vs conventional+scx (earlier)\n\n2 pairs"),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("| conventional+scx (earlier) | 2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| measured | coverage at 30 s | 2/2 | 0.4500 | 0.6500 |"), std::string::npos)
+      << md;
+  // Another baseline group of the earlier sweep, by name.
+  options.baseline_approach = "conservative";
+  options.baseline_gain_set = "scx";
+  const std::string by_name = writeReport(study, study / "report2", options);
+  EXPECT_NE(by_name.find("### conservative+scx/v1 vs conservative+scx (earlier)\n\n1 pair;"),
+            std::string::npos) << by_name;
+  EXPECT_NE(by_name.find("and 1 baseline run of conservative+scx read from"), std::string::npos)
+      << by_name;
+  EXPECT_NE(by_name.find("(named by --baseline)"), std::string::npos) << by_name;
+  EXPECT_NE(by_name.find("| measured | coverage at 30 s | 1/1 | 0.3000 | 0.5000 |"),
+            std::string::npos) << by_name;
+
+  // A group the earlier sweep did not fly; a baseline with several variants; no declaration.
+  auto message = [](const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  options.baseline_approach = "optimistic";
+  EXPECT_NE(message([&] { writeReport(study, study / "report3", options); })
+                .find("earlier/sweep.json: no finished run of optimistic+scx to pair with"),
+            std::string::npos);
+  ExperimentComparison conservative = c;
+  conservative.baseline_approach = "conservative";
+  EXPECT_NE(message([&] { loadBaselineRuns(study, conservative); })
+                .find("more than one run of conservative+scx on flat_1 seed 1 (several variants)"),
+            std::string::npos);
+  options = ReportOptions{};
+  writeFileAtomic(ref / "sweep.json", "{\"episodes\": [" + r + "]}\n");  // no comparison
+  options.baseline_from = ref;
+  EXPECT_NE(message([&] { writeReport(study, study / "report5", options); })
+                .find("declares a comparison: name the baseline group with --baseline"),
+            std::string::npos);
 }
 }  // namespace
 }  // namespace foresight

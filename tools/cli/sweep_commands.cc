@@ -164,12 +164,31 @@ void registerSweepCommands(CLI::App& app, Action* run) {
     auto* cmd = app.add_subcommand("report", "tables, plots and snapshots of a sweep folder");
     auto dir = std::make_shared<std::string>();
     auto out = std::make_shared<std::string>();
+    auto baseline_from = std::make_shared<std::string>();
+    auto baseline = std::make_shared<std::string>();
     cmd->add_option("sweep", *dir, "sweep folder (from foresight sweep)")->required();
     cmd->add_option("--out", *out, "report folder (default: SWEEP/report)");
+    cmd->add_option("--baseline-from", *baseline_from,
+                    "pair this sweep's runs with the baseline group's runs in another sweep "
+                    "folder, by scene and seed (a baseline an earlier study flew)");
+    cmd->add_option("--baseline", *baseline,
+                    "APPROACH:GAIN_SET, the baseline group instead of the declared one");
     cmd->callback([=] {
       *run = [=] {
         const std::filesystem::path o = out->empty() ? std::filesystem::path(*dir) / "report" : std::filesystem::path(*out);
-        const std::string md = writeReport(*dir, o);
+        ReportOptions options;
+        options.baseline_from = *baseline_from;
+        if (!baseline->empty()) {
+          const size_t colon = baseline->find(':');
+          if (colon == std::string::npos || colon == 0 || colon + 1 == baseline->size() ||
+              baseline->find(':', colon + 1) != std::string::npos) {
+            throw std::invalid_argument("--baseline: expected APPROACH:GAIN_SET (for example "
+                                        "conventional:conventional), got '" + *baseline + "'");
+          }
+          options.baseline_approach = baseline->substr(0, colon);
+          options.baseline_gain_set = baseline->substr(colon + 1);
+        }
+        const std::string md = writeReport(*dir, o, options);
         std::printf("%s\nwrote %s/{report.md,groups.csv,coverage_over_time.csv,*.png,snapshots/}\n",
                     md.c_str(), o.string().c_str());
       };

@@ -4,6 +4,7 @@
 
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -394,6 +395,31 @@ ExperimentComparison loadComparison(const std::filesystem::path& sweep_dir) {
   return c;
 }
 
+std::vector<ReportRun> loadBaselineRuns(const std::filesystem::path& sweep_dir,
+                                        const ExperimentComparison& c) {
+  std::vector<ReportRun> out;
+  std::set<std::pair<std::string, uint64_t>> seen;
+  const std::string name =
+      std::filesystem::absolute(sweep_dir).lexically_normal().filename().string();
+  for (ReportRun& r : loadSweepRuns(sweep_dir)) {
+    if (r.approach != c.baseline_approach || r.gain_set != c.baseline_gain_set) continue;
+    if (!seen.insert({r.scene, r.seed}).second) {
+      throw std::invalid_argument((sweep_dir / "sweep.json").string() + ": more than one run of " +
+                                  c.baselineGroup() + " on " + r.scene + " seed " +
+                                  std::to_string(r.seed) +
+                                  " (several variants): which is the baseline is not said");
+    }
+    r.reference = true;
+    r.group = c.baselineGroup() + " (" + name + ")";
+    out.push_back(std::move(r));
+  }
+  if (out.empty()) {
+    throw std::invalid_argument((sweep_dir / "sweep.json").string() + ": no finished run of " +
+                                c.baselineGroup() + " to pair with");
+  }
+  return out;
+}
+
 std::vector<PairedComparison> pairedStatistics(const std::vector<ReportRun>& runs,
                                                const ExperimentComparison& c) {
   std::vector<PairedComparison> out;
@@ -403,17 +429,25 @@ std::vector<PairedComparison> pairedStatistics(const std::vector<ReportRun>& run
   for (const ReportRun& r : runs) {
     if (!r.coverage.empty()) ceiling[r.scene] = std::max(ceiling[r.scene], r.coverage.back().second);
   }
-  auto key = [](const ReportRun& r) {
-    return r.variant + "|" + r.scene + "|" + std::to_string(r.seed);
+  // With reference runs (another sweep's baseline) those alone are the baseline, and every
+  // variant of this sweep pairs with them by scene and seed; otherwise a pair shares its variant.
+  const bool external =
+      std::any_of(runs.begin(), runs.end(), [](const ReportRun& r) { return r.reference; });
+  auto key = [external](const ReportRun& r) {
+    return (external ? std::string() : r.variant) + "|" + r.scene + "|" + std::to_string(r.seed);
+  };
+  auto isBaseline = [&](const ReportRun& r) {
+    return r.approach == c.baseline_approach && r.gain_set == c.baseline_gain_set &&
+           r.reference == external;
   };
   std::map<std::string, const ReportRun*> baseline;
   for (const ReportRun& r : runs) {
-    if (r.approach == c.baseline_approach && r.gain_set == c.baseline_gain_set) baseline[key(r)] = &r;
+    if (isBaseline(r)) baseline[key(r)] = &r;
   }
   std::vector<std::string> order;
   std::map<std::string, std::vector<std::pair<const ReportRun*, const ReportRun*>>> pairs;
   for (const ReportRun& r : runs) {
-    if (r.approach == c.baseline_approach && r.gain_set == c.baseline_gain_set) continue;
+    if (isBaseline(r) || r.reference) continue;
     const auto b = baseline.find(key(r));
     if (b == baseline.end()) continue;
     if (!pairs.count(r.group)) order.push_back(r.group);
@@ -475,7 +509,7 @@ std::vector<PairedComparison> pairedStatistics(const std::vector<ReportRun>& run
   auto compare = [&](const std::string& g, const Pairs& ps, const std::string& subset) {
     PairedComparison pc;
     pc.group = g;
-    pc.baseline = c.baselineGroup();
+    pc.baseline = ps.empty() ? c.baselineGroup() : ps.front().second->group;
     pc.subset = subset;
     pc.pairs = int(ps.size());
     for (const auto& [a, b] : ps) {
@@ -594,11 +628,33 @@ std::vector<PairedComparison> pairedStatistics(const std::vector<ReportRun>& run
   return out;
 }
 
-std::string writeReport(const std::filesystem::path& sweep_dir, const std::filesystem::path& out_dir) {
-  const std::vector<ReportRun> runs = loadSweepRuns(sweep_dir);
+std::string writeReport(const std::filesystem::path& sweep_dir, const std::filesystem::path& out_dir,
+                        const ReportOptions& options) {
+  std::vector<ReportRun> runs = loadSweepRuns(sweep_dir);
   if (runs.empty()) {
     throw std::invalid_argument((sweep_dir / "sweep.json").string() +
                                 ": no finished episode to report on");
+  }
+  ExperimentComparison comparison = loadComparison(sweep_dir);
+  const bool external = !options.baseline_from.empty();
+  // Where this sweep declares no comparison, the baseline's sweep's declaration (its times).
+  const bool theirs = external && !comparison.declared();
+  if (theirs) comparison = loadComparison(options.baseline_from);
+  if (!options.baseline_approach.empty()) {
+    comparison.baseline_approach = options.baseline_approach;
+    comparison.baseline_gain_set = options.baseline_gain_set;
+  }
+  if (external && !comparison.declared()) {
+    throw std::invalid_argument(
+        "--baseline-from: neither " + (sweep_dir / "sweep.json").string() + " nor " +
+        (options.baseline_from / "sweep.json").string() +
+        " declares a comparison: name the baseline group with --baseline");
+  }
+  const size_t own_runs = runs.size();
+  if (external) {
+    for (ReportRun& r : loadBaselineRuns(options.baseline_from, comparison)) {
+      runs.push_back(std::move(r));
+    }
   }
   ensureDirectory(out_dir);
   const std::vector<GroupStats> groups = groupStatistics(runs);
@@ -607,9 +663,15 @@ std::string writeReport(const std::filesystem::path& sweep_dir, const std::files
   for (const ReportRun& r : runs) by[r.group].push_back(&r);
 
   std::ostringstream md;
-  md << "# Sweep report: " << sweep_dir.filename().string() << "\n\n" << runs.size()
-     << " finished episodes; mean ± 95 % confidence half-width (Student t) over runs (scenes × "
-        "seeds).\n\n";
+  md << "# Sweep report: " << sweep_dir.filename().string() << "\n\n" << own_runs
+     << " finished episodes";
+  if (external) {
+    md << ", and " << runs.size() - own_runs
+       << (runs.size() - own_runs == 1 ? " baseline run of " : " baseline runs of ")
+       << comparison.baselineGroup()
+       << " read from " << options.baseline_from.string() << " (not flown by this sweep)";
+  }
+  md << "; mean ± 95 % confidence half-width (Student t) over runs (scenes × seeds).\n\n";
   md << "## Exploration (measured map)\n\n| group | runs | coverage at " << fixed(longest / 4, 0)
      << " s | coverage at " << fixed(longest / 2, 0) << " s | vs conventional | coverage at end | "
         "vs conventional | collisions (total / runs with any) | time to 50 % (s) | time to 90 % "
@@ -776,13 +838,19 @@ std::string writeReport(const std::filesystem::path& sweep_dir, const std::files
     }
   }
 
-  // Paired comparison against the declared baseline (declared in the experiment file).
-  const ExperimentComparison comparison = loadComparison(sweep_dir);
+  // Paired comparison against the declared baseline (declared in the experiment file), or the
+  // one named on the command line, or another sweep's runs of it.
   const std::vector<PairedComparison> paired = pairedStatistics(runs, comparison);
   if (comparison.declared()) {
-    md << "\n## Paired comparison with " << comparison.baselineGroup()
-       << " (declared before the run)\n\nPer pair (same variant, scene and seed): the group's "
-          "value minus the baseline's; mean and 95 % percentile bootstrap interval ("
+    md << "\n## Paired comparison with " << comparison.baselineGroup();
+    if (external) md << " from " << options.baseline_from.string();
+    md << (!options.baseline_approach.empty() ? " (named by --baseline)"
+           : theirs                           ? " (as that sweep declared it)"
+                                              : " (declared before the run)")
+       << "\n\nPer pair ("
+       << (external ? "same scene and seed; every variant of this sweep against the same baseline runs"
+                    : "same variant, scene and seed")
+       << "): the group's value minus the baseline's; mean and 95 % percentile bootstrap interval ("
        << comparison.resamples << " resamples of the pairs, seed " << comparison.seed
        << "). Relative: change of the means (for times, % sooner). Pairs: those where both "
           "values exist (a time is missing where a run never reached that coverage). A run "
@@ -906,11 +974,14 @@ std::string writeReport(const std::filesystem::path& sweep_dir, const std::files
   std::set<std::string> scenes;
   std::vector<std::tuple<std::string, std::string, std::string>> replays;  // group, run, link
   for (const GroupStats& g : groups) {
-    const auto r = std::find_if(runs.begin(), runs.end(),
-                                [&](const ReportRun& x) { return x.id == g.median_run; });
+    const auto r = std::find_if(runs.begin(), runs.end(), [&](const ReportRun& x) {
+      return x.id == g.median_run && x.group == g.group;  // a reference run may share an id
+    });
+    // File names from the group label: letters, digits, '-' and '_' ("a+b/v" → "a_b_v").
     std::string safe = g.group;
-    std::replace(safe.begin(), safe.end(), '/', '_');
-    std::replace(safe.begin(), safe.end(), '+', '_');
+    for (char& ch : safe) {
+      if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_') ch = '_';
+    }
     md << "- " << g.group << ": run `" << g.median_run << "`";
     if (copy(r->dir / "snapshot_measured.png", safe + "_measured.png")) {
       md << ", [measured](snapshots/" << safe << "_measured.png)";

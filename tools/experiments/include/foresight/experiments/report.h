@@ -47,6 +47,9 @@ struct ReportRun {
     bool recorded = false;
     double yaw_p95_deg = 0, yaw_max_deg = 0, position_p95_m = 0, position_max_m = 0;
   } tracking;
+  /// A baseline run read from another sweep folder (report --baseline-from): where any run is,
+  /// the paired comparison's baseline is made of these alone, paired by scene and seed.
+  bool reference = false;
 };
 
 /// The finished episodes of a sweep folder (sweep.json; episodes whose status is "done").
@@ -138,10 +141,29 @@ std::vector<PairedComparison> pairedStatistics(const std::vector<ReportRun>& run
 /// The comparison a sweep folder's sweep.json declares (not declared() if none).
 ExperimentComparison loadComparison(const std::filesystem::path& sweep_dir);
 
+/// The finished runs of `c`'s baseline group in another sweep folder, as reference runs
+/// (`reference` set; group "<approach>+<gain set> (<folder name>)"), so that a study can be read
+/// against a baseline an earlier study flew instead of flying it again. Throws
+/// std::invalid_argument naming the folder when it holds no run of that group, or more than one
+/// for a scene and seed (several variants: which one would be the baseline is not said).
+std::vector<ReportRun> loadBaselineRuns(const std::filesystem::path& sweep_dir,
+                                        const ExperimentComparison& c);
+
+/// What `foresight report` compares against, where not the sweep's own declaration.
+struct ReportOptions {
+  /// Another sweep folder whose runs of the baseline group are the baseline (empty: this
+  /// sweep's own). The comparison's times, resamples and seed are this sweep's declaration, or
+  /// that folder's where this sweep declares none.
+  std::filesystem::path baseline_from;
+  /// The baseline group instead of the declared one (both empty: as declared).
+  std::string baseline_approach, baseline_gain_set;
+};
+
 /// Writes into `out_dir`: report.md, groups.csv, coverage_over_time.csv, (with a declared
 /// comparison) paired.csv and paired_by_scene.csv, coverage.png,
 /// map_quality.png, collisions.png and snapshots/ (median run of each group: measured and
 /// predicted maps with the path; each scene once). Returns the Markdown.
-std::string writeReport(const std::filesystem::path& sweep_dir, const std::filesystem::path& out_dir);
+std::string writeReport(const std::filesystem::path& sweep_dir, const std::filesystem::path& out_dir,
+                        const ReportOptions& options = {});
 
 }  // namespace foresight
