@@ -146,6 +146,8 @@ planner:                           # RRT*-inspired informative planner (DESIGN.m
                                    #   frontier route or backtrack (4: a full turn)
   crumb_value: -1                  # no frontier route after the turns: fly a branch worth this
                                    #   before backtracking; < 0: none below min_value
+  stop_gain: own                   # the value min_value / crumb_value judge: own (the gain set's)
+                                   #   | conventional (unknown voxels per second on the same tree)
   max_tree_nodes: 400
   global_sampling: false           # nothing worth flying nearby: sample the whole explored volume
   global_expansions_per_decision: 120  #   while turning in place, keeping that tree (DESIGN.md §8);

@@ -74,18 +74,7 @@ void InformativePlanner::instrument(int best, int child, PlannerDecision* d) con
     total += nodes_[size_t(k)].gain_total;
   }
   d->completion_share = total > 0 ? completion / total : 0.0;
-  // The conventional gain on the same tree: branch sums of its counts over the same times.
-  int conv_best = -1;
-  double conv_value = -1;
-  for (size_t i = 1; i < nodes_.size(); ++i) {
-    const Node& n = nodes_[i];
-    if (!n.alive || n.branch_time <= 0) continue;
-    // Parents precede children except after rewiring: sum along the chain.
-    double sum = 0;
-    for (int k = int(i); k > 0; k = nodes_[size_t(k)].parent) sum += nodes_[size_t(k)].conventional_gain;
-    const double value = config_.gain.alpha * sum / n.branch_time;
-    if (value > conv_value) conv_value = value, conv_best = int(i);
-  }
+  const auto [conv_best, conv_value] = conventionalBest();
   using C = PlannerDecision::Counterfactual;
   if (conv_best < 0 || conv_value < config_.min_value) {
     d->conventional = C::kWouldNotFly;
@@ -98,6 +87,22 @@ void InformativePlanner::instrument(int best, int child, PlannerDecision* d) con
   int conv_child = conv_best;
   while (nodes_[size_t(conv_child)].parent != 0) conv_child = nodes_[size_t(conv_child)].parent;
   d->conventional = conv_child == child ? C::kOtherBranchSameStart : C::kOther;
+}
+
+std::pair<int, double> InformativePlanner::conventionalBest() const {
+  // The conventional gain on the same tree: branch sums of its counts over the same times.
+  int conv_best = -1;
+  double conv_value = -1;
+  for (size_t i = 1; i < nodes_.size(); ++i) {
+    const Node& n = nodes_[i];
+    if (!n.alive || n.branch_time <= 0) continue;
+    // Parents precede children except after rewiring: sum along the chain.
+    double sum = 0;
+    for (int k = int(i); k > 0; k = nodes_[size_t(k)].parent) sum += nodes_[size_t(k)].conventional_gain;
+    const double value = config_.gain.alpha * sum / n.branch_time;
+    if (value > conv_value) conv_value = value, conv_best = int(i);
+  }
+  return {conv_best, conv_value};
 }
 
 void InformativePlanner::updateBranch(int i) {
@@ -299,7 +304,13 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
     executed_child_ = child;  // its subtree is kept, re-checked at the next decision
     return d;
   };
-  if (best >= 0 && best_value >= config_.min_value) return takeBranch();
+  // What decides whether the best branch is worth flying (stop_gain): its own value, or the
+  // best the conventional count reaches on this tree (the nodes hold it where a predicted map
+  // exists; without one the gain set is conventional and the two coincide).
+  const double stop_value = config_.stop_gain == StopGain::kConventional && maps.predicted
+                                ? conventionalBest().second
+                                : best_value;
+  if (best >= 0 && stop_value >= config_.min_value) return takeBranch();
   // Nothing worth flying. A straight leg to `target`, heading along it (backtracks, routes).
   auto flyTo = [&](const Vec3d& target, PlannerDecision::Kind kind) {
     d.kind = kind;
@@ -355,7 +366,7 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
     }
   }
   // No route: a crumb still worth crumb_value before going back.
-  if (best >= 0 && best_value >= config_.crumbValue()) return takeBranch();
+  if (best >= 0 && stop_value >= config_.crumbValue()) return takeBranch();
   // Back along the flown path. The line to the last history point is the reverse of an
   // executed explore segment (the vehicle stands where that segment ended, or where a backtrack
   // to it ended), so it is checked as flown space: no OCCUPIED voxel within the collision

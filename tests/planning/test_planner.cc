@@ -711,6 +711,60 @@ TEST(InformativePlanner, RecordsTheCompletionShareAndTheConventionalChoiceOnTheS
   EXPECT_EQ(e.conventional, PlannerDecision::Counterfactual::kSame);
 }
 
+TEST(InformativePlanner, StopGainConventionalJudgesWorthFlyingByTheUnknownTheTreeCanMeasure) {
+  // The doorway room with every unknown voxel around it predicted (free, p 0.2; walls 0.9):
+  // the thesis gain discounts all of it (beta 0.225), the conventional count does not. At a
+  // stop value above the thesis gain's best branch, `own` turns in place although the tree can
+  // measure plenty; `conventional` flies the thesis gain's best branch all the same.
+  DoorwayScene scene;
+  std::vector<VoxelPrediction> west;
+  for (int z = -1; z <= 30; ++z) {
+    for (int y = -26; y <= 25; ++y) {
+      for (int x = -63; x <= -26; ++x) {
+        const bool shell = x == -63 || y == -26 || y == 25 || z == -1 || z == 30;
+        west.push_back({Vec3i(x, y, z), shell ? 0.9f : 0.2f, 3, 1.0f});
+      }
+    }
+  }
+  scene.predicted.fuse(west);
+  const MapView measured(MapViewKind::kMeasured, &scene.measured, nullptr);
+  const MapView info(MapViewKind::kHierarchical, &scene.measured, &scene.predicted);
+  const PlanningMaps maps{&scene.measured, &scene.predicted, &measured, &info};
+  auto decide = [&](StopGain stop, double min_value) {
+    PlannerConfig c;
+    c.gain.set = GainSet::kSsc;
+    c.stop_gain = stop;
+    c.min_value = min_value;
+    return InformativePlanner(c, kK, 11).plan(scene.camera, 0.0, maps);
+  };
+  using K = PlannerDecision::Kind;
+  const PlannerDecision any = decide(StopGain::kOwn, 0.0);
+  ASSERT_EQ(any.kind, K::kExplore);
+  const double own_best = any.value;
+  ASSERT_GT(own_best, 0.0);
+  // Just above the thesis gain's best: with `own` nothing is worth flying.
+  const double stop = 1.5 * own_best;
+  EXPECT_EQ(decide(StopGain::kOwn, stop).kind, K::kRotate);
+  const PlannerDecision conv = decide(StopGain::kConventional, stop);
+  ASSERT_EQ(conv.kind, K::kExplore) << "the conventional count on the same tree is above " << stop;
+  EXPECT_EQ(conv.segment.end(), any.segment.end()) << "the branch flown is the gain set's best";
+  EXPECT_EQ(conv.value, own_best);
+  EXPECT_NE(conv.conventional, PlannerDecision::Counterfactual::kWouldNotFly);
+  // Where even the conventional count is below the stop value, both turn.
+  EXPECT_EQ(decide(StopGain::kConventional, 1e7).kind, K::kRotate);
+  // Without a predicted map the conventional planner decides the same with either rule.
+  const PlanningMaps measured_only{&scene.measured, nullptr, &measured, &measured};
+  for (double min_value : {0.0, 50.0, 1e7}) {
+    PlannerConfig a, b;
+    a.min_value = b.min_value = min_value;
+    b.stop_gain = StopGain::kConventional;
+    const PlannerDecision da = InformativePlanner(a, kK, 5).plan(scene.camera, 0.0, measured_only);
+    const PlannerDecision db = InformativePlanner(b, kK, 5).plan(scene.camera, 0.0, measured_only);
+    EXPECT_EQ(da.kind, db.kind) << min_value;
+    EXPECT_EQ(da.segment.end(), db.segment.end()) << min_value;
+  }
+}
+
 // A known room (6 × 6 m), a 1 m doorway east onto a known corridor that turns north and runs
 // to y = 14 m, where unknown space begins.
 void roomAndCorridor(TsdfMap* m) {

@@ -342,6 +342,7 @@ void visitFields(A& a, PlannerConfig& p) {
   a("min_value", &p.min_value);
   a("crumb_value", &p.crumb_value);
   a("turns_before_route", &p.turns_before_route);
+  a("stop_gain", &p.stop_gain, kStopGainNames);
   a("max_tree_nodes", &p.max_tree_nodes);
   a("global_sampling", &p.global_sampling);
   a("global_expansions_per_decision", &p.global_expansions_per_decision);

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "foresight/common/random.h"
@@ -15,6 +16,11 @@
 #include "foresight/planning/traversability.h"
 
 namespace foresight {
+
+/// planner.stop_gain: the value that decides whether a branch is worth flying.
+enum class StopGain { kOwn, kConventional };
+inline constexpr EnumNameTable<StopGain, 2> kStopGainNames = {
+    {{StopGain::kOwn, "own"}, {StopGain::kConventional, "conventional"}}};
 
 struct PlannerConfig {
   int expansions_per_decision = 30;
@@ -48,6 +54,15 @@ struct PlannerConfig {
   /// (large_flat 102, min_value 100: no gain for 610 s; config/experiments/stall_tuning.yaml).
   double crumb_value = -1.0;
   double crumbValue() const { return crumb_value < 0 ? min_value : crumb_value; }
+  /// Which value min_value and crumb_value are compared with. `own`: the best branch's value
+  /// by the gain set (the behaviour before this key). `conventional`: the best value the
+  /// conventional count (voxels the measured map does not know, per second) reaches on the same
+  /// tree, the same scale for every gain set; the branch flown is still the gain set's best.
+  /// The thesis gain discounts predicted space (beta 0.225): at a stop value tuned on the
+  /// conventional gain it can stop exploring while measurable space is in reach
+  /// (results/headline_stop25/: large_flat 2 seed 4, no explore decision after 200 s). Without
+  /// a predicted map the two coincide.
+  StopGain stop_gain = StopGain::kOwn;
   int max_tree_nodes = 400;
   /// When the local tree has nothing worth flying, the decisions that turn in place before a
   /// backtrack sample over the whole explored volume (the measured map's extent) instead of
@@ -131,6 +146,9 @@ class InformativePlanner {
   /// `global_box` (x and y) when given; z within the height limits.
   bool expand(const PlanningMaps& maps, const Vec3d& current, const Aabb* global_box);
   void keepSubtree(int child, const Vec3d& position, double yaw, const PlanningMaps& maps);
+  /// The branch the conventional count values most on the current tree, and its value per
+  /// second (-1, -1 without one); nodes hold the count only where a predicted map exists.
+  std::pair<int, double> conventionalBest() const;
   /// Fills the decision's instrumentation for the chosen node `best` (explore decisions).
   void instrument(int best, int child, PlannerDecision* d) const;
 
