@@ -15,6 +15,9 @@
 # conventional's; the early lead (T75, AUC first 300 s) about unchanged, since the rule only acts
 # where the thesis gain's best branch is below 25.
 #
+# This is one declared comparison, not a search: whatever it shows, the default stays `own`
+# here; a change of default would be decided on the calibration scenes (101-103).
+#
 # Seeds: large_flat 1-3 are the reported scenes (never tuned on); seeds 1-10. Comparison times:
 # 150, 300, 600 and 900 s, the headline's (taken from headline_stop25's declaration).
 name: stop_gain
