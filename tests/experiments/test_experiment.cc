@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <set>
 #include <nlohmann/json.hpp>
@@ -154,9 +155,9 @@ TEST(Experiment, TheHeadlineStudyFamilyKeepsItsNetworkAndTheAblationsDeclareTheO
 
 // A tuning file's 12 episodes: the conventional planner on the calibration scenes only (science
 // rule: nothing is tuned on the scenes a study reports, large_flat 1-3).
-std::vector<SweepEpisode> calibrationTuning(const std::string& file) {
+std::vector<SweepEpisode> calibrationTuning(const std::string& file, size_t episodes = 4 * 3) {
   const auto eps = expandExperiment(loadExperiment(test::sourceDir() / "config/experiments" / file));
-  EXPECT_EQ(eps.size(), 4u * 3u) << file;
+  EXPECT_EQ(eps.size(), episodes) << file;
   for (const auto& ep : eps) {
     EXPECT_GE(ep.config.scene.seed, 101u) << ep.id;
     EXPECT_EQ(ep.config.scene.generator.preset, HousePreset::kLargeFlat) << ep.id;
@@ -195,6 +196,66 @@ TEST(Experiment, TheTurnTuningRunsOnTheCalibrationScenesOnlyAtTheStopValueItTune
     ASSERT_NE(same, stall.end()) << ep.id;
     EXPECT_EQ(configToYaml(same->config), configToYaml(ep.config)) << ep.id;
   }
+}
+
+TEST(Experiment, TheTurnFollowUpRunsOnTheCalibrationScenesAndRepeatsTheTurnTuningsSeed) {
+  const auto eps = calibrationTuning("turn_followup.yaml", 3 * 3 * 3);
+  const auto tuning = expandExperiment(
+      loadExperiment(test::sourceDir() / "config/experiments/turn_tuning.yaml"));
+  int repeated = 0;
+  for (const auto& ep : eps) {
+    EXPECT_EQ(ep.config.planner.min_value, 25.0) << ep.id;
+    EXPECT_EQ(ep.variant, "turns_" + std::to_string(ep.config.planner.turns_before_route)) << ep.id;
+    if (ep.seed != 1) continue;
+    const auto same = std::find_if(tuning.begin(), tuning.end(), [&](const auto& t) {
+      return t.variant == ep.variant && t.seed == 1 && t.config.scene.seed == ep.config.scene.seed;
+    });
+    ASSERT_NE(same, tuning.end()) << ep.id;
+    EXPECT_EQ(configToYaml(same->config), configToYaml(ep.config)) << ep.id;
+    ++repeated;
+  }
+  EXPECT_EQ(repeated, 9);
+}
+
+// A study read against another study's records (report --baseline-from) is a fair pair only if
+// its episodes equal that study's on the same scene and seed but for what the file declares.
+void expectSameButFor(const std::string& file, const std::string& group,
+                      const std::function<void(ForesightConfig*)>& undo_declared) {
+  const auto eps = expandExperiment(loadExperiment(test::sourceDir() / "config/experiments" / file));
+  const auto ref = expandExperiment(
+      loadExperiment(test::sourceDir() / "config/experiments/headline_stop25.yaml"));
+  ASSERT_FALSE(eps.empty());
+  for (const auto& ep : eps) {
+    const auto same = std::find_if(ref.begin(), ref.end(), [&](const auto& r) {
+      return r.approach == ep.approach && r.gain_set == ep.gain_set && r.seed == ep.seed &&
+             r.config.scene.seed == ep.config.scene.seed;
+    });
+    ASSERT_NE(same, ref.end()) << ep.id;
+    EXPECT_EQ(ep.approach + "+" + ep.gain_set, group) << ep.id;
+    ForesightConfig c = ep.config;
+    EXPECT_NE(configToYaml(c), configToYaml(same->config)) << ep.id << ": declares no change";
+    undo_declared(&c);
+    EXPECT_EQ(configToYaml(c), configToYaml(same->config)) << ep.id;
+  }
+}
+
+TEST(Experiment, TheStopGainStudyIsHeadlineStop25sThesisGainPlannerButForItsStopRule) {
+  expectSameButFor("stop_gain.yaml", "conservative+ssc", [](ForesightConfig* c) {
+    EXPECT_EQ(c->planner.stop_gain, StopGain::kConventional);
+    c->planner.stop_gain = StopGain::kOwn;
+  });
+}
+
+TEST(Experiment, TheThesisGainAblationsAreHeadlineStop25sThesisGainPlannerButForTheirVariant) {
+  expectSameButFor("thesis_gain_ablations.yaml", "conservative+ssc", [](ForesightConfig* c) {
+    if (c->fusion.region == FusionRegion::kView) {
+      c->fusion.region = FusionRegion::kVolume;
+    } else {
+      const std::filesystem::path w = c->ssc.network.weights;
+      EXPECT_EQ(w.filename(), "unet2d.pt");
+      c->ssc.network.weights = (w.parent_path() / "unet2d_v2.pt").string();
+    }
+  });
 }
 
 TEST(Experiment, AVariantNamesARegimeFileAndItsOwnOverrides) {
