@@ -67,14 +67,15 @@ void InformativePlanner::evaluate(Node* n, const PlanningMaps& maps) const {
   if (maps.predicted) n->conventional_gain = g.bestConventional(config_.yaw_samples);
 }
 
-void InformativePlanner::instrument(int best, int child, PlannerDecision* d) const {
+void InformativePlanner::instrument(int best, int child, std::pair<int, double> conventional,
+                                    PlannerDecision* d) const {
   double completion = 0, total = 0;
   for (int k = best; k > 0; k = nodes_[size_t(k)].parent) {
     completion += nodes_[size_t(k)].gain.completionPart(config_.gain);
     total += nodes_[size_t(k)].gain_total;
   }
   d->completion_share = total > 0 ? completion / total : 0.0;
-  const auto [conv_best, conv_value] = conventionalBest();
+  const auto [conv_best, conv_value] = conventional;
   using C = PlannerDecision::Counterfactual;
   if (conv_best < 0 || conv_value < config_.min_value) {
     d->conventional = C::kWouldNotFly;
@@ -289,6 +290,11 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
     const double value = n.branch_gain / n.branch_time;
     if (value > best_value) best_value = value, best = int(i);
   }
+  // The conventional count's best branch on this tree (the nodes hold it where a predicted map
+  // exists): the instrumentation's counterfactual and, with stop_gain conventional, the value
+  // that decides whether anything is worth flying. Computed once per decision.
+  const std::pair<int, double> conventional =
+      maps.predicted ? conventionalBest() : std::pair<int, double>(-1, -1.0);
   auto takeBranch = [&] {
     int child = best;
     while (nodes_[size_t(child)].parent != 0) child = nodes_[size_t(child)].parent;
@@ -297,7 +303,7 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
     d.segment = c.segment;
     d.value = best_value;
     d.gain = c.gain;
-    if (maps.predicted) instrument(best, child, &d);
+    if (maps.predicted) instrument(best, child, conventional, &d);
     history_.push_back(position);
     rotations_without_gain_ = 0;
     route_.clear();
@@ -305,10 +311,10 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
     return d;
   };
   // What decides whether the best branch is worth flying (stop_gain): its own value, or the
-  // best the conventional count reaches on this tree (the nodes hold it where a predicted map
-  // exists; without one the gain set is conventional and the two coincide).
+  // best the conventional count reaches on this tree (without a predicted map the gain set is
+  // conventional and the two coincide).
   const double stop_value = config_.stop_gain == StopGain::kConventional && maps.predicted
-                                ? conventionalBest().second
+                                ? conventional.second
                                 : best_value;
   if (best >= 0 && stop_value >= config_.min_value) return takeBranch();
   // Nothing worth flying. A straight leg to `target`, heading along it (backtracks, routes).

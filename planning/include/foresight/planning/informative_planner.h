@@ -150,7 +150,9 @@ class InformativePlanner {
   /// second (-1, -1 without one); nodes hold the count only where a predicted map exists.
   std::pair<int, double> conventionalBest() const;
   /// Fills the decision's instrumentation for the chosen node `best` (explore decisions).
-  void instrument(int best, int child, PlannerDecision* d) const;
+  /// `conventional`: conventionalBest() on the same tree.
+  void instrument(int best, int child, std::pair<int, double> conventional,
+                  PlannerDecision* d) const;
 
   PlannerConfig config_;
   CameraIntrinsics intrinsics_;
