@@ -19,6 +19,7 @@ void FrontierRouteConfig::validate(const std::string& prefix) const {
   requireInRange(prefix + ".min_distance_m", min_distance_m, 0.0, 100.0);
   requireInRange(prefix + ".max_route_m", max_route_m, 1.0, 10000.0);
   requireInRange(prefix + ".reached_radius_m", reached_radius_m, 0.0, 100.0);
+  requireInRange(prefix + ".abandon_after_drops", abandon_after_drops, 0, 1000);
   requireInRange(prefix + ".sight_m", sight_m, 0.1, 20.0);
   requireInRange(prefix + ".unknown_run", unknown_run, 1, 100);
 }

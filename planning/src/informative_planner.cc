@@ -340,7 +340,8 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
       flyTo(next, PlannerDecision::Kind::kRoute);
       return d;
     }
-    route_.clear();  // blocked by what was measured since: plan afresh
+    dropRoute(route_.back());  // blocked by what was measured since: plan afresh
+    route_.clear();
   }
   // Turn in place a quarter, turns_before_route times (four: a full turn); then route to a
   // frontier (if enabled) or go back one viewpoint.
@@ -357,11 +358,14 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
     const auto r = routeToFrontier(*maps.traversability, position, maps.measured->layer().boundsM(),
                                    config_.min_height_m, config_.max_height_m,
                                    config_.traversability, config_.frontier_route, reached_goals_);
-    if (r && !r->waypoints.empty() &&
+    const bool flyable =
+        r && !r->waypoints.empty() &&
         pointKnownFree(*maps.traversability, r->waypoints.front(), position,
                        config_.traversability) &&
         traversableFraction(*maps.traversability, position, r->waypoints.front(), position,
-                            config_.traversability) >= 1.0) {
+                            config_.traversability) >= 1.0;
+    if (r && !r->waypoints.empty() && !flyable) dropRoute(r->waypoints.back());
+    if (flyable) {
       route_.assign(r->waypoints.begin() + 1, r->waypoints.end());
       if (route_.empty()) reached_goals_.push_back(r->waypoints.back());
       d.route_length_m = r->length_m;
@@ -398,6 +402,16 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
   d.kind = PlannerDecision::Kind::kDone;
   d.segment = TrajectorySegment(position, yaw, position, yaw, config_.limits);
   return d;
+}
+
+void InformativePlanner::dropRoute(const Vec3d& goal) {
+  const int after = config_.frontier_route.abandon_after_drops;
+  if (after <= 0) return;
+  auto it = std::find_if(dropped_goals_.begin(), dropped_goals_.end(), [&](const auto& g) {
+    return (g.first - goal).norm() < config_.frontier_route.reached_radius_m;
+  });
+  if (it == dropped_goals_.end()) it = dropped_goals_.insert(dropped_goals_.end(), {goal, 0});
+  if (++it->second == after) reached_goals_.push_back(goal);
 }
 
 }  // namespace foresight

@@ -854,6 +854,70 @@ TEST(InformativePlanner, TurnsInPlaceTheConfiguredNumberOfQuarterTurnsBeforeARou
   }
 }
 
+TEST(InformativePlanner, AGoalWhoseRouteWasGivenUpAbandonAfterDropsTimesCountsAsReached) {
+  // The room and corridor: the route from the room's centre to the corridor's far end leaves
+  // through the doorway in three legs. After its first leg a wall is measured across the corridor
+  // (a later leg fails its check, the route is given up, the vehicle turns) and the vehicle is
+  // carried back to the room's centre, where the wall turns out to be noise (the map is as
+  // before). This happens to the first two routes. With abandon_after_drops 0 (the default) or 3
+  // the planner plans the same route a third time and reaches the corridor's end; with 1 (2) the
+  // goal counts as reached after the first (second) route given up and no route leads there again.
+  using K = PlannerDecision::Kind;
+  auto fly = [](int abandon_after) {
+    TsdfMap clear{TsdfMapConfig{}}, walled{TsdfMapConfig{}};
+    roomAndCorridor(&clear);
+    roomAndCorridor(&walled);
+    setMeasured(&walled, vox(3.5, 1.5, 0.0), vox(5, 1.8, 2.3), VoxelState::kOccupied);
+    const MapView clear_view(MapViewKind::kMeasured, &clear, nullptr);
+    const MapView walled_view(MapViewKind::kMeasured, &walled, nullptr);
+    const PlanningMaps clear_maps{&clear, nullptr, &clear_view, &clear_view};
+    const PlanningMaps walled_maps{&walled, nullptr, &walled_view, &walled_view};
+    PlannerConfig c;
+    c.frontier_route.abandon_after_drops = abandon_after;
+    InformativePlanner planner(c, kK, 3);
+    const Vec3d centre(0, 0, 1.2);
+    Vec3d p = centre;
+    double yaw = 0, max_y = p.y();
+    int routes_planned = 0, walls_left = 2;
+    bool wall = false;
+    for (int k = 0; k < 80; ++k) {
+      const PlannerDecision d = planner.plan(p, yaw, wall ? walled_maps : clear_maps);
+      if (d.kind == K::kDone) break;
+      p = d.segment.end();
+      yaw = d.segment.endYaw();
+      max_y = std::max(max_y, p.y());
+      if (wall && d.kind != K::kRoute) wall = false, p = centre;  // given up: carried back
+      if (d.kind == K::kRoute && d.route_length_m > 0) {
+        ++routes_planned;
+        EXPECT_LT(d.segment.end().y(), 1.0) << "its first leg ends before the walled stretch";
+        if (walls_left > 0) wall = true, --walls_left;
+      }
+      if (p.y() > 10) break;  // at the frontier
+    }
+    return std::make_pair(max_y, routes_planned);
+  };
+  for (int after : {0, 3}) {
+    const auto [max_y, routes] = fly(after);
+    EXPECT_GT(max_y, 10.0) << after << ": routed to the goal again, reachable after all";
+    EXPECT_EQ(routes, 3) << after;
+  }
+  for (int after : {1, 2}) {
+    const auto [max_y, routes] = fly(after);
+    EXPECT_LT(max_y, 3.0) << after << ": the goal given up counts as reached";
+    EXPECT_EQ(routes, after) << after;
+  }
+  PlannerConfig bad;
+  bad.frontier_route.abandon_after_drops = -1;
+  try {
+    bad.validate("planner");
+    ADD_FAILURE() << "a negative count was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("planner.frontier_route.abandon_after_drops"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(FrontierRoute, ChoosesTheFrontierSeeingMoreUnknownPerRouteLengthAndSkipsReachedGoals) {
   // A known hall 20 × 4 m; unknown space beyond its open west end (4 m wide) and beyond a 1 m
   // gap in its east wall: the wide frontier wins although it is farther (its cells see more

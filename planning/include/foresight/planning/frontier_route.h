@@ -21,6 +21,13 @@ struct FrontierRouteConfig {
   /// A cluster within this distance of a goal already reached (a route flown to its end) is
   /// not chosen again.
   double reached_radius_m = 1.0;
+  /// A goal whose route has been given up this many times (a leg failed its check when due:
+  /// the next leg of a route in flight, or the first leg of a route just planned) counts as
+  /// reached, matched within reached_radius_m. 0: never (the behaviour before this key): the
+  /// same route can be planned again from where it was given up, and a leg that passes from one
+  /// point and fails from the next made a vehicle alternate between the two for 450 s
+  /// (results/stop_gain/, large_flat 1 seed 10).
+  int abandon_after_drops = 0;
   /// A traversable cell is a frontier if a horizontal line of sight from its centre (8
   /// directions) meets `unknown_run` consecutive UNKNOWN voxels within `sight_m` before any
   /// OCCUPIED one: the camera would see unknown space from there. Lines stopped by a surface do
