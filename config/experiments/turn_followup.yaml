@@ -15,6 +15,15 @@
 # two is tried by the same test; otherwise 4 stays. Seed 1 repeats turn_tuning's runs of these
 # variants (same config and seed: the same records, a check of the build). Compared in
 # `foresight report`'s group table per variant.
+#
+# Amended in session 20, before any episode of this file ran: a fourth variant, turns_4_abandon_1
+# (planner.frontier_route.abandon_after_drops 1: a goal whose route was given up once counts as
+# reached). Why: stop_gain's large_flat 1 seed 10 (a reported scene, read only as a diagnosis)
+# alternated 450 s between two points 0.34 m apart, re-planning a route whose next leg failed its
+# check each time. Rule for it (declared here): abandon_after_drops 1 becomes the default if, over
+# its 9 runs against turns_4's, its longest stall below 90 % is shorter and its mean AUC is not
+# more than 0.5 % below. If a turns variant is adopted as well, the two together are run on these
+# 9 scene-seeds before any reported study uses the pair.
 name: turn_followup
 base_config: ../regimes/thesis.yaml
 config:
@@ -39,6 +48,9 @@ variants:
   - name: turns_4
     config:
       planner: {turns_before_route: 4}
+  - name: turns_4_abandon_1
+    config:
+      planner: {turns_before_route: 4, frontier_route: {abandon_after_drops: 1}}
 scenes:
   - {preset: large_flat, seed: 101}
   - {preset: large_flat, seed: 102}

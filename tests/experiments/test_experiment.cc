@@ -198,13 +198,28 @@ TEST(Experiment, TheTurnTuningRunsOnTheCalibrationScenesOnlyAtTheStopValueItTune
   }
 }
 
-TEST(Experiment, TheTurnFollowUpRunsOnTheCalibrationScenesAndRepeatsTheTurnTuningsSeed) {
-  const auto eps = calibrationTuning("turn_followup.yaml", 3 * 3 * 3);
+TEST(Experiment, TheTurnFollowUpRunsOnTheCalibrationScenesRepeatsTheTurnTuningsSeedAndPairsItsAbandonVariant) {
+  const auto eps = calibrationTuning("turn_followup.yaml", 4 * 3 * 3);
   const auto tuning = expandExperiment(
       loadExperiment(test::sourceDir() / "config/experiments/turn_tuning.yaml"));
-  int repeated = 0;
+  int repeated = 0, abandon = 0;
   for (const auto& ep : eps) {
     EXPECT_EQ(ep.config.planner.min_value, 25.0) << ep.id;
+    if (ep.variant == "turns_4_abandon_1") {
+      // turns_4's run on the same scene and seed but for the declared key.
+      const auto base = std::find_if(eps.begin(), eps.end(), [&](const auto& t) {
+        return t.variant == "turns_4" && t.seed == ep.seed &&
+               t.config.scene.seed == ep.config.scene.seed;
+      });
+      ASSERT_NE(base, eps.end()) << ep.id;
+      ForesightConfig undone = ep.config;
+      EXPECT_EQ(undone.planner.frontier_route.abandon_after_drops, 1) << ep.id;
+      undone.planner.frontier_route.abandon_after_drops = 0;
+      EXPECT_EQ(configToYaml(undone), configToYaml(base->config)) << ep.id;
+      ++abandon;
+      continue;
+    }
+    EXPECT_EQ(ep.config.planner.frontier_route.abandon_after_drops, 0) << ep.id;
     EXPECT_EQ(ep.variant, "turns_" + std::to_string(ep.config.planner.turns_before_route)) << ep.id;
     if (ep.seed != 1) continue;
     const auto same = std::find_if(tuning.begin(), tuning.end(), [&](const auto& t) {
@@ -215,6 +230,7 @@ TEST(Experiment, TheTurnFollowUpRunsOnTheCalibrationScenesAndRepeatsTheTurnTunin
     ++repeated;
   }
   EXPECT_EQ(repeated, 9);
+  EXPECT_EQ(abandon, 9);
 }
 
 // A study read against another study's records (report --baseline-from) is a fair pair only if
