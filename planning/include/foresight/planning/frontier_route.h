@@ -24,9 +24,13 @@ struct FrontierRouteConfig {
   /// A goal whose route has been given up this many times (a leg failed its check when due:
   /// the next leg of a route in flight, or the first leg of a route just planned) counts as
   /// reached, matched within reached_radius_m. 0: never (the behaviour before this key): the
-  /// same route can be planned again from where it was given up, and a leg that passes from one
-  /// point and fails from the next made a vehicle alternate between the two for 450 s
-  /// (results/stop_gain/, large_flat 1 seed 10).
+  /// same route can be planned again from where it was given up. In results/stop_gain/
+  /// (large_flat 1 seed 10) a vehicle alternated 450 s between two points 0.34 m apart: the
+  /// route to one goal, planned from the first point, had its second leg blocked 27 % along by
+  /// an occupied voxel inside the safety margin (clear with margin 0) once the vehicle stood at
+  /// the second point, and clear again after it turned back at the first — a voxel that flips
+  /// with the viewpoint. 1 broke that cycle after five routes (to five goals through the same
+  /// leg): coverage 0.883 → 0.937 at 900 s, longest stall 560 → 170 s.
   int abandon_after_drops = 0;
   /// A traversable cell is a frontier if a horizontal line of sight from its centre (8
   /// directions) meets `unknown_run` consecutive UNKNOWN voxels within `sight_m` before any
