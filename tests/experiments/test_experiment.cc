@@ -233,6 +233,41 @@ TEST(Experiment, TheTurnFollowUpRunsOnTheCalibrationScenesRepeatsTheTurnTuningsS
   EXPECT_EQ(abandon, 9);
 }
 
+TEST(Experiment, TheTurnAbandonCheckRepeatsTheTurnFollowUpsRunsButForThePairItChecks) {
+  // Its turns_1 and turns_4 runs are turn_followup's (copied records stay valid), and
+  // turns_1_abandon_1 is turns_1 but for the one key.
+  const auto eps = calibrationTuning("turn_abandon_check.yaml", 3 * 3 * 3);
+  const auto followup = expandExperiment(
+      loadExperiment(test::sourceDir() / "config/experiments/turn_followup.yaml"));
+  auto find = [](const std::vector<SweepEpisode>& in, const std::string& variant,
+                 const SweepEpisode& like) {
+    return std::find_if(in.begin(), in.end(), [&](const auto& t) {
+      return t.variant == variant && t.seed == like.seed &&
+             t.config.scene.seed == like.config.scene.seed;
+    });
+  };
+  int repeated = 0, checked = 0;
+  for (const auto& ep : eps) {
+    if (ep.variant == "turns_1_abandon_1") {
+      const auto base = find(eps, "turns_1", ep);
+      ASSERT_NE(base, eps.end()) << ep.id;
+      ForesightConfig undone = ep.config;
+      EXPECT_EQ(undone.planner.frontier_route.abandon_after_drops, 1) << ep.id;
+      undone.planner.frontier_route.abandon_after_drops = 0;
+      EXPECT_EQ(configToYaml(undone), configToYaml(base->config)) << ep.id;
+      ++checked;
+      continue;
+    }
+    const auto same = find(followup, ep.variant, ep);
+    ASSERT_NE(same, followup.end()) << ep.id;
+    EXPECT_EQ(same->id, ep.id) << "the same record folder";
+    EXPECT_EQ(configToYaml(same->config), configToYaml(ep.config)) << ep.id;
+    ++repeated;
+  }
+  EXPECT_EQ(repeated, 18);
+  EXPECT_EQ(checked, 9);
+}
+
 // A study read against another study's records (report --baseline-from) is a fair pair only if
 // its episodes equal that study's on the same scene and seed but for what the file declares.
 void expectSameButFor(const std::string& file, const std::string& group,
