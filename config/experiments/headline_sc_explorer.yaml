@@ -21,6 +21,13 @@ config:
   # session 17's config/experiments/stall_tuning.yaml chose 25 for the studies that follow).
   planner:
     min_value: 1.0
+    # And the turns and route rule the family ran with (the defaults when this file was
+    # declared), so that a later change of default (config/experiments/turn_abandon_check.yaml)
+    # does not change this study's planner mid-run. Pinned in session 20 before any episode of
+    # this file finished: the expanded configs are unchanged.
+    turns_before_route: 4
+    frontier_route:
+      abandon_after_drops: 0
   # One thread for every stage: run with `sweep --jobs 2` on two cores. Measured (session 11,
   # scripts/bench_throughput.sh, the same two 120 s large_flat episodes): 3.93 simulated s per
   # wall s for (jobs, threads) = (2, 1), 3.80 for (2, 2), 2.84 for (1, 2). Thread counts do not
