@@ -198,6 +198,24 @@ TEST(Experiment, TheTurnTuningRunsOnTheCalibrationScenesOnlyAtTheStopValueItTune
   }
 }
 
+// The run of `variant` in `in` on the same scene and seed as `like`.
+std::vector<SweepEpisode>::const_iterator sameSceneAndSeed(const std::vector<SweepEpisode>& in,
+                                                           const std::string& variant,
+                                                           const SweepEpisode& like) {
+  return std::find_if(in.begin(), in.end(), [&](const SweepEpisode& t) {
+    return t.variant == variant && t.seed == like.seed &&
+           t.config.scene.seed == like.config.scene.seed;
+  });
+}
+
+// `ep` (abandon_after_drops 1) is `base` but for that key.
+void expectSameButAbandon(const SweepEpisode& ep, const SweepEpisode& base) {
+  ForesightConfig undone = ep.config;
+  EXPECT_EQ(undone.planner.frontier_route.abandon_after_drops, 1) << ep.id;
+  undone.planner.frontier_route.abandon_after_drops = 0;
+  EXPECT_EQ(configToYaml(undone), configToYaml(base.config)) << ep.id;
+}
+
 TEST(Experiment, TheTurnFollowUpRunsOnTheCalibrationScenesRepeatsTheTurnTuningsSeedAndPairsItsAbandonVariant) {
   const auto eps = calibrationTuning("turn_followup.yaml", 4 * 3 * 3);
   const auto tuning = expandExperiment(
@@ -207,15 +225,9 @@ TEST(Experiment, TheTurnFollowUpRunsOnTheCalibrationScenesRepeatsTheTurnTuningsS
     EXPECT_EQ(ep.config.planner.min_value, 25.0) << ep.id;
     if (ep.variant == "turns_4_abandon_1") {
       // turns_4's run on the same scene and seed but for the declared key.
-      const auto base = std::find_if(eps.begin(), eps.end(), [&](const auto& t) {
-        return t.variant == "turns_4" && t.seed == ep.seed &&
-               t.config.scene.seed == ep.config.scene.seed;
-      });
+      const auto base = sameSceneAndSeed(eps, "turns_4", ep);
       ASSERT_NE(base, eps.end()) << ep.id;
-      ForesightConfig undone = ep.config;
-      EXPECT_EQ(undone.planner.frontier_route.abandon_after_drops, 1) << ep.id;
-      undone.planner.frontier_route.abandon_after_drops = 0;
-      EXPECT_EQ(configToYaml(undone), configToYaml(base->config)) << ep.id;
+      expectSameButAbandon(ep, *base);
       ++abandon;
       continue;
     }
@@ -239,26 +251,16 @@ TEST(Experiment, TheTurnAbandonCheckRepeatsTheTurnFollowUpsRunsButForThePairItCh
   const auto eps = calibrationTuning("turn_abandon_check.yaml", 3 * 3 * 3);
   const auto followup = expandExperiment(
       loadExperiment(test::sourceDir() / "config/experiments/turn_followup.yaml"));
-  auto find = [](const std::vector<SweepEpisode>& in, const std::string& variant,
-                 const SweepEpisode& like) {
-    return std::find_if(in.begin(), in.end(), [&](const auto& t) {
-      return t.variant == variant && t.seed == like.seed &&
-             t.config.scene.seed == like.config.scene.seed;
-    });
-  };
   int repeated = 0, checked = 0;
   for (const auto& ep : eps) {
     if (ep.variant == "turns_1_abandon_1") {
-      const auto base = find(eps, "turns_1", ep);
+      const auto base = sameSceneAndSeed(eps, "turns_1", ep);
       ASSERT_NE(base, eps.end()) << ep.id;
-      ForesightConfig undone = ep.config;
-      EXPECT_EQ(undone.planner.frontier_route.abandon_after_drops, 1) << ep.id;
-      undone.planner.frontier_route.abandon_after_drops = 0;
-      EXPECT_EQ(configToYaml(undone), configToYaml(base->config)) << ep.id;
+      expectSameButAbandon(ep, *base);
       ++checked;
       continue;
     }
-    const auto same = find(followup, ep.variant, ep);
+    const auto same = sameSceneAndSeed(followup, ep.variant, ep);
     ASSERT_NE(same, followup.end()) << ep.id;
     EXPECT_EQ(same->id, ep.id) << "the same record folder";
     EXPECT_EQ(configToYaml(same->config), configToYaml(ep.config)) << ep.id;
