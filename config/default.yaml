@@ -142,8 +142,9 @@ planner:                           # RRT*-inspired informative planner (DESIGN.m
   min_value: 25.0                  # gain per second below which the vehicle turns, then routes to a
                                    #   frontier or backtracks (stall_tuning.yaml, session 17: 25
                                    #   over 1, 100, 400 on the calibration scenes)
-  turns_before_route: 4            # quarter turns in place, nothing worth min_value, before a
-                                   #   frontier route or backtrack (4: a full turn)
+  turns_before_route: 1            # quarter turns in place, nothing worth min_value, before a
+                                   #   frontier route or backtrack (4: a full turn; 1 since
+                                   #   turn_followup / turn_abandon_check, session 21)
   crumb_value: -1                  # no frontier route after the turns: fly a branch worth this
                                    #   before backtracking; < 0: none below min_value
   stop_gain: own                   # the value min_value / crumb_value judge: own (the gain set's)

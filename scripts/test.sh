@@ -6,6 +6,10 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bash "$root/scripts/setup.sh"
+# Free disk, in the log: a build that stops on "No space left on device" (stop 36's CI, while
+# the session's study sweeps had filled the shared disk) is then read at once.
+disk() { echo "test.sh: disk before $1:"; df -h "$root" "${TMPDIR:-/tmp}" | sed 's/^/  /'; }
+disk "the Release build"
 # ccache (installed by setup.sh) with paths taken relative to the checkout, so a fresh clone in
 # another folder reuses what an earlier build on this machine compiled.
 export CCACHE_BASEDIR="$root" CCACHE_NOHASHDIR=1
@@ -17,6 +21,7 @@ cmake --build "$root/build" -j2
 (cd "$root/build" && ctest --output-on-failure -j2)
 
 if [ "${FORESIGHT_SKIP_SANITIZERS:-0}" != 1 ]; then
+  disk "the ASan+UBSan build"
   cmake -S "$root" -B "$root/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
         -DFORESIGHT_SANITIZE=ON "${launcher[@]}"
   cmake --build "$root/build-asan" -j2
@@ -35,5 +40,6 @@ if [ "${FORESIGHT_SKIP_SANITIZERS:-0}" != 1 ]; then
 fi
 
 if [ "${FORESIGHT_SKIP_FUZZ:-0}" != 1 ]; then
+  disk "fuzzing"
   bash "$root/scripts/fuzz.sh"
 fi

@@ -32,6 +32,9 @@ config:
   # session 17's config/experiments/stall_tuning.yaml chose 25 for the studies that follow).
   planner:
     min_value: 1.0
+    # The turns in place before a frontier route this study ran with (4, the default until
+    # config/experiments/turn_abandon_check.yaml chose 1, session 21).
+    turns_before_route: 4
   # One thread for every stage: run with `sweep --jobs 2` on two cores (3.93 simulated s per wall
   # s against 3.80 for one episode on two threads, scripts/bench_throughput.sh, session 11).
   # Thread counts do not change a record.

@@ -24,6 +24,9 @@ config:
   # change does not invalidate these records; crumb_value stays off (the default).
   planner:
     min_value: 25.0
+    # The turns in place before a frontier route this study ran with (4, the default until
+    # config/experiments/turn_abandon_check.yaml chose 1, session 21).
+    turns_before_route: 4
   camera:
     num_threads: 1
   mapping:

@@ -19,6 +19,10 @@
 name: stall_tuning
 base_config: ../regimes/thesis.yaml
 config:
+  planner:
+    # The turns in place before a frontier route this study ran with (4, the default until
+    # config/experiments/turn_abandon_check.yaml chose 1, session 21).
+    turns_before_route: 4
   camera:
     num_threads: 1
   mapping:

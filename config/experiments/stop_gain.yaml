@@ -25,6 +25,9 @@ base_config: ../regimes/thesis.yaml
 config:
   planner:
     min_value: 25.0
+    # The turns in place before a frontier route this study ran with (4, the default until
+    # config/experiments/turn_abandon_check.yaml chose 1, session 21).
+    turns_before_route: 4
     stop_gain: conventional
   camera:
     num_threads: 1

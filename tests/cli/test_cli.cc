@@ -190,6 +190,29 @@ TEST(Cli, ExploreWritesTheRecord) {
       "snapshot_measured.png", "replay_voxels.bin"};
   EXPECT_EQ(files, expected);
 
+  // --no-maps (a study's record_maps: false): the same record but the final maps and the
+  // replay's voxels, ~250 MB an episode on large_flat; a replay of it says why there is none.
+  const auto lean = tmp.path() / "lean";
+  again = run("explore --preset apartment --duration 3 --seed 2 --no-maps --out " + lean.string());
+  ASSERT_EQ(again.code, 0) << again.output;
+  std::set<std::string> lean_files;
+  for (const auto& e : std::filesystem::directory_iterator(lean)) lean_files.insert(e.path().filename());
+  std::set<std::string> expected_lean = expected;
+  for (const char* f : {"notes.txt", "measured_map.fsmap", "measured_surface.ply", "replay_voxels.bin"}) {
+    expected_lean.erase(f);
+  }
+  EXPECT_EQ(lean_files, expected_lean);
+  EXPECT_EQ(readFile(lean / "summary.json"), readFile(out / "summary.json")) << "the same episode";
+  EXPECT_EQ(readFile(lean / "metrics.csv"), readFile(out / "metrics.csv"));
+  again = run("view " + lean.string());
+  EXPECT_NE(again.code, 0);
+  EXPECT_NE(again.output.find("replay_voxels.bin: missing (records written with explore --no-maps"),
+            std::string::npos) << again.output;
+  again = run("explore --preset apartment --duration 3 --no-maps --view --out " +
+              (tmp.path() / "both").string());
+  EXPECT_NE(again.code, 0) << "a replay needs the voxels --no-maps leaves out";
+  EXPECT_FALSE(std::filesystem::exists(tmp.path() / "both" / "summary.json"));
+
   // An --out that cannot be written is found before 900 simulated seconds, not after.
   const auto blocked = out / "notes.txt" / "ep";
   again = run("explore --preset apartment --duration 900 --out " + blocked.string());

@@ -49,6 +49,26 @@ TEST(Experiment, FilesAreCheckedAndExpandToTheCrossProduct) {
   EXPECT_EQ(eps[0].config.ssc.network.weights, (tmp.path() / "w.pt").lexically_normal().string());
 
   EXPECT_NE(error(ok + "bogus: 1\n").find("e.yaml: bogus: unknown key"), std::string::npos);
+  // record_maps (default true) runs each episode with or without --no-maps, and is no part of
+  // an episode's config: a study that turns it off mid-run keeps its records.
+  EXPECT_TRUE(spec.record_maps);
+  const auto dir = tmp.path() / "episodes" / eps[0].id;
+  const std::vector<std::string> with_maps = {"/bin/foresight", "explore", "--config",
+                                              (dir / "episode.yaml").string(), "--out", dir.string()};
+  EXPECT_EQ(episodeCommand("/bin/foresight", dir, spec.record_maps), with_maps);
+  writeFileAtomic(tmp.path() / "e.yaml", ok + "record_maps: false\n");
+  const ExperimentSpec lean = loadExperiment(tmp.path() / "e.yaml");
+  EXPECT_FALSE(lean.record_maps);
+  std::vector<std::string> without = with_maps;
+  without.push_back("--no-maps");
+  EXPECT_EQ(episodeCommand("/bin/foresight", dir, lean.record_maps), without);
+  const auto lean_eps = expandExperiment(lean);
+  ASSERT_EQ(lean_eps.size(), eps.size());
+  for (size_t i = 0; i < eps.size(); ++i) {
+    EXPECT_EQ(configToYaml(lean_eps[i].config), configToYaml(eps[i].config)) << eps[i].id;
+  }
+  EXPECT_NE(error(ok + "record_maps: sometimes\n").find("e.yaml: record_maps"), std::string::npos)
+      << error(ok + "record_maps: sometimes\n");
   // Episodes that would share a record folder (the sweep reported both done, report counted one
   // record twice): a repeated seed, and scales equal to two decimals.
   const std::string scenes = "approaches: [conventional]\ngain_sets: [conventional]\nduration_s: 30\n";
@@ -504,6 +524,32 @@ TEST(SweepRecord, AStudyCommittedInOneCheckoutResumesInAnotherWithoutRerunningIt
   std::filesystem::copy(tmp.path() / "a/foresight/results", tmp.path() / "c/foresight/results",
                         std::filesystem::copy_options::recursive);
   EXPECT_EQ(previewSweep(other, tmp.path() / "c/foresight/results/study").summary.skipped, 0);
+}
+
+TEST(SweepRecord, EveryCommittedStudysRecordsStayValidForItsStudyFileAtThisCheckout) {
+  // A default changed in config/default.yaml or a config struct changes the expansion of every
+  // study file that leaves the key alone: its committed records (results/<study>/) would then
+  // be superseded and run again on a resume, and could no longer be re-reported as the study
+  // they are. Each finished or running study file pins what it ran with; this holds it to that
+  // (before session 21's turns_before_route 4 -> 1, headline_stop25 and five other files
+  // would have lost every record).
+  const auto results = test::sourceDir() / "results";
+  const auto experiments = test::sourceDir() / "config" / "experiments";
+  int studies = 0;
+  for (const auto& file : test::yamlFilesIn(experiments)) {
+    const auto dir = results / file.stem();
+    if (!std::filesystem::is_directory(dir / "episodes")) continue;
+    int committed = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir / "episodes")) {
+      if (std::filesystem::exists(e.path() / "summary.json")) ++committed;
+    }
+    const SweepPreview p = previewSweep(loadExperiment(file), dir);
+    EXPECT_EQ(p.summary.skipped, committed) << file.stem() << ": records no longer valid";
+    EXPECT_TRUE(p.superseded.empty()) << file.stem() << ": " << p.superseded.size()
+                                      << " records for another config, e.g. " << p.superseded[0];
+    ++studies;
+  }
+  EXPECT_GE(studies, 8) << "results/ holds the finished studies (headline, headline_stop25, ...)";
 }
 
 TEST(SweepRecord, ARecordForAnotherConfigIsMovedAsideNotDeleted) {

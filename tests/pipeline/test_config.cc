@@ -37,6 +37,30 @@ TEST(Config, EffectiveYamlRoundTrips) {
   EXPECT_NEAR(back.camera.intrinsics.fx, c.camera.intrinsics.fx, 1e-9);
 }
 
+TEST(Config, ARecordLackingAKeyReadsTheValueTheKeyWasIntroducedAtNotTodaysDefault) {
+  // Before, a record written before planner.turns_before_route existed (the headline's, with
+  // a full turn: 4) read back as today's default (1 since session 21), and every such record
+  // stopped matching its study file, which pins the 4 it ran with.
+  const ForesightConfig today;
+  ASSERT_EQ(today.planner.turns_before_route, 1);
+  std::string yaml = configToYaml(today);
+  const size_t at = yaml.find("  turns_before_route: 1\n");
+  ASSERT_NE(at, std::string::npos) << yaml;
+  yaml.erase(at, std::string("  turns_before_route: 1\n").size());
+  EXPECT_EQ(parseRecordedConfig(yaml, "config.yaml").planner.turns_before_route, 4);
+  EXPECT_EQ(parseConfig(yaml, "episode.yaml").planner.turns_before_route, 1)
+      << "an input config takes today's default";
+  // A record that names the key keeps its value, and reads otherwise as parseConfig does.
+  EXPECT_EQ(configToYaml(parseRecordedConfig(configToYaml(today), "config.yaml")),
+            configToYaml(today));
+  EXPECT_EQ(parseRecordedConfig("planner: {turns_before_route: 2}\n", "r").planner.turns_before_route, 2);
+  EXPECT_EQ(parseRecordedConfig("seed: 3\n", "r").planner.turns_before_route, 4)
+      << "a record without the section";
+  const std::string e = test::invalidArgumentMessage(
+      [] { parseRecordedConfig("planner: 3\n", "rec/config.yaml"); });
+  EXPECT_NE(e.find("rec/config.yaml"), std::string::npos) << e;
+}
+
 TEST(Config, UnknownKeysAreErrorsNamingFileAndField) {
   EXPECT_EQ(errorOf("camera:\n  widht: 320\n"),
             "cfg.yaml: camera.widht: unknown key; allowed here: width, height, hfov_deg, rate_hz, "

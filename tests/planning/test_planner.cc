@@ -359,11 +359,13 @@ TEST(InformativePlanner, BacktracksAlongTheFlownPathWhereTheFullCheckNoLongerPas
   ASSERT_LT(gap, 0.25);
   ASSERT_LT(traversableFraction(f.known_view, B, A, B, TraversabilityConfig{}), 1.0)
       << "the full check fails";
-  // 3. Nothing worth flying at B: four quarter turns, then back to A along the flown leg. (The
-  //    subtree kept from step 1 is valued on these maps; with its gains from step 1 the first
-  //    decision here flew on into space already known.)
+  // 3. Nothing worth flying at B: the quarter turns (turns_before_route), then back to A along
+  //    the flown leg. (The subtree kept from step 1 is valued on these maps; with its gains from
+  //    step 1 the first decision here flew on into space already known.)
   double yaw = f.first.segment.endYaw();
-  for (int k = 0; k < 4; ++k) {
+  const int turns = PlannerConfig{}.turns_before_route;
+  ASSERT_GE(turns, 1);
+  for (int k = 0; k < turns; ++k) {
     const PlannerDecision d = f.planner.plan(B, yaw, f.knownMaps());
     ASSERT_EQ(d.kind, PlannerDecision::Kind::kRotate) << k << ", gain " << d.gain.unknown;
     yaw = d.segment.endYaw();
@@ -371,7 +373,7 @@ TEST(InformativePlanner, BacktracksAlongTheFlownPathWhereTheFullCheckNoLongerPas
   const PlannerDecision back = f.planner.plan(B, yaw, f.knownMaps());
   ASSERT_EQ(back.kind, PlannerDecision::Kind::kBacktrack);
   EXPECT_TRUE(back.segment.end().isApprox(A));
-  // The history is spent: at A, after four more turns, there is nothing left to do.
+  // The history is spent: at A, after the turns once more, there is nothing left to do.
   EXPECT_EQ(f.planRepeatedly(A, back.segment.endYaw(), 5).kind, PlannerDecision::Kind::kDone);
 }
 
@@ -487,7 +489,7 @@ TEST(InformativePlanner, WithNoRouteACrumbWorthTheCrumbValueIsFlownBeforeGivingU
     c.frontier_routing = false;
     InformativePlanner planner(c, K, 3);
     double yaw = M_PI;  // facing away from the pocket
-    for (int k = 0; k < 5; ++k) {
+    for (int k = 0; k <= c.turns_before_route; ++k) {
       const PlannerDecision d = planner.plan(Vec3d(0, 0, 1.2), yaw, maps);
       kinds->push_back(d.kind);
       if (d.kind != PlannerDecision::Kind::kRotate) return d;
@@ -497,14 +499,16 @@ TEST(InformativePlanner, WithNoRouteACrumbWorthTheCrumbValueIsFlownBeforeGivingU
   };
   std::vector<PlannerDecision::Kind> with_kinds, without_kinds;
   const PlannerDecision with = run(1.0, &with_kinds);
-  ASSERT_EQ(with_kinds.size(), 5u);
-  for (int k = 0; k < 4; ++k) EXPECT_EQ(with_kinds[size_t(k)], PlannerDecision::Kind::kRotate);
+  // The quarter turns first (turns_before_route, facing away from the pocket), then the crumb.
+  const size_t turns = size_t(PlannerConfig{}.turns_before_route);
+  ASSERT_EQ(with_kinds.size(), turns + 1);
+  for (size_t k = 0; k < turns; ++k) EXPECT_EQ(with_kinds[k], PlannerDecision::Kind::kRotate);
   EXPECT_EQ(with.kind, PlannerDecision::Kind::kExplore);
   EXPECT_GE(with.value, 1.0);
   EXPECT_LT(with.value, 1e9);
   EXPECT_GT(with.segment.end().x(), 0.5) << "towards the pocket";
   const PlannerDecision without = run(-1.0, &without_kinds);
-  ASSERT_EQ(without_kinds.size(), 5u);
+  ASSERT_EQ(without_kinds.size(), turns + 1);
   EXPECT_EQ(without.kind, PlannerDecision::Kind::kDone) << "the default: nothing below min_value";
   // Refused: a crumb value above the stop value.
   PlannerConfig bad;
@@ -840,7 +844,11 @@ TEST(InformativePlanner, TurnsInPlaceTheConfiguredNumberOfQuarterTurnsBeforeARou
   using K = PlannerDecision::Kind;
   EXPECT_EQ(firstKinds(4), (std::vector<K>{K::kRotate, K::kRotate, K::kRotate, K::kRotate,
                                             K::kRoute, K::kRoute}))
-      << "the default: a full turn";
+      << "a full turn (the default until session 21)";
+  const auto one = firstKinds(1);
+  EXPECT_EQ(std::vector<K>(one.begin(), one.begin() + 2), (std::vector<K>{K::kRotate, K::kRoute}))
+      << "the default since session 21 (results/turn_abandon_check/)";
+  EXPECT_EQ(PlannerConfig{}.turns_before_route, 1);
   const auto two = firstKinds(2);
   EXPECT_EQ(std::vector<K>(two.begin(), two.begin() + 3), (std::vector<K>{K::kRotate, K::kRotate, K::kRoute}));
   EXPECT_EQ(firstKinds(0).front(), K::kRoute);

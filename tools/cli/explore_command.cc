@@ -151,6 +151,11 @@ void registerExploreCommands(CLI::App& app, Action* run) {
     cmd->add_flag("--force", *force, "replace a record already in --out (its files only)");
     auto view = std::make_shared<bool>(false);
     cmd->add_flag("--view", *view, "also write the record's 3D replay (OUT/view/index.html)");
+    auto no_maps = std::make_shared<bool>(false);
+    cmd->add_flag("--no-maps", *no_maps,
+                  "leave the final maps and the replay's voxels out of the record (~250 MB an "
+                  "episode on large_flat; the metrics, summary and snapshots stay)")
+        ->excludes("--view");
     cmd->callback([=] {
       *run = [=] {
         const ForesightConfig c = resolveExplore(*o);
@@ -158,7 +163,7 @@ void registerExploreCommands(CLI::App& app, Action* run) {
         prepareRecordFolder(*out, *force, "--out");
         if (*view) threeJsOrThrow();  // before an hour of simulation, not after
         const EpisodeResult r = episode.run(printLine);
-        episode.writeRecord(*out, r);
+        episode.writeRecord(*out, r, !*no_maps);
         if (*view) {
           const ReplayViewSummary v = writeReplayView(*out, std::filesystem::path(*out) / "view");
           std::printf("replay: %s\n", v.index_html.string().c_str());

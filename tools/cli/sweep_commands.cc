@@ -154,9 +154,11 @@ void registerSweepCommands(CLI::App& app, Action* run) {
     auto tasks = std::make_shared<std::string>();
     cmd->add_option("--out", *out, "sweep folder")->required();
     cmd->add_option("--tasks", *tasks, "the submission's task list")->required();
+    auto no_maps = std::make_shared<bool>(false);
+    cmd->add_flag("--no-maps", *no_maps, "the experiment's record_maps: false");
     cmd->callback([=] {
       *run = [=] {
-        execSweepTask(*out, *tasks, std::filesystem::read_symlink("/proc/self/exe"));
+        execSweepTask(*out, *tasks, std::filesystem::read_symlink("/proc/self/exe"), !*no_maps);
       };
     });
   }

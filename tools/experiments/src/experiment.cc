@@ -181,6 +181,7 @@ ExperimentSpec loadExperiment(const std::filesystem::path& file) {
   if (spec.variants.empty()) spec.variants.push_back(ExperimentVariant{});
   r.read("duration_s", &spec.duration_s);
   r.read("timeout_s", &spec.timeout_s);
+  r.read("record_maps", &spec.record_maps);
   if (r.has("comparison")) {
     YamlReader c = r.child("comparison");
     ExperimentComparison& k = spec.comparison;

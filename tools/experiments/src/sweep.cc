@@ -81,17 +81,27 @@ std::string rebased(const std::string& path, const RecordPathRebase& rebase) {
 
 }  // namespace
 
+std::vector<std::string> episodeCommand(const std::filesystem::path& foresight_exe,
+                                        const std::filesystem::path& episode_dir, bool record_maps) {
+  std::vector<std::string> argv = {foresight_exe.string(), "explore", "--config",
+                                   (episode_dir / "episode.yaml").string(), "--out",
+                                   episode_dir.string()};
+  if (!record_maps) argv.push_back("--no-maps");
+  return argv;
+}
+
 bool validEpisodeRecord(const std::filesystem::path& dir, const std::string& config_yaml,
                         const std::vector<RecordPathRebase>& rebases) {
   try {
     const std::string recorded = readFile(dir / "config.yaml");
     bool same = recorded == config_yaml;
     if (!same) {
-      const ForesightConfig c = parseConfig(recorded, (dir / "config.yaml").string());
+      const ForesightConfig c = parseRecordedConfig(recorded, (dir / "config.yaml").string());
       // A record written before a config key existed has no line for it: read back, the key
-      // takes its default, which keeps the behaviour from before the key (the rule for every
-      // new key). Written out again, the record's config is the episode's if nothing else
-      // differs, and the record stays valid instead of running again.
+      // takes the value it was introduced at, which keeps the behaviour from before the key
+      // (its default then, the rule for every new key; parseRecordedConfig). Written out
+      // again, the record's config is the episode's if nothing else differs, and the record
+      // stays valid instead of running again.
       same = configToYaml(c) == config_yaml;
       for (size_t k = 0; k < rebases.size() && !same; ++k) {
         const RecordPathRebase& r = rebases[k];
@@ -431,10 +441,8 @@ SweepSummary runSweep(const ExperimentSpec& spec, const std::filesystem::path& o
         progress("episode " + plan.episodes[i].id + ": its record for another config moved to " +
                  moved.string());
       }
-      pool.start(i,
-                 {foresight_exe.string(), "explore", "--config", (dir / "episode.yaml").string(),
-                  "--out", dir.string()},
-                 dir / "log.txt", spec.timeout_s);
+      pool.start(i, episodeCommand(foresight_exe, dir, spec.record_maps), dir / "log.txt",
+                 spec.timeout_s);
       SweepEpisodeStatus& st = summary.episodes[i];
       ++st.runs;
       st.status = "running";

@@ -150,6 +150,7 @@ std::string submit(const ExperimentSpec& spec, SweepPlan& plan, const std::vecto
   argv.insert(argv.end(), options.extra_args.begin(), options.extra_args.end());
   argv.insert(argv.end(), {script.string(), exe.string(), "sweep-task", "--out",
                            plan.out_dir.string(), "--tasks", list.string()});
+  if (!spec.record_maps) argv.push_back("--no-maps");
   const CommandResult r = runCommand(argv);
   if (r.exit_status != 0) {
     std::string err = r.err;
@@ -290,7 +291,7 @@ SweepSummary runSlurmSweep(const ExperimentSpec& spec, const std::filesystem::pa
 }
 
 void execSweepTask(const std::filesystem::path& out_dir, const std::filesystem::path& task_list,
-                   const std::filesystem::path& foresight_exe) {
+                   const std::filesystem::path& foresight_exe, bool record_maps) {
   const char* index_text = std::getenv("SLURM_ARRAY_TASK_ID");
   if (index_text == nullptr || *index_text == '\0' ||
       std::string(index_text).find_first_not_of("0123456789") != std::string::npos) {
@@ -313,16 +314,14 @@ void execSweepTask(const std::filesystem::path& out_dir, const std::filesystem::
                                 ": '" + id + "' is not an episode folder name");
   }
   const std::filesystem::path dir = out_dir / "episodes" / id;
-  const std::filesystem::path config = dir / "episode.yaml";
-  if (!std::filesystem::is_regular_file(config)) {
-    throw std::invalid_argument(config.string() + ": missing (was the sweep folder moved or "
+  if (!std::filesystem::is_regular_file(dir / "episode.yaml")) {
+    throw std::invalid_argument((dir / "episode.yaml").string() + ": missing (was the sweep folder moved or "
                                 "resubmitted while this task waited?)");
   }
   const std::string log = (dir / "log.txt").string();
   const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd < 0) throw std::runtime_error(log + ": cannot be written (" + std::strerror(errno) + ")");
-  std::vector<std::string> argv = {foresight_exe.string(), "explore", "--config",
-                                   config.string(), "--out", dir.string()};
+  std::vector<std::string> argv = episodeCommand(foresight_exe, dir, record_maps);
   std::vector<char*> args;
   for (std::string& a : argv) args.push_back(a.data());
   args.push_back(nullptr);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "foresight/common/check.h"
 #include "foresight/common/atomic_file.h"
@@ -382,15 +383,59 @@ void visitFields(A& a, ForesightConfig& c) {
   a.section("snapshot", &c.snapshot);
 }
 
-ForesightConfig parseConfig(const std::string& yaml_text, const std::string& source) {
+namespace {
+
+ForesightConfig parseConfigNode(const YAML::Node& root, const std::string& source) {
   ForesightConfig c;
-  io::readFields(YamlReader(io::parseYaml(yaml_text, source), source, ""), &c);
+  io::readFields(YamlReader(root, source, ""), &c);
   try {
     c.validate();
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(source + ": " + e.what());
   }
   return c;
+}
+
+}  // namespace
+
+ForesightConfig parseConfig(const std::string& yaml_text, const std::string& source) {
+  return parseConfigNode(io::parseYaml(yaml_text, source), source);
+}
+
+namespace {
+
+// Keys whose default changed after they were introduced, with the value each was introduced at
+// (the behaviour before the key). A config.yaml a record keeps that was written before the key
+// existed lacks it: read back, it means that value, not today's default. A row is added with
+// every change of a default whose key some committed record may lack.
+struct IntroducedValue {
+  std::vector<const char*> path;
+  const char* value;
+};
+const IntroducedValue kIntroducedValues[] = {
+    // 4 (a full turn) until session 21 (config/experiments/turn_abandon_check.yaml chose 1).
+    {{"planner", "turns_before_route"}, "4"},
+};
+
+// Sets node[path[i]][path[i+1]]... to `value` where the record has no such key; a section that
+// is not a map is left for the field reader to report.
+void fillMissing(YAML::Node node, const std::vector<const char*>& path, size_t i,
+                 const char* value) {
+  if (!(node.IsMap() || node.IsNull())) return;
+  if (i + 1 == path.size()) {
+    if (!node[path[i]]) node[path[i]] = value;
+    return;
+  }
+  if (!node[path[i]]) node[path[i]] = YAML::Node(YAML::NodeType::Map);
+  fillMissing(node[path[i]], path, i + 1, value);
+}
+
+}  // namespace
+
+ForesightConfig parseRecordedConfig(const std::string& yaml_text, const std::string& source) {
+  YAML::Node root = io::parseYaml(yaml_text, source);
+  for (const IntroducedValue& k : kIntroducedValues) fillMissing(root, k.path, 0, k.value);
+  return parseConfigNode(root, source);
 }
 
 ForesightConfig loadConfig(const std::filesystem::path& path) {

@@ -381,7 +381,8 @@ void prepareRecordFolder(const std::filesystem::path& dir, bool replace, const s
   }
 }
 
-void Episode::writeRecord(const std::filesystem::path& dir, const EpisodeResult& r) const {
+void Episode::writeRecord(const std::filesystem::path& dir, const EpisodeResult& r,
+                          bool maps) const {
   const State& s = *s_;
   ensureDirectory(dir);
   for (const std::string& name : recordFileNames()) std::filesystem::remove(dir / name);
@@ -428,12 +429,14 @@ void Episode::writeRecord(const std::filesystem::path& dir, const EpisodeResult&
                               {"evaluation_s", r.timing.evaluation},
                               {"physics_s", r.timing.physics}};
   writeFileAtomic(dir / "timing.json", t.dump(2) + "\n");
-  writeTsdfMapFile(dir / "measured_map.fsmap", *s.measured);
-  writeColoredMeshPly(dir / "measured_surface.ply", extractSurfaceMesh(*s.measured));
-  if (s.predicted) writePredictedMapPly(dir / "predicted_map.ply", *s.predicted);
-  writeFileAtomic(dir / "replay_voxels.bin",
-                  serializeReplayVoxels(collectReplayVoxels(*s.measured, s.predicted.get(),
-                                                            *s.observation_times, r.sim_time_s)));
+  if (maps) {
+    writeTsdfMapFile(dir / "measured_map.fsmap", *s.measured);
+    writeColoredMeshPly(dir / "measured_surface.ply", extractSurfaceMesh(*s.measured));
+    if (s.predicted) writePredictedMapPly(dir / "predicted_map.ply", *s.predicted);
+    writeFileAtomic(dir / "replay_voxels.bin",
+                    serializeReplayVoxels(collectReplayVoxels(*s.measured, s.predicted.get(),
+                                                              *s.observation_times, r.sim_time_s)));
+  }
   // Snapshots with the flown path.
   OffscreenRenderer renderer;
   const int width = config_.snapshot.top_down_width_px;

@@ -157,8 +157,9 @@ ReplayViewSummary writeReplayView(const std::filesystem::path& record_dir,
   const fs::path voxels_file = record_dir / "replay_voxels.bin";
   if (!fs::exists(voxels_file)) {
     throw std::invalid_argument(voxels_file.string() +
-                                ": missing (records written before replays existed lack it; "
-                                "rerun the episode)");
+                                ": missing (records written with explore --no-maps, a study's "
+                                "record_maps: false, or before replays existed lack it; rerun "
+                                "the episode)");
   }
   const ForesightConfig config = loadConfig(record_dir / "config.yaml");
   const ReplayVoxels voxels = parseReplayVoxels(readInputFile(voxels_file), voxels_file.string());

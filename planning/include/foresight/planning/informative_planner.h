@@ -44,9 +44,12 @@ struct PlannerConfig {
   /// the calibration scenes the turns took 94 s of the 517 s until 90 % coverage
   /// (results/stall_tuning/README.md). Fewer (0, 1, 2) gave +2.9 to +3.9 % mean AUC there
   /// (results/turn_tuning/, session 18), not kept by that file's declared rule: 0, the best,
-  /// stalled 90 s against 70 s. 0: route (or backtrack) at once; global_sampling then never
-  /// runs (it samples during the turns).
-  int turns_before_route = 4;
+  /// stalled 90 s against 70 s. On 9 calibration runs (results/turn_followup/) 1 gave mean AUC
+  /// 0.754 against 4's 0.728 with a longest stall of 70 s against 80 s, and stayed the choice
+  /// when checked with the route give-up (results/turn_abandon_check/): the default since
+  /// session 21. 0: route (or backtrack) at once; global_sampling then never runs (it samples
+  /// during the turns).
+  int turns_before_route = 1;
   /// With nothing worth min_value after the turns and no frontier route to take, a branch
   /// worth at least this (a crumb of unknown space) is flown before backtracking; < 0: none
   /// below min_value (the behaviour before this key). With a raised min_value the planner

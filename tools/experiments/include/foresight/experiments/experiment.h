@@ -52,6 +52,10 @@ struct ExperimentSpec {
   double duration_s = 900;
   /// Wall-clock limit of one episode; a hung episode is killed and recorded as failed.
   double timeout_s = 3600;
+  /// false: the episodes' records leave out the final maps and the replay voxels (`explore
+  /// --no-maps`; ~250 MB an episode on large_flat, 30 GB for a 120-episode study). Not part of
+  /// any episode's config: changing it keeps every record valid.
+  bool record_maps = true;
   ExperimentComparison comparison;
   /// Resources per episode for `sweep --backend slurm` (the `slurm:` section; the local back
   /// end ignores it).

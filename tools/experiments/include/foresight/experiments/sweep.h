@@ -122,11 +122,16 @@ SweepSummary runSlurmSweep(const ExperimentSpec& spec, const std::filesystem::pa
                            const SlurmSweepRequest& request,
                            const std::function<void(const std::string&)>& progress);
 
+/// The command one episode of a sweep runs, on either back end: `foresight explore` on the
+/// folder's episode.yaml into the folder, with --no-maps unless `record_maps`.
+std::vector<std::string> episodeCommand(const std::filesystem::path& foresight_exe,
+                                        const std::filesystem::path& episode_dir, bool record_maps);
+
 /// `foresight sweep-task` (inside a Slurm array task): the episode at index SLURM_ARRAY_TASK_ID
 /// of `task_list` (one episode id per line, written at submission) — its stdout and stderr to
-/// episodes/<id>/log.txt, then exec'd as `foresight explore`. Returns only by throwing.
+/// episodes/<id>/log.txt, then exec'd as episodeCommand. Returns only by throwing.
 [[noreturn]] void execSweepTask(const std::filesystem::path& out_dir,
                                 const std::filesystem::path& task_list,
-                                const std::filesystem::path& foresight_exe);
+                                const std::filesystem::path& foresight_exe, bool record_maps);
 
 }  // namespace foresight

@@ -111,6 +111,11 @@ struct ForesightConfig {
 /// Parses YAML text; `source` names the file in error messages. Unknown keys, wrong types and
 /// out-of-range values throw std::invalid_argument("<source>: <field>: <what>").
 ForesightConfig parseConfig(const std::string& yaml_text, const std::string& source);
+/// Parses the config.yaml an episode record keeps. A key the record lacks (written before the
+/// key existed) takes the value it was introduced at, which kept the behaviour from before it,
+/// even where its default has changed since (planner.turns_before_route: 4); other keys as
+/// parseConfig.
+ForesightConfig parseRecordedConfig(const std::string& yaml_text, const std::string& source);
 /// Reads and parses a file.
 ForesightConfig loadConfig(const std::filesystem::path& path);
 /// The effective config as YAML that parseConfig reads back to the same values.

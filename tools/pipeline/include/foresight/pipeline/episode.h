@@ -88,7 +88,11 @@ class Episode {
   /// trajectory.csv, collisions.csv, timing.json, the final maps and the snapshots. Record
   /// files of an earlier run in `dir` are removed first (summary.json first of all), so the
   /// folder never mixes two runs; other files are kept.
-  void writeRecord(const std::filesystem::path& dir, const EpisodeResult& result) const;
+  /// `maps` false leaves out the final maps and the replay voxels (measured_map.fsmap,
+  /// measured_surface.ply, predicted_map.ply, replay_voxels.bin: ~250 MB on large_flat, the
+  /// rest ~1 MB); the snapshots, the metrics and everything a study keeps are written.
+  void writeRecord(const std::filesystem::path& dir, const EpisodeResult& result,
+                   bool maps = true) const;
 
   const ForesightConfig& config() const { return config_; }
   /// Explorable volume of the scene's ground truth (free + occupied), m³: what costs that grow
