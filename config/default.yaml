@@ -165,6 +165,8 @@ planner:                           # RRT*-inspired informative planner (DESIGN.m
     reached_radius_m: 1.0          # a cluster this near an earlier route's goal is not chosen
     abandon_after_drops: 0         # a goal whose route was given up (a leg failed its check when
                                    #   due) this many times counts as reached; 0: never
+    retry_abandoned: false         # true: goals given up are tried again once no other
+                                   #   frontier is left
     sight_m: 2.0                   # a frontier cell sees unknown_run unknown voxels in a row
     unknown_run: 3                 #   within this distance horizontally, before any surface
   traversability:                  # DESIGN.md §6; the same radius for every approach

@@ -355,9 +355,20 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
     return d;
   }
   if (config_.frontier_routing) {
-    const auto r = routeToFrontier(*maps.traversability, position, maps.measured->layer().boundsM(),
-                                   config_.min_height_m, config_.max_height_m,
-                                   config_.traversability, config_.frontier_route, reached_goals_);
+    auto route = [&](const std::vector<Vec3d>& excluded) {
+      return routeToFrontier(*maps.traversability, position, maps.measured->layer().boundsM(),
+                             config_.min_height_m, config_.max_height_m, config_.traversability,
+                             config_.frontier_route, excluded);
+    };
+    std::vector<Vec3d> excluded = reached_goals_;
+    excluded.insert(excluded.end(), abandoned_goals_.begin(), abandoned_goals_.end());
+    auto r = route(excluded);
+    if ((!r || r->waypoints.empty()) && !abandoned_goals_.empty()) {
+      // No frontier left but goals given up (retry_abandoned): all of them again, afresh.
+      abandoned_goals_.clear();
+      dropped_goals_.clear();
+      r = route(reached_goals_);
+    }
     const bool flyable =
         r && !r->waypoints.empty() &&
         pointKnownFree(*maps.traversability, r->waypoints.front(), position,
@@ -411,7 +422,9 @@ void InformativePlanner::dropRoute(const Vec3d& goal) {
     return (g.first - goal).norm() < config_.frontier_route.reached_radius_m;
   });
   if (it == dropped_goals_.end()) it = dropped_goals_.insert(dropped_goals_.end(), {goal, 0});
-  if (++it->second == after) reached_goals_.push_back(goal);
+  if (++it->second == after) {
+    (config_.frontier_route.retry_abandoned ? abandoned_goals_ : reached_goals_).push_back(goal);
+  }
 }
 
 }  // namespace foresight

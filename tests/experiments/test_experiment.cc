@@ -290,6 +290,37 @@ TEST(Experiment, TheTurnAbandonCheckRepeatsTheTurnFollowUpsRunsButForThePairItCh
   EXPECT_EQ(checked, 9);
 }
 
+TEST(Experiment, TheRetryCheckRepeatsEarlierRunsButForTheKeyItChecks) {
+  // turns_1 is turn_followup's and turns_1_abandon_1 turn_abandon_check's (the same record
+  // folders and configs); turns_1_abandon_1_retry is turns_1_abandon_1 but for retry_abandoned.
+  const auto eps = calibrationTuning("retry_check.yaml", 3 * 3 * 3);
+  const auto experiments = test::sourceDir() / "config/experiments";
+  const auto followup = expandExperiment(loadExperiment(experiments / "turn_followup.yaml"));
+  const auto check = expandExperiment(loadExperiment(experiments / "turn_abandon_check.yaml"));
+  int repeated = 0, retried = 0;
+  for (const auto& ep : eps) {
+    if (ep.variant == "turns_1_abandon_1_retry") {
+      const auto base = sameSceneAndSeed(eps, "turns_1_abandon_1", ep);
+      ASSERT_NE(base, eps.end()) << ep.id;
+      ForesightConfig undone = ep.config;
+      EXPECT_TRUE(undone.planner.frontier_route.retry_abandoned) << ep.id;
+      undone.planner.frontier_route.retry_abandoned = false;
+      EXPECT_EQ(configToYaml(undone), configToYaml(base->config)) << ep.id;
+      ++retried;
+      continue;
+    }
+    const auto& earlier = ep.variant == "turns_1" ? followup : check;
+    const auto same = sameSceneAndSeed(earlier, ep.variant, ep);
+    ASSERT_NE(same, earlier.end()) << ep.id;
+    EXPECT_EQ(same->id, ep.id) << "the same record folder";
+    EXPECT_EQ(configToYaml(same->config), configToYaml(ep.config)) << ep.id;
+    ++repeated;
+  }
+  EXPECT_EQ(repeated, 18);
+  EXPECT_EQ(retried, 9);
+  EXPECT_FALSE(loadExperiment(experiments / "retry_check.yaml").record_maps);
+}
+
 // A study read against another study's records (report --baseline-from) is a fair pair only if
 // its episodes equal that study's on the same scene and seed but for what the file declares.
 void expectSameButFor(const std::string& file, const std::string& group,

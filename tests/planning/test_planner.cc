@@ -869,9 +869,11 @@ TEST(InformativePlanner, AGoalWhoseRouteWasGivenUpAbandonAfterDropsTimesCountsAs
   // carried back to the room's centre, where the wall turns out to be noise (the map is as
   // before). This happens to the first two routes. With abandon_after_drops 0 (the default) or 3
   // the planner plans the same route a third time and reaches the corridor's end; with 1 (2) the
-  // goal counts as reached after the first (second) route given up and no route leads there again.
+  // goal counts as reached after the first (second) route given up and no route leads there again
+  // — unless retry_abandoned: the corridor's end is the only frontier, so once it is set aside
+  // nothing else is left and it is tried again, and reached by the third route.
   using K = PlannerDecision::Kind;
-  auto fly = [](int abandon_after) {
+  auto fly = [](int abandon_after, bool retry = false) {
     TsdfMap clear{TsdfMapConfig{}}, walled{TsdfMapConfig{}};
     roomAndCorridor(&clear);
     roomAndCorridor(&walled);
@@ -882,6 +884,7 @@ TEST(InformativePlanner, AGoalWhoseRouteWasGivenUpAbandonAfterDropsTimesCountsAs
     const PlanningMaps walled_maps{&walled, nullptr, &walled_view, &walled_view};
     PlannerConfig c;
     c.frontier_route.abandon_after_drops = abandon_after;
+    c.frontier_route.retry_abandoned = retry;
     InformativePlanner planner(c, kK, 3);
     const Vec3d centre(0, 0, 1.2);
     Vec3d p = centre;
@@ -913,6 +916,9 @@ TEST(InformativePlanner, AGoalWhoseRouteWasGivenUpAbandonAfterDropsTimesCountsAs
     const auto [max_y, routes] = fly(after);
     EXPECT_LT(max_y, 3.0) << after << ": the goal given up counts as reached";
     EXPECT_EQ(routes, after) << after;
+    const auto [retried_max_y, retried_routes] = fly(after, true);
+    EXPECT_GT(retried_max_y, 10.0) << after << ": nothing else left, the goal is tried again";
+    EXPECT_EQ(retried_routes, 3) << after;
   }
   PlannerConfig bad;
   bad.frontier_route.abandon_after_drops = -1;

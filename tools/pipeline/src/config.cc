@@ -326,6 +326,7 @@ void visitFields(A& a, FrontierRouteConfig& f) {
   a("max_route_m", &f.max_route_m);
   a("reached_radius_m", &f.reached_radius_m);
   a("abandon_after_drops", &f.abandon_after_drops);
+  a("retry_abandoned", &f.retry_abandoned);
   a("sight_m", &f.sight_m);
   a("unknown_run", &f.unknown_run);
 }

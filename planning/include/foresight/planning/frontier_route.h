@@ -32,6 +32,12 @@ struct FrontierRouteConfig {
   /// with the viewpoint. 1 broke that cycle after five routes (to five goals through the same
   /// leg): coverage 0.883 → 0.937 at 900 s, longest stall 560 → 170 s.
   int abandon_after_drops = 0;
+  /// With abandon_after_drops > 0: a goal given up is only set aside. When no frontier is left
+  /// but goals set aside, they are all tried again (every count of give-ups starts afresh).
+  /// false (the behaviour before this key): a goal given up counts as reached for good. In
+  /// results/turn_abandon_check/ (large_flat 103 seed 2, abandon 1) the vehicle had given up
+  /// every reachable frontier by 720 s at 0.86 coverage and only turned and backtracked after.
+  bool retry_abandoned = false;
   /// A traversable cell is a frontier if a horizontal line of sight from its centre (8
   /// directions) meets `unknown_run` consecutive UNKNOWN voxels within `sight_m` before any
   /// OCCUPIED one: the camera would see unknown space from there. Lines stopped by a surface do

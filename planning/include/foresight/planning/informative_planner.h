@@ -169,6 +169,8 @@ class InformativePlanner {
   std::vector<Vec3d> reached_goals_;  ///< goals of routes planned so far
   /// Goals of routes given up, with how often (frontier_route.abandon_after_drops).
   std::vector<std::pair<Vec3d, int>> dropped_goals_;
+  /// Goals given up abandon_after_drops times and set aside (frontier_route.retry_abandoned).
+  std::vector<Vec3d> abandoned_goals_;
   /// Counts a route to `goal` given up; at abandon_after_drops the goal counts as reached.
   void dropRoute(const Vec3d& goal);
   int executed_child_ = -1;  ///< the root's child executed last, until the next decision
