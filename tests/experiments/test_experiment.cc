@@ -321,6 +321,38 @@ TEST(Experiment, TheRetryCheckRepeatsEarlierRunsButForTheKeyItChecks) {
   EXPECT_FALSE(loadExperiment(experiments / "retry_check.yaml").record_maps);
 }
 
+TEST(Experiment, TheRouteSwitchRepeatsTheDefaultsRunsButForTheStopAndCrumbValues) {
+  // turns_1 is turn_followup's (the same record folders and configs); each other variant is
+  // turns_1 but for min_value and crumb_value, with a crumb the stop value allows.
+  const auto eps = calibrationTuning("route_switch.yaml", 3 * 3 * 3);
+  const auto followup = expandExperiment(
+      loadExperiment(test::sourceDir() / "config/experiments/turn_followup.yaml"));
+  int repeated = 0, switched = 0;
+  for (const auto& ep : eps) {
+    if (ep.variant == "turns_1") {
+      const auto same = sameSceneAndSeed(followup, ep.variant, ep);
+      ASSERT_NE(same, followup.end()) << ep.id;
+      EXPECT_EQ(same->id, ep.id) << "the same record folder";
+      EXPECT_EQ(configToYaml(same->config), configToYaml(ep.config)) << ep.id;
+      ++repeated;
+      continue;
+    }
+    const auto base = sameSceneAndSeed(eps, "turns_1", ep);
+    ASSERT_NE(base, eps.end()) << ep.id;
+    EXPECT_GT(ep.config.planner.min_value, base->config.planner.min_value) << ep.id;
+    EXPECT_EQ(ep.config.planner.crumb_value, base->config.planner.min_value) << ep.id;
+    EXPECT_EQ(ep.config.planner.crumbValue(), 25.0) << ep.id;
+    ForesightConfig undone = ep.config;
+    undone.planner.min_value = base->config.planner.min_value;
+    undone.planner.crumb_value = base->config.planner.crumb_value;
+    EXPECT_EQ(configToYaml(undone), configToYaml(base->config)) << ep.id;
+    ++switched;
+  }
+  EXPECT_EQ(repeated, 9);
+  EXPECT_EQ(switched, 18);
+  EXPECT_FALSE(loadExperiment(test::sourceDir() / "config/experiments/route_switch.yaml").record_maps);
+}
+
 // A study read against another study's records (report --baseline-from) is a fair pair only if
 // its episodes equal that study's on the same scene and seed but for what the file declares.
 void expectSameButFor(const std::string& file, const std::string& group,
