@@ -20,6 +20,7 @@ void FrontierRouteConfig::validate(const std::string& prefix) const {
   requireInRange(prefix + ".max_route_m", max_route_m, 1.0, 10000.0);
   requireInRange(prefix + ".reached_radius_m", reached_radius_m, 0.0, 100.0);
   requireInRange(prefix + ".abandon_after_drops", abandon_after_drops, 0, 1000);
+  requireInRange(prefix + ".max_route_searches", max_route_searches, 1, 10000);
   requireInRange(prefix + ".sight_m", sight_m, 0.1, 20.0);
   requireInRange(prefix + ".unknown_run", unknown_run, 1, 100);
 }
@@ -114,114 +115,152 @@ std::optional<FrontierRoute> routeToFrontier(const MapView& view, const Vec3d& f
     }
     return sees;
   };
-  auto frontier = [&](const Vec3i& c) { return look(grid.center(c), true, [](const Vec3i&) {}); };
-  // Dijkstra over 26-connected traversable cells.
-  std::vector<double> dist(size_t(grid.size()), std::numeric_limits<double>::infinity());
-  std::vector<int> parent(size_t(grid.size()), -1);
-  std::vector<uint8_t> is_frontier(size_t(grid.size()), 0);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  dist[size_t(start)] = 0;
-  open.emplace(0.0, start);
-  std::vector<int> frontiers;
-  while (!open.empty()) {
-    const auto [d, i] = open.top();
-    open.pop();
-    if (d > dist[size_t(i)]) continue;
-    const Vec3i c = grid.cellOf(i);
-    if (i != start && frontier(c)) {
-      is_frontier[size_t(i)] = 1;
-      frontiers.push_back(i);
-      // Searched on through: a cluster is the whole band of cells that see its unknown space,
-      // not just the shell the search meets first (which stands sight_m back and sees little).
+  // Whether a cell is a frontier, decided once per cell (searches after the first reuse it).
+  std::vector<int8_t> frontier_state(size_t(grid.size()), -1);
+  auto frontier = [&](int i) {
+    if (frontier_state[size_t(i)] < 0) {
+      frontier_state[size_t(i)] = look(grid.center(grid.cellOf(i)), true, [](const Vec3i&) {});
     }
-    for (int dz = -1; dz <= 1; ++dz) {
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dx = -1; dx <= 1; ++dx) {
-          if (!dx && !dy && !dz) continue;
-          const Vec3i n = c + Vec3i(dx, dy, dz);
-          if (!grid.inside(n)) continue;
-          const int j = grid.index(n);
-          const double nd = d + config.cell_m * std::sqrt(double(dx * dx + dy * dy + dz * dz));
-          if (nd >= dist[size_t(j)] || nd > config.max_route_m) continue;
-          if (!grid.traversable(j, check, &route.cells_checked)) continue;
-          dist[size_t(j)] = nd;
-          parent[size_t(j)] = i;
-          open.emplace(nd, j);
-        }
+    return frontier_state[size_t(i)] == 1;
+  };
+  // Grid steps whose straight leg failed the vehicle's check (validate_legs), both directions.
+  std::unordered_set<uint64_t> failed_steps;
+  auto stepKey = [&](int i, int j) { return uint64_t(i) * uint64_t(grid.size()) + uint64_t(j); };
+  // A leg as the vehicle checks it before flying it: from where it will stand (validate_legs),
+  // or (the behaviour before that key) as traversable from `from`.
+  auto legPasses = [&](const Vec3d& a, const Vec3d& b) {
+    if (!config.validate_legs) return traversableFraction(view, a, b, from, tc) >= 1.0;
+    return pointKnownFree(view, b, a, tc) && traversableFraction(view, a, b, a, tc) >= 1.0;
+  };
+  const int searches = config.validate_legs ? config.max_route_searches : 1;
+  for (int search = 0; search < searches; ++search) {
+    ++route.searches;
+    // Dijkstra over 26-connected traversable cells.
+    std::vector<double> dist(size_t(grid.size()), std::numeric_limits<double>::infinity());
+    std::vector<int> parent(size_t(grid.size()), -1);
+    std::vector<uint8_t> is_frontier(size_t(grid.size()), 0);
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+    dist[size_t(start)] = 0;
+    open.emplace(0.0, start);
+    std::vector<int> frontiers;
+    while (!open.empty()) {
+      const auto [d, i] = open.top();
+      open.pop();
+      if (d > dist[size_t(i)]) continue;
+      const Vec3i c = grid.cellOf(i);
+      if (i != start && frontier(i)) {
+        is_frontier[size_t(i)] = 1;
+        frontiers.push_back(i);
+        // Searched on through: a cluster is the whole band of cells that see its unknown space,
+        // not just the shell the search meets first (which stands sight_m back and sees little).
       }
-    }
-  }
-  // Clusters of frontier cells (26-connected), each scored by the distinct UNKNOWN voxels its
-  // cells' lines of sight meet, over the route length to its nearest cell.
-  std::vector<int> cluster(size_t(grid.size()), -1);
-  int best_goal = -1;
-  double best_score = -1;
-  int best_size = 0, best_unknown = 0;
-  for (int f : frontiers) {
-    if (cluster[size_t(f)] >= 0) continue;
-    std::vector<int> members = {f};
-    cluster[size_t(f)] = f;
-    for (size_t k = 0; k < members.size(); ++k) {
-      const Vec3i c = grid.cellOf(members[k]);
       for (int dz = -1; dz <= 1; ++dz) {
         for (int dy = -1; dy <= 1; ++dy) {
           for (int dx = -1; dx <= 1; ++dx) {
+            if (!dx && !dy && !dz) continue;
             const Vec3i n = c + Vec3i(dx, dy, dz);
             if (!grid.inside(n)) continue;
             const int j = grid.index(n);
-            if (is_frontier[size_t(j)] && cluster[size_t(j)] < 0) {
-              cluster[size_t(j)] = f;
-              members.push_back(j);
-            }
+            const double nd = d + config.cell_m * std::sqrt(double(dx * dx + dy * dy + dz * dz));
+            if (nd >= dist[size_t(j)] || nd > config.max_route_m) continue;
+            if (!grid.traversable(j, check, &route.cells_checked)) continue;
+            if (!failed_steps.empty() && failed_steps.count(stepKey(i, j))) continue;
+            dist[size_t(j)] = nd;
+            parent[size_t(j)] = i;
+            open.emplace(nd, j);
           }
         }
       }
     }
-    if (int(members.size()) < config.min_cluster_cells) continue;
-    int goal = members.front();
-    for (int m : members) {
-      if (dist[size_t(m)] < dist[size_t(goal)]) goal = m;
-    }
-    if (dist[size_t(goal)] < config.min_distance_m) continue;
-    const Vec3d g = grid.center(grid.cellOf(goal));
-    bool done_before = false;
-    for (const Vec3d& r : reached) done_before |= (r - g).norm() < config.reached_radius_m;
-    if (done_before) continue;
-    std::unordered_set<Vec3i, BlockIndexHash> unknown;
-    for (int m : members) {
-      look(grid.center(grid.cellOf(m)), false, [&](const Vec3i& v) { unknown.insert(v); });
-    }
-    const double score = double(unknown.size()) / (1.0 + dist[size_t(goal)]);
-    if (score > best_score) {
-      best_score = score, best_goal = goal, best_size = int(members.size());
-      best_unknown = int(unknown.size());
-    }
-  }
-  if (best_goal < 0) return std::nullopt;
-  // The grid path, then its corners cut: from each waypoint, the farthest later one whose
-  // straight leg passes the full check.
-  std::vector<Vec3d> path;
-  for (int i = best_goal; i != start; i = parent[size_t(i)]) path.push_back(grid.center(grid.cellOf(i)));
-  std::reverse(path.begin(), path.end());
-  Vec3d at = from;
-  size_t k = 0;
-  while (k < path.size()) {
-    size_t next = k;
-    for (size_t j = path.size(); j-- > k + 1;) {
-      if (traversableFraction(view, at, path[j], from, tc) >= 1.0) {
-        next = j;
-        break;
+    // Clusters of frontier cells (26-connected), each scored by the distinct UNKNOWN voxels its
+    // cells' lines of sight meet, over the route length to its nearest cell.
+    std::vector<int> cluster(size_t(grid.size()), -1);
+    int best_goal = -1;
+    double best_score = -1;
+    int best_size = 0, best_unknown = 0;
+    for (int f : frontiers) {
+      if (cluster[size_t(f)] >= 0) continue;
+      std::vector<int> members = {f};
+      cluster[size_t(f)] = f;
+      for (size_t k = 0; k < members.size(); ++k) {
+        const Vec3i c = grid.cellOf(members[k]);
+        for (int dz = -1; dz <= 1; ++dz) {
+          for (int dy = -1; dy <= 1; ++dy) {
+            for (int dx = -1; dx <= 1; ++dx) {
+              const Vec3i n = c + Vec3i(dx, dy, dz);
+              if (!grid.inside(n)) continue;
+              const int j = grid.index(n);
+              if (is_frontier[size_t(j)] && cluster[size_t(j)] < 0) {
+                cluster[size_t(j)] = f;
+                members.push_back(j);
+              }
+            }
+          }
+        }
+      }
+      if (int(members.size()) < config.min_cluster_cells) continue;
+      int goal = members.front();
+      for (int m : members) {
+        if (dist[size_t(m)] < dist[size_t(goal)]) goal = m;
+      }
+      if (dist[size_t(goal)] < config.min_distance_m) continue;
+      const Vec3d g = grid.center(grid.cellOf(goal));
+      bool done_before = false;
+      for (const Vec3d& r : reached) done_before |= (r - g).norm() < config.reached_radius_m;
+      if (done_before) continue;
+      std::unordered_set<Vec3i, BlockIndexHash> unknown;
+      for (int m : members) {
+        look(grid.center(grid.cellOf(m)), false, [&](const Vec3i& v) { unknown.insert(v); });
+      }
+      const double score = double(unknown.size()) / (1.0 + dist[size_t(goal)]);
+      if (score > best_score) {
+        best_score = score, best_goal = goal, best_size = int(members.size());
+        best_unknown = int(unknown.size());
       }
     }
-    route.length_m += (path[next] - at).norm();
-    at = path[next];
-    route.waypoints.push_back(at);
-    k = next + 1;
+    if (best_goal < 0) return std::nullopt;
+    // The grid path, then its corners cut: from each waypoint, the farthest later one whose
+    // straight leg passes the check. Without validate_legs the next cell is kept unchecked where
+    // no leg passes; with it, that step is taken out of the grid and the route searched again.
+    std::vector<int> cells;
+    for (int i = best_goal; i != start; i = parent[size_t(i)]) cells.push_back(i);
+    std::reverse(cells.begin(), cells.end());
+    route.waypoints.clear();
+    route.length_m = 0;
+    Vec3d at = from;
+    int at_cell = start;
+    size_t k = 0;
+    bool failed = false;
+    while (k < cells.size()) {
+      size_t next = k;
+      bool passes = false;
+      for (size_t j = cells.size(); j-- > k + (config.validate_legs ? 0 : 1);) {
+        if (legPasses(at, grid.center(grid.cellOf(cells[j])))) {
+          next = j;
+          passes = true;
+          break;
+        }
+      }
+      if (!passes && config.validate_legs) {
+        failed_steps.insert(stepKey(at_cell, cells[k]));
+        failed_steps.insert(stepKey(cells[k], at_cell));
+        failed = true;
+        break;
+      }
+      const Vec3d to = grid.center(grid.cellOf(cells[next]));
+      route.length_m += (to - at).norm();
+      at = to;
+      at_cell = cells[next];
+      route.waypoints.push_back(at);
+      k = next + 1;
+    }
+    if (failed) continue;
+    route.cluster_cells = best_size;
+    route.unknown_seen = best_unknown;
+    return route;
   }
-  route.cluster_cells = best_size;
-  route.unknown_seen = best_unknown;
-  return route;
+  return std::nullopt;
 }
 
 }  // namespace foresight

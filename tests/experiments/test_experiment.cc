@@ -321,6 +321,35 @@ TEST(Experiment, TheRetryCheckRepeatsEarlierRunsButForTheKeyItChecks) {
   EXPECT_FALSE(loadExperiment(experiments / "retry_check.yaml").record_maps);
 }
 
+TEST(Experiment, TheLegsCheckRepeatsTheDefaultsRunsButForTheLegValidation) {
+  // turns_1 is turn_followup's (the same record folders and configs); turns_1_legs is turns_1
+  // but for frontier_route.validate_legs.
+  const auto eps = calibrationTuning("legs_check.yaml", 2 * 3 * 3);
+  const auto followup = expandExperiment(
+      loadExperiment(test::sourceDir() / "config/experiments/turn_followup.yaml"));
+  int repeated = 0, validated = 0;
+  for (const auto& ep : eps) {
+    if (ep.variant == "turns_1") {
+      const auto same = sameSceneAndSeed(followup, ep.variant, ep);
+      ASSERT_NE(same, followup.end()) << ep.id;
+      EXPECT_EQ(same->id, ep.id) << "the same record folder";
+      EXPECT_EQ(configToYaml(same->config), configToYaml(ep.config)) << ep.id;
+      ++repeated;
+      continue;
+    }
+    const auto base = sameSceneAndSeed(eps, "turns_1", ep);
+    ASSERT_NE(base, eps.end()) << ep.id;
+    ForesightConfig undone = ep.config;
+    EXPECT_TRUE(undone.planner.frontier_route.validate_legs) << ep.id;
+    undone.planner.frontier_route.validate_legs = false;
+    EXPECT_EQ(configToYaml(undone), configToYaml(base->config)) << ep.id;
+    ++validated;
+  }
+  EXPECT_EQ(repeated, 9);
+  EXPECT_EQ(validated, 9);
+  EXPECT_FALSE(loadExperiment(test::sourceDir() / "config/experiments/legs_check.yaml").record_maps);
+}
+
 TEST(Experiment, TheRouteSwitchRepeatsTheDefaultsRunsButForTheStopAndCrumbValues) {
   // turns_1 is turn_followup's (the same record folders and configs); each other variant is
   // turns_1 but for min_value and crumb_value, with a crumb the stop value allows.

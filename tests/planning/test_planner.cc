@@ -967,6 +967,67 @@ TEST(FrontierRoute, ChoosesTheFrontierSeeingMoreUnknownPerRouteLengthAndSkipsRea
                    .has_value());
 }
 
+TEST(FrontierRoute, WithLegsValidatedEveryLegPassesTheChecksTheVehicleMakesBeforeFlyingIt) {
+  // A known hall 12 x 6 m with one-voxel posts at random (thin table legs, chair legs), unknown
+  // beyond its east end. The reference is the check the planner makes before it flies a route's
+  // next leg from where the vehicle stands (InformativePlanner: the leg's end known free, the
+  // leg traversable, both from its start). The grid search checks cells, not the steps between
+  // them, so without validate_legs some routes hold a step that check refuses (a diagonal step
+  // between two traversable cell centres, passing a post inside the safety margin): the
+  // vehicle flies to it, drops the route, and plans the same again (results/retry_check/,
+  // large_flat 103 seed 2: 37 times in 290 s). With it, none does, and a route is still found.
+  TraversabilityConfig tc;
+  FrontierRouteConfig before, validated;
+  validated.validate_legs = true;
+  auto refusedLegs = [&](const MapView& view, const Vec3d& from, const FrontierRoute& r) {
+    int refused = 0;
+    for (size_t k = 0; k < r.waypoints.size(); ++k) {
+      const Vec3d a = k ? r.waypoints[k - 1] : from;
+      const Vec3d& b = r.waypoints[k];
+      refused += !(pointKnownFree(view, b, a, tc) && traversableFraction(view, a, b, a, tc) >= 1.0);
+    }
+    return refused;
+  };
+  int refused_before = 0, routes_before = 0, routes_validated = 0, re_searched = 0;
+  for (uint64_t seed = 1; seed <= 40; ++seed) {
+    Rng rng(seed);
+    TsdfMap m{TsdfMapConfig{}};
+    setMeasured(&m, vox(-6.3, -3.3, -0.2), vox(6.3, 3.3, 2.6), VoxelState::kOccupied);
+    setMeasured(&m, vox(-6, -3, 0.0), vox(6, 3, 2.3), VoxelState::kFree);
+    for (int z = vox(0, 0, 0.0).z(); z <= vox(0, 0, 2.3).z(); ++z)
+      for (int y = vox(0, -3, 0).y(); y <= vox(0, 3, 0).y(); ++y)
+        for (int x = vox(6.0, 0, 0).x(); x <= vox(6.6, 0, 0).x(); ++x)
+          m.layer().allocateVoxel(Vec3i(x, y, z)).weight = 0;
+    for (int k = 0; k < 60; ++k) {
+      const Vec3d post(rng.uniform(-4.0, 4.0), rng.uniform(-2.7, 2.7), 0.0);
+      setMeasured(&m, vox(post.x(), post.y(), 0.0), vox(post.x(), post.y(), 2.3),
+                  VoxelState::kOccupied);
+    }
+    const MapView view(MapViewKind::kMeasured, &m, nullptr);
+    const Vec3d from(-5.5, rng.uniform(-2.5, 2.5), 1.2);
+    if (!pointKnownFree(view, from, from, tc)) continue;
+    const Aabb extent = m.layer().boundsM();
+    if (const auto r = routeToFrontier(view, from, extent, 0.5, 2.0, tc, before, {})) {
+      ++routes_before;
+      EXPECT_EQ(r->searches, 1);
+      refused_before += refusedLegs(view, from, *r);
+    }
+    if (const auto r = routeToFrontier(view, from, extent, 0.5, 2.0, tc, validated, {})) {
+      ++routes_validated;
+      re_searched += r->searches > 1;
+      EXPECT_EQ(refusedLegs(view, from, *r), 0) << "seed " << seed;
+      EXPECT_GT(r->waypoints.back().x(), 3.0) << "seed " << seed << ": the east frontier";
+    }
+  }
+  EXPECT_GT(refused_before, 0) << "the defect this key removes does not show here";
+  EXPECT_GT(re_searched, 0);
+  EXPECT_GE(routes_validated, routes_before * 3 / 4) << "checking legs must not lose most routes";
+  RecordProperty("legs_refused_before", refused_before);
+  std::printf("of %d / %d routes (before / validated): %d legs refused before, %d validated "
+              "routes searched again\n",
+              routes_before, routes_validated, refused_before, re_searched);
+}
+
 TEST(FrontierRoute, UnseenSpaceBehindAWallIsNoFrontierButAGapOntoItIs) {
   // A known room 6 × 4 m whose north wall is one voxel thick, with unseen space right behind it:
   // no cell of the room is a frontier (a camera there sees the wall; an earlier rule probed fixed

@@ -327,6 +327,8 @@ void visitFields(A& a, FrontierRouteConfig& f) {
   a("reached_radius_m", &f.reached_radius_m);
   a("abandon_after_drops", &f.abandon_after_drops);
   a("retry_abandoned", &f.retry_abandoned);
+  a("validate_legs", &f.validate_legs);
+  a("max_route_searches", &f.max_route_searches);
   a("sight_m", &f.sight_m);
   a("unknown_run", &f.unknown_run);
 }

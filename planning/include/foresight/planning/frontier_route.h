@@ -38,6 +38,22 @@ struct FrontierRouteConfig {
   /// results/turn_abandon_check/ (large_flat 103 seed 2, abandon 1) the vehicle had given up
   /// every reachable frontier by 720 s at 0.86 coverage and only turned and backtracked after.
   bool retry_abandoned = false;
+  /// Every leg of a route passes the check the vehicle applies before it flies that leg (the
+  /// full check from the leg's start, InformativePlanner's), so that no route is planned that
+  /// the vehicle must drop on the way. The search checks grid cells, not the steps between them:
+  /// a diagonal step between two traversable cell centres can pass within the safety margin of
+  /// a voxel that neither centre's sphere reaches, and where no corner could be cut the old
+  /// route kept such a step unchecked. With this on, a step whose straight leg fails is taken
+  /// out of the grid and the route searched again (lazily, as Lazy PRM does: only the steps of
+  /// candidate routes are checked), at most max_route_searches times; and each leg is checked
+  /// from its own start (the safety margin's ramp and the clearing radius around where the
+  /// vehicle will stand), not from `from`. false (the behaviour before this key): steps the
+  /// corners could not be cut over are kept unchecked and legs are checked from `from`. In
+  /// results/retry_check/ (large_flat 103 seed 2) such a step — (9.88, 15.16, 1.10) to
+  /// (9.64, 14.92, 0.86), 18 % along blocked by occupied voxels that were occupied all along —
+  /// was planned, flown to and dropped 37 times in 290 s.
+  bool validate_legs = false;
+  int max_route_searches = 32;
   /// A traversable cell is a frontier if a horizontal line of sight from its centre (8
   /// directions) meets `unknown_run` consecutive UNKNOWN voxels within `sight_m` before any
   /// OCCUPIED one: the camera would see unknown space from there. Lines stopped by a surface do
@@ -57,6 +73,7 @@ struct FrontierRoute {
   int cluster_cells = 0;   ///< frontier cells of the chosen cluster
   int unknown_seen = 0;    ///< distinct UNKNOWN voxels its cells' lines of sight meet
   int cells_checked = 0;   ///< traversability checks made (the search's cost)
+  int searches = 0;        ///< grid searches made (more than 1: steps failed their leg check)
 };
 
 /// The route from `from_W` to the frontier cluster with the largest unknown_seen / (1 m + route
