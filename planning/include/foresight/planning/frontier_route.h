@@ -30,7 +30,10 @@ struct FrontierRouteConfig {
   /// an occupied voxel inside the safety margin (clear with margin 0) once the vehicle stood at
   /// the second point, and clear again after it turned back at the first — a voxel that flips
   /// with the viewpoint. 1 broke that cycle after five routes (to five goals through the same
-  /// leg): coverage 0.883 → 0.937 at 900 s, longest stall 560 → 170 s.
+  /// leg): coverage 0.883 → 0.937 at 900 s, longest stall 560 → 170 s. (Session 22 found the
+  /// same pattern in results/retry_check/ to be a grid step the route never checked, refused
+  /// from both ends by voxels occupied all along: validate_legs. Whether that leg's voxel
+  /// really flipped was read from the route being planned again, and is not re-run.)
   int abandon_after_drops = 0;
   /// With abandon_after_drops > 0: a goal given up is only set aside. When no frontier is left
   /// but goals set aside, they are all tried again (every count of give-ups starts afresh).
