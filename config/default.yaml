@@ -167,9 +167,10 @@ planner:                           # RRT*-inspired informative planner (DESIGN.m
                                    #   due) this many times counts as reached; 0: never
     retry_abandoned: false         # true: goals given up are tried again once no other
                                    #   frontier is left
-    validate_legs: false           # true: every leg of a route passes the vehicle's own check
-                                   #   from the leg's start; a grid step that fails is taken
-                                   #   out and the route searched again (frontier_route.h)
+    validate_legs: true            # every leg of a route passes the vehicle's own check from
+                                   #   the leg's start; a grid step that fails is taken out and
+                                   #   the route searched again (frontier_route.h; false until
+                                   #   session 22: legs_check.yaml, +1.8 % mean AUC)
     max_route_searches: 32         #   at most this many searches for one route
     sight_m: 2.0                   # a frontier cell sees unknown_run unknown voxels in a row
     unknown_run: 3                 #   within this distance horizontally, before any surface

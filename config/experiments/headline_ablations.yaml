@@ -31,6 +31,10 @@ config:
     # The turns in place before a frontier route this study ran with (4, the default until
     # config/experiments/turn_abandon_check.yaml chose 1, session 21).
     turns_before_route: 4
+    # Routes as this study ran them: grid steps not cut over kept unchecked (validate_legs
+    # false, the default until config/experiments/legs_check.yaml chose true, session 22).
+    frontier_route:
+      validate_legs: false
   # One thread for every stage: run with `sweep --jobs 2` on two cores. Measured (session 11,
   # scripts/bench_throughput.sh, the same two 120 s large_flat episodes): 3.93 simulated s per
   # wall s for (jobs, threads) = (2, 1), 3.80 for (2, 2), 2.84 for (1, 2). Thread counts do not

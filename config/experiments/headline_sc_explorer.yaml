@@ -26,7 +26,10 @@ config:
     # does not change this study's planner mid-run. Pinned in session 20 before any episode of
     # this file finished: the expanded configs are unchanged.
     turns_before_route: 4
+    # Routes as this study ran them: grid steps not cut over kept unchecked (validate_legs
+    # false, the default until config/experiments/legs_check.yaml chose true, session 22).
     frontier_route:
+      validate_legs: false
       abandon_after_drops: 0
   # One thread for every stage: run with `sweep --jobs 2` on two cores. Measured (session 11,
   # scripts/bench_throughput.sh, the same two 120 s large_flat episodes): 3.93 simulated s per

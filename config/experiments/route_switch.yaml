@@ -24,6 +24,10 @@ base_config: ../regimes/thesis.yaml
 config:
   planner:
     min_value: 25.0
+    # Routes for turns_1 as turn_followup ran them: grid steps not cut over kept unchecked
+    # (validate_legs false, the default until legs_check.yaml chose true, session 22).
+    frontier_route:
+      validate_legs: false
   camera:
     num_threads: 1
   mapping:

@@ -23,6 +23,10 @@ config:
     # The turns in place before a frontier route this study ran with (4, the default until
     # config/experiments/turn_abandon_check.yaml chose 1, session 21).
     turns_before_route: 4
+    # Routes as this study ran them: grid steps not cut over kept unchecked (validate_legs
+    # false, the default until config/experiments/legs_check.yaml chose true, session 22).
+    frontier_route:
+      validate_legs: false
   camera:
     num_threads: 1
   mapping:

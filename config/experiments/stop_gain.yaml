@@ -29,6 +29,10 @@ config:
     # config/experiments/turn_abandon_check.yaml chose 1, session 21).
     turns_before_route: 4
     stop_gain: conventional
+    # Routes as this study ran them: grid steps not cut over kept unchecked (validate_legs
+    # false, the default until config/experiments/legs_check.yaml chose true, session 22).
+    frontier_route:
+      validate_legs: false
   camera:
     num_threads: 1
   mapping:

@@ -29,6 +29,10 @@ base_config: ../regimes/thesis.yaml
 config:
   planner:
     min_value: 25.0
+    # Routes as this study ran them: grid steps not cut over kept unchecked (validate_legs
+    # false, the default until config/experiments/legs_check.yaml chose true, session 22).
+    frontier_route:
+      validate_legs: false
   camera:
     num_threads: 1
   mapping:

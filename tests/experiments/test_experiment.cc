@@ -290,96 +290,80 @@ TEST(Experiment, TheTurnAbandonCheckRepeatsTheTurnFollowUpsRunsButForThePairItCh
   EXPECT_EQ(checked, 9);
 }
 
-TEST(Experiment, TheRetryCheckRepeatsEarlierRunsButForTheKeyItChecks) {
-  // turns_1 is turn_followup's and turns_1_abandon_1 turn_abandon_check's (the same record
-  // folders and configs); turns_1_abandon_1_retry is turns_1_abandon_1 but for retry_abandoned.
-  const auto eps = calibrationTuning("retry_check.yaml", 3 * 3 * 3);
-  const auto experiments = test::sourceDir() / "config/experiments";
-  const auto followup = expandExperiment(loadExperiment(experiments / "turn_followup.yaml"));
-  const auto check = expandExperiment(loadExperiment(experiments / "turn_abandon_check.yaml"));
-  int repeated = 0, retried = 0;
-  for (const auto& ep : eps) {
-    if (ep.variant == "turns_1_abandon_1_retry") {
-      const auto base = sameSceneAndSeed(eps, "turns_1_abandon_1", ep);
-      ASSERT_NE(base, eps.end()) << ep.id;
-      ForesightConfig undone = ep.config;
-      EXPECT_TRUE(undone.planner.frontier_route.retry_abandoned) << ep.id;
-      undone.planner.frontier_route.retry_abandoned = false;
-      EXPECT_EQ(configToYaml(undone), configToYaml(base->config)) << ep.id;
-      ++retried;
-      continue;
-    }
-    const auto& earlier = ep.variant == "turns_1" ? followup : check;
-    const auto same = sameSceneAndSeed(earlier, ep.variant, ep);
-    ASSERT_NE(same, earlier.end()) << ep.id;
-    EXPECT_EQ(same->id, ep.id) << "the same record folder";
-    EXPECT_EQ(configToYaml(same->config), configToYaml(ep.config)) << ep.id;
-    ++repeated;
+// A calibration check whose variants in `earlier` repeat an earlier study's runs (variant -> the
+// study file whose records it reuses: same record folders and configs), and whose other
+// variants are one of the checked file's own but for what they check: `undo` restores that
+// and names the variant the episode must then equal. Returns the episodes undone.
+int expectRepeatsButFor(
+    const std::string& file, size_t episodes, const std::map<std::string, std::string>& earlier,
+    const std::function<std::string(const SweepEpisode&, ForesightConfig*)>& undo) {
+  const auto eps = calibrationTuning(file, episodes);
+  const auto dir = test::sourceDir() / "config/experiments";
+  std::map<std::string, std::vector<SweepEpisode>> earlier_eps;
+  for (const auto& [variant, study] : earlier) {
+    earlier_eps[variant] = expandExperiment(loadExperiment(dir / study));
   }
-  EXPECT_EQ(repeated, 18);
-  EXPECT_EQ(retried, 9);
-  EXPECT_FALSE(loadExperiment(experiments / "retry_check.yaml").record_maps);
+  size_t repeated = 0;
+  int undone_count = 0;
+  for (const auto& ep : eps) {
+    const auto it = earlier_eps.find(ep.variant);
+    const bool repeats = it != earlier_eps.end();
+    ForesightConfig undone = ep.config;
+    const auto& in = repeats ? it->second : eps;
+    const auto same = sameSceneAndSeed(in, repeats ? ep.variant : undo(ep, &undone), ep);
+    EXPECT_NE(same, in.end()) << file << ": " << ep.id;
+    if (same == in.end()) continue;
+    if (repeats) EXPECT_EQ(same->id, ep.id) << "the same record folder";
+    EXPECT_EQ(configToYaml(undone), configToYaml(same->config)) << file << ": " << ep.id;
+    if (repeats) {
+      ++repeated;
+    } else {
+      ++undone_count;
+    }
+  }
+  EXPECT_EQ(repeated, 9 * earlier.size()) << file;
+  EXPECT_FALSE(loadExperiment(dir / file).record_maps) << file;
+  return undone_count;
+}
+
+TEST(Experiment, TheRetryCheckRepeatsEarlierRunsButForTheKeyItChecks) {
+  // turns_1 is turn_followup's and turns_1_abandon_1 turn_abandon_check's; turns_1_abandon_1_retry
+  // is turns_1_abandon_1 but for retry_abandoned.
+  EXPECT_EQ(expectRepeatsButFor("retry_check.yaml", 3 * 3 * 3,
+                                {{"turns_1", "turn_followup.yaml"},
+                                 {"turns_1_abandon_1", "turn_abandon_check.yaml"}},
+                                [](const SweepEpisode& ep, ForesightConfig* c) {
+                                  EXPECT_TRUE(c->planner.frontier_route.retry_abandoned) << ep.id;
+                                  c->planner.frontier_route.retry_abandoned = false;
+                                  return std::string("turns_1_abandon_1");
+                                }),
+            9);
 }
 
 TEST(Experiment, TheLegsCheckRepeatsTheDefaultsRunsButForTheLegValidation) {
-  // turns_1 is turn_followup's (the same record folders and configs); turns_1_legs is turns_1
-  // but for frontier_route.validate_legs.
-  const auto eps = calibrationTuning("legs_check.yaml", 2 * 3 * 3);
-  const auto followup = expandExperiment(
-      loadExperiment(test::sourceDir() / "config/experiments/turn_followup.yaml"));
-  int repeated = 0, validated = 0;
-  for (const auto& ep : eps) {
-    if (ep.variant == "turns_1") {
-      const auto same = sameSceneAndSeed(followup, ep.variant, ep);
-      ASSERT_NE(same, followup.end()) << ep.id;
-      EXPECT_EQ(same->id, ep.id) << "the same record folder";
-      EXPECT_EQ(configToYaml(same->config), configToYaml(ep.config)) << ep.id;
-      ++repeated;
-      continue;
-    }
-    const auto base = sameSceneAndSeed(eps, "turns_1", ep);
-    ASSERT_NE(base, eps.end()) << ep.id;
-    ForesightConfig undone = ep.config;
-    EXPECT_TRUE(undone.planner.frontier_route.validate_legs) << ep.id;
-    undone.planner.frontier_route.validate_legs = false;
-    EXPECT_EQ(configToYaml(undone), configToYaml(base->config)) << ep.id;
-    ++validated;
-  }
-  EXPECT_EQ(repeated, 9);
-  EXPECT_EQ(validated, 9);
-  EXPECT_FALSE(loadExperiment(test::sourceDir() / "config/experiments/legs_check.yaml").record_maps);
+  // turns_1 is turn_followup's; turns_1_legs is turns_1 but for frontier_route.validate_legs.
+  EXPECT_EQ(expectRepeatsButFor("legs_check.yaml", 2 * 3 * 3, {{"turns_1", "turn_followup.yaml"}},
+                                [](const SweepEpisode& ep, ForesightConfig* c) {
+                                  EXPECT_TRUE(c->planner.frontier_route.validate_legs) << ep.id;
+                                  c->planner.frontier_route.validate_legs = false;
+                                  return std::string("turns_1");
+                                }),
+            9);
 }
 
 TEST(Experiment, TheRouteSwitchRepeatsTheDefaultsRunsButForTheStopAndCrumbValues) {
-  // turns_1 is turn_followup's (the same record folders and configs); each other variant is
-  // turns_1 but for min_value and crumb_value, with a crumb the stop value allows.
-  const auto eps = calibrationTuning("route_switch.yaml", 3 * 3 * 3);
-  const auto followup = expandExperiment(
-      loadExperiment(test::sourceDir() / "config/experiments/turn_followup.yaml"));
-  int repeated = 0, switched = 0;
-  for (const auto& ep : eps) {
-    if (ep.variant == "turns_1") {
-      const auto same = sameSceneAndSeed(followup, ep.variant, ep);
-      ASSERT_NE(same, followup.end()) << ep.id;
-      EXPECT_EQ(same->id, ep.id) << "the same record folder";
-      EXPECT_EQ(configToYaml(same->config), configToYaml(ep.config)) << ep.id;
-      ++repeated;
-      continue;
-    }
-    const auto base = sameSceneAndSeed(eps, "turns_1", ep);
-    ASSERT_NE(base, eps.end()) << ep.id;
-    EXPECT_GT(ep.config.planner.min_value, base->config.planner.min_value) << ep.id;
-    EXPECT_EQ(ep.config.planner.crumb_value, base->config.planner.min_value) << ep.id;
-    EXPECT_EQ(ep.config.planner.crumbValue(), 25.0) << ep.id;
-    ForesightConfig undone = ep.config;
-    undone.planner.min_value = base->config.planner.min_value;
-    undone.planner.crumb_value = base->config.planner.crumb_value;
-    EXPECT_EQ(configToYaml(undone), configToYaml(base->config)) << ep.id;
-    ++switched;
-  }
-  EXPECT_EQ(repeated, 9);
-  EXPECT_EQ(switched, 18);
-  EXPECT_FALSE(loadExperiment(test::sourceDir() / "config/experiments/route_switch.yaml").record_maps);
+  // turns_1 is turn_followup's (stop value 25, no crumb); each other variant is turns_1 but for
+  // a higher stop value with a crumb of 25, the stop value turns_1 flies with.
+  EXPECT_EQ(expectRepeatsButFor("route_switch.yaml", 3 * 3 * 3, {{"turns_1", "turn_followup.yaml"}},
+                                [](const SweepEpisode& ep, ForesightConfig* c) {
+                                  EXPECT_GT(c->planner.min_value, 25.0) << ep.id;
+                                  EXPECT_EQ(c->planner.crumb_value, 25.0) << ep.id;
+                                  EXPECT_EQ(c->planner.crumbValue(), 25.0) << ep.id;
+                                  c->planner.min_value = 25.0;
+                                  c->planner.crumb_value = -1.0;
+                                  return std::string("turns_1");
+                                }),
+            18);
 }
 
 // A study read against another study's records (report --baseline-from) is a fair pair only if

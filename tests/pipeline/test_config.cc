@@ -56,6 +56,16 @@ TEST(Config, ARecordLackingAKeyReadsTheValueTheKeyWasIntroducedAtNotTodaysDefaul
   EXPECT_EQ(parseRecordedConfig("planner: {turns_before_route: 2}\n", "r").planner.turns_before_route, 2);
   EXPECT_EQ(parseRecordedConfig("seed: 3\n", "r").planner.turns_before_route, 4)
       << "a record without the section";
+  // A nested key: planner.frontier_route.validate_legs, false until session 22 (true since).
+  ASSERT_TRUE(today.planner.frontier_route.validate_legs);
+  std::string older = configToYaml(today);
+  const std::string legs_line = "    validate_legs: true\n";
+  const size_t legs_at = older.find(legs_line);
+  ASSERT_NE(legs_at, std::string::npos) << older;
+  older.erase(legs_at, legs_line.size());
+  EXPECT_FALSE(parseRecordedConfig(older, "config.yaml").planner.frontier_route.validate_legs);
+  EXPECT_TRUE(parseConfig(older, "episode.yaml").planner.frontier_route.validate_legs);
+  EXPECT_FALSE(parseRecordedConfig("seed: 3\n", "r").planner.frontier_route.validate_legs);
   const std::string e = test::invalidArgumentMessage(
       [] { parseRecordedConfig("planner: 3\n", "rec/config.yaml"); });
   EXPECT_NE(e.find("rec/config.yaml"), std::string::npos) << e;

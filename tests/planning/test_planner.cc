@@ -978,7 +978,8 @@ TEST(FrontierRoute, WithLegsValidatedEveryLegPassesTheChecksTheVehicleMakesBefor
   // large_flat 103 seed 2: 37 times in 290 s). With it, none does, and a route is still found.
   TraversabilityConfig tc;
   FrontierRouteConfig before, validated;
-  validated.validate_legs = true;
+  EXPECT_TRUE(validated.validate_legs) << "the default since session 22 (legs_check.yaml)";
+  before.validate_legs = false;
   auto refusedLegs = [&](const MapView& view, const Vec3d& from, const FrontierRoute& r) {
     int refused = 0;
     for (size_t k = 0; k < r.waypoints.size(); ++k) {

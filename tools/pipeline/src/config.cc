@@ -418,6 +418,9 @@ struct IntroducedValue {
 const IntroducedValue kIntroducedValues[] = {
     // 4 (a full turn) until session 21 (config/experiments/turn_abandon_check.yaml chose 1).
     {{"planner", "turns_before_route"}, "4"},
+    // false (a route kept grid steps it could not cut a corner over unchecked) until session
+    // 22 (config/experiments/legs_check.yaml chose true).
+    {{"planner", "frontier_route", "validate_legs"}, "false"},
 };
 
 // Sets node[path[i]][path[i+1]]... to `value` where the record has no such key; a section that

@@ -54,8 +54,10 @@ struct FrontierRouteConfig {
   /// corners could not be cut over are kept unchecked and legs are checked from `from`. In
   /// results/retry_check/ (large_flat 103 seed 2) such a step — (9.88, 15.16, 1.10) to
   /// (9.64, 14.92, 0.86), 18 % along blocked by occupied voxels that were occupied all along —
-  /// was planned, flown to and dropped 37 times in 290 s.
-  bool validate_legs = false;
+  /// was planned, flown to and dropped 37 times in 290 s. On by default since session 22
+  /// (config/experiments/legs_check.yaml, calibration scenes, 9 runs: mean AUC 0.7672 against
+  /// 0.7539, longest stall below 90 % 70 s against 70 s, no collision; results/legs_check/).
+  bool validate_legs = true;
   int max_route_searches = 32;
   /// A traversable cell is a frontier if a horizontal line of sight from its centre (8
   /// directions) meets `unknown_run` consecutive UNKNOWN voxels within `sight_m` before any
