@@ -351,6 +351,22 @@ TEST(Experiment, TheLegsCheckRepeatsTheDefaultsRunsButForTheLegValidation) {
             9);
 }
 
+TEST(Experiment, TheRouteSwitchWithLegsRepeatsTheLegsCheckButForTheStopAndCrumbValues) {
+  // turns_1_legs is legs_check's (the default since session 22); min_300_crumb_25_legs is it but
+  // for a stop value of 300 with a crumb of 25.
+  EXPECT_EQ(expectRepeatsButFor("route_switch_legs.yaml", 2 * 3 * 3,
+                                {{"turns_1_legs", "legs_check.yaml"}},
+                                [](const SweepEpisode& ep, ForesightConfig* c) {
+                                  EXPECT_EQ(c->planner.min_value, 300.0) << ep.id;
+                                  EXPECT_EQ(c->planner.crumbValue(), 25.0) << ep.id;
+                                  EXPECT_TRUE(c->planner.frontier_route.validate_legs) << ep.id;
+                                  c->planner.min_value = 25.0;
+                                  c->planner.crumb_value = -1.0;
+                                  return std::string("turns_1_legs");
+                                }),
+            9);
+}
+
 TEST(Experiment, TheRouteSwitchRepeatsTheDefaultsRunsButForTheStopAndCrumbValues) {
   // turns_1 is turn_followup's (stop value 25, no crumb); each other variant is turns_1 but for
   // a higher stop value with a crumb of 25, the stop value turns_1 flies with.
