@@ -147,6 +147,8 @@ planner:                           # RRT*-inspired informative planner (DESIGN.m
                                    #   turn_followup / turn_abandon_check, session 21)
   crumb_value: -1                  # no frontier route after the turns: fly a branch worth this
                                    #   before backtracking; < 0: none below min_value
+  crumb_near_goal_m: 0             # within this of the goal of the route ended last, a branch worth
+                                   #   crumb_value is flown (the frontier it went for); 0: off
   stop_gain: own                   # the value min_value / crumb_value judge: own (the gain set's)
                                    #   | conventional (unknown voxels per second on the same tree)
   max_tree_nodes: 400

@@ -21,6 +21,7 @@ void PlannerConfig::validate(const std::string& prefix) const {
   requireAbove(prefix + ".max_height_m", max_height_m, min_height_m);
   requireInRange(prefix + ".min_value", min_value, 0.0, 1e9);
   if (crumb_value >= 0) requireInRange(prefix + ".crumb_value", crumb_value, 0.0, min_value);
+  requireInRange(prefix + ".crumb_near_goal_m", crumb_near_goal_m, 0.0, 1000.0);
   requireInRange(prefix + ".turns_before_route", turns_before_route, 0, 64);
   requireInRange(prefix + ".max_tree_nodes", max_tree_nodes, 2, 1000000);
   requireInRange(prefix + ".global_expansions_per_decision", global_expansions_per_decision, 1,
@@ -316,7 +317,12 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
   const double stop_value = config_.stop_gain == StopGain::kConventional && maps.predicted
                                 ? conventional.second
                                 : best_value;
-  if (best >= 0 && stop_value >= config_.min_value) return takeBranch();
+  // Near the goal of the route that ended last, the frontier it was planned for is worth a
+  // crumb (crumb_near_goal_m).
+  const bool near_ended_goal = config_.crumb_near_goal_m > 0 && route_.empty() && ended_goal_ &&
+                               (position - *ended_goal_).norm() <= config_.crumb_near_goal_m;
+  const double worth = near_ended_goal ? config_.crumbValue() : config_.min_value;
+  if (best >= 0 && stop_value >= worth) return takeBranch();
   // Nothing worth flying. A straight leg to `target`, heading along it (backtracks, routes).
   auto flyTo = [&](const Vec3d& target, PlannerDecision::Kind kind) {
     d.kind = kind;
@@ -335,12 +341,16 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
       route_.erase(route_.begin());
       // Its goal counts as reached once the last leg is flown: a route the tree interrupts (it
       // found something worth flying on the way) leaves its frontier open for later.
-      if (route_.empty()) reached_goals_.push_back(next);
+      if (route_.empty()) {
+        reached_goals_.push_back(next);
+        ended_goal_ = next;
+      }
       history_.push_back(position);
       flyTo(next, PlannerDecision::Kind::kRoute);
       return d;
     }
     dropRoute(route_.back());  // blocked by what was measured since: plan afresh
+    ended_goal_ = route_.back();
     route_.clear();
   }
   // Turn in place a quarter, turns_before_route times (four: a full turn); then route to a
@@ -378,7 +388,11 @@ PlannerDecision InformativePlanner::plan(const Vec3d& position, double yaw,
     if (r && !r->waypoints.empty() && !flyable) dropRoute(r->waypoints.back());
     if (flyable) {
       route_.assign(r->waypoints.begin() + 1, r->waypoints.end());
-      if (route_.empty()) reached_goals_.push_back(r->waypoints.back());
+      ended_goal_.reset();
+      if (route_.empty()) {
+        reached_goals_.push_back(r->waypoints.back());
+        ended_goal_ = r->waypoints.back();
+      }
       d.route_length_m = r->length_m;
       d.route_cells_checked = r->cells_checked;
       history_.push_back(position);

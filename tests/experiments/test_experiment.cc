@@ -367,6 +367,20 @@ TEST(Experiment, TheRouteSwitchWithLegsRepeatsTheLegsCheckButForTheStopAndCrumbV
             9);
 }
 
+TEST(Experiment, TheRouteGoalCrumbRepeatsTheRouteSwitchWithLegsButForTheCrumbNearTheGoal) {
+  // turns_1_legs is legs_check's, min_300_crumb_25_legs route_switch_legs'; the new variant is
+  // min_300_crumb_25_legs but for crumb_near_goal_m.
+  EXPECT_EQ(expectRepeatsButFor("route_goal_crumb.yaml", 3 * 3 * 3,
+                                {{"turns_1_legs", "legs_check.yaml"},
+                                 {"min_300_crumb_25_legs", "route_switch_legs.yaml"}},
+                                [](const SweepEpisode& ep, ForesightConfig* c) {
+                                  EXPECT_EQ(c->planner.crumb_near_goal_m, 3.0) << ep.id;
+                                  c->planner.crumb_near_goal_m = 0.0;
+                                  return std::string("min_300_crumb_25_legs");
+                                }),
+            9);
+}
+
 TEST(Experiment, TheRouteSwitchRepeatsTheDefaultsRunsButForTheStopAndCrumbValues) {
   // turns_1 is turn_followup's (stop value 25, no crumb); each other variant is turns_1 but for
   // a higher stop value with a crumb of 25, the stop value turns_1 flies with.

@@ -932,6 +932,72 @@ TEST(InformativePlanner, AGoalWhoseRouteWasGivenUpAbandonAfterDropsTimesCountsAs
   }
 }
 
+TEST(InformativePlanner, WithCrumbNearGoalTheFrontierARouteEndedAtIsExploredAtTheCrumbValue) {
+  // The room and corridor, with an unknown pocket 1 m deep along the room's west wall: two
+  // frontiers. A stop value above anything either is worth, a crumb of 1. The planner turns,
+  // routes to one of them and flies the route to its end. There, with crumb_near_goal_m, it
+  // explores the frontier it came for (a branch worth the crumb); without (the default), it
+  // turns and routes on to the other frontier — results/route_switch_legs/' large_flat 102
+  // seed 3, which left the doorway of two unseen rooms that way.
+  using K = PlannerDecision::Kind;
+  TsdfMap m{TsdfMapConfig{}};
+  roomAndCorridor(&m);
+  for (int z = vox(0, 0, 0.0).z(); z <= vox(0, 0, 2.3).z(); ++z) {
+    for (int y = vox(0, -3, 0).y(); y <= vox(0, 3, 0).y(); ++y) {
+      for (int x = vox(-3, 0, 0).x(); x <= vox(-2, 0, 0).x(); ++x) {
+        m.layer().allocateVoxel(Vec3i(x, y, z)).weight = 0.0f;
+      }
+    }
+  }
+  const MapView view(MapViewKind::kMeasured, &m, nullptr);
+  const PlanningMaps maps{&m, nullptr, &view, &view};
+  // The decisions from the first one after the first route's last leg, and where it ended.
+  auto afterFirstRoute = [&](double near_goal_m) {
+    PlannerConfig c;
+    c.min_value = 1e9;
+    c.crumb_value = 1.0;
+    c.crumb_near_goal_m = near_goal_m;
+    InformativePlanner planner(c, kK, 3);
+    Vec3d p(0, 0, 1.2);
+    double yaw = 0;
+    std::vector<PlannerDecision> after;
+    Vec3d goal = p;
+    K last = K::kDone;
+    for (int k = 0; k < 60 && after.size() < 2; ++k) {
+      const PlannerDecision d = planner.plan(p, yaw, maps);
+      if (!after.empty() || (last == K::kRoute && d.kind != K::kRoute)) {
+        if (after.empty()) goal = p;
+        after.push_back(d);
+      }
+      last = d.kind;
+      p = d.segment.end();
+      yaw = d.segment.endYaw();
+    }
+    return std::make_pair(after, goal);
+  };
+  const auto [with, goal] = afterFirstRoute(3.0);
+  ASSERT_EQ(with.size(), 2u) << "a route was flown to its end";
+  EXPECT_EQ(with[0].kind, K::kExplore) << "the frontier it came for";
+  EXPECT_GE(with[0].value, 1.0);
+  EXPECT_LT(with[0].value, 1e9);
+  const auto [without, goal_without] = afterFirstRoute(0.0);
+  ASSERT_EQ(without.size(), 2u);
+  EXPECT_LT((goal_without - goal).norm(), 1e-9) << "the same route, to the same goal";
+  EXPECT_EQ(without[0].kind, K::kRotate);
+  EXPECT_EQ(without[1].kind, K::kRoute);
+  EXPECT_GT(without[1].route_length_m, 0.0) << "a new route, to the other frontier";
+  EXPECT_EQ(PlannerConfig{}.crumb_near_goal_m, 0.0) << "off by default";
+  // Without a crumb value the distance changes nothing: min_value stays the stop value.
+  PlannerConfig no_crumb;
+  no_crumb.crumb_near_goal_m = 3.0;
+  EXPECT_EQ(no_crumb.crumbValue(), no_crumb.min_value);
+  PlannerConfig bad;
+  bad.crumb_near_goal_m = -1.0;
+  EXPECT_NE(test::invalidArgumentMessage([&] { bad.validate("planner"); })
+                .find("planner.crumb_near_goal_m"),
+            std::string::npos);
+}
+
 TEST(FrontierRoute, ChoosesTheFrontierSeeingMoreUnknownPerRouteLengthAndSkipsReachedGoals) {
   // A known hall 20 × 4 m; unknown space beyond its open west end (4 m wide) and beyond a 1 m
   // gap in its east wall: the wide frontier wins although it is farther (its cells see more

@@ -346,6 +346,7 @@ void visitFields(A& a, PlannerConfig& p) {
   a("max_height_m", &p.max_height_m);
   a("min_value", &p.min_value);
   a("crumb_value", &p.crumb_value);
+  a("crumb_near_goal_m", &p.crumb_near_goal_m);
   a("turns_before_route", &p.turns_before_route);
   a("stop_gain", &p.stop_gain, kStopGainNames);
   a("max_tree_nodes", &p.max_tree_nodes);

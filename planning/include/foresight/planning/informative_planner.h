@@ -5,6 +5,7 @@
 /// best branch is executed, the rest of its subtree kept and re-checked at the next decision.
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -57,6 +58,17 @@ struct PlannerConfig {
   /// (large_flat 102, min_value 100: no gain for 610 s; config/experiments/stall_tuning.yaml).
   double crumb_value = -1.0;
   double crumbValue() const { return crumb_value < 0 ? min_value : crumb_value; }
+  /// Within this distance (m) of the goal of the frontier route that ended last (its last leg
+  /// flown, or the route given up on the way), a branch worth crumb_value is flown, not only one
+  /// worth min_value: the frontier the route was planned for is explored although the local
+  /// tree values it below min_value there (the tree samples known free space only, so the
+  /// unknown room beyond a doorway adds little until the vehicle is in it). 0: off (the
+  /// behaviour before this key); with no crumb_value it changes nothing. Found in
+  /// results/route_switch_legs/ (large_flat 102 seed 3, min_value 300, crumb 25): a route to
+  /// the doorway of two unseen rooms (5885 unknown voxels in sight) ended 0.5 m short, the
+  /// tree's best there was worth 123, and the vehicle turned and routed on to frontier cells
+  /// seeing 19-60 voxels for the remaining 450 s (0.897 to 0.899; the default reached 0.97).
+  double crumb_near_goal_m = 0.0;
   /// Which value min_value and crumb_value are compared with. `own`: the best branch's value
   /// by the gain set (the behaviour before this key). `conventional`: the best value the
   /// conventional count (voxels the measured map does not know, per second) reaches on the same
@@ -167,6 +179,8 @@ class InformativePlanner {
   int rotations_without_gain_ = 0;
   std::vector<Vec3d> route_;          ///< remaining waypoints of the frontier route
   std::vector<Vec3d> reached_goals_;  ///< goals of routes planned so far
+  /// The goal of the route that ended last (flown or given up), while no other is in flight.
+  std::optional<Vec3d> ended_goal_;
   /// Goals of routes given up, with how often (frontier_route.abandon_after_drops).
   std::vector<std::pair<Vec3d, int>> dropped_goals_;
   /// Goals given up abandon_after_drops times and set aside (frontier_route.retry_abandoned).
