@@ -381,6 +381,30 @@ TEST(Experiment, TheRouteGoalCrumbRepeatsTheRouteSwitchWithLegsButForTheCrumbNea
             9);
 }
 
+TEST(Experiment, TheDoorCheckIsTheCalibrationsScExplorerRegimeButForTheDoorWidth) {
+  // sc_explorer_doors: calibration.yaml's sc_explorer variant on the large_flat calibration scenes
+  // but for 1.2 m doors (and the thread counts and the network, which change no conventional
+  // record).
+  const auto eps = calibrationTuning("sc_explorer_doors.yaml", 3 * 3);
+  const auto calibration = expandExperiment(
+      loadExperiment(test::sourceDir() / "config/experiments/calibration.yaml"));
+  for (const auto& ep : eps) {
+    EXPECT_EQ(ep.config.scene.generator.door_width_m, 1.2) << ep.id;
+    const auto same = sameSceneAndSeed(calibration, "sc_explorer", ep);
+    ASSERT_NE(same, calibration.end()) << ep.id;
+    ForesightConfig c = ep.config;
+    c.scene.generator.door_width_m = same->config.scene.generator.door_width_m;
+    EXPECT_EQ(same->config.scene.generator.door_width_m, 0.9) << ep.id;
+    c.camera.num_threads = same->config.camera.num_threads;
+    c.mapping.integrator.num_threads = same->config.mapping.integrator.num_threads;
+    c.ssc = same->config.ssc;
+    EXPECT_EQ(configToYaml(c), configToYaml(same->config)) << ep.id;
+    EXPECT_EQ(ep.config.simulator.vehicle.collision_radius_m, 0.35) << ep.id;
+  }
+  EXPECT_FALSE(loadExperiment(test::sourceDir() / "config/experiments/sc_explorer_doors.yaml")
+                   .record_maps);
+}
+
 TEST(Experiment, TheRouteSwitchRepeatsTheDefaultsRunsButForTheStopAndCrumbValues) {
   // turns_1 is turn_followup's (stop value 25, no crumb); each other variant is turns_1 but for
   // a higher stop value with a crumb of 25, the stop value turns_1 flies with.
