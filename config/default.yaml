@@ -174,6 +174,8 @@ planner:                           # RRT*-inspired informative planner (DESIGN.m
                                    #   the route searched again (frontier_route.h; false until
                                    #   session 22: legs_check.yaml, +1.8 % mean AUC)
     max_route_searches: 32         #   at most this many searches for one route
+    shift_cells: false             # a cell whose centre fails the check is tried shifted by 1/5, 2/5
+                                   #   of a cell along x or y (doorways between two cell rows)
     sight_m: 2.0                   # a frontier cell sees unknown_run unknown voxels in a row
     unknown_run: 3                 #   within this distance horizontally, before any surface
   traversability:                  # DESIGN.md §6; the same radius for every approach

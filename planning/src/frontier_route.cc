@@ -5,6 +5,7 @@
 #include <functional>
 #include <limits>
 #include <queue>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "foresight/common/check.h"
@@ -49,15 +50,40 @@ class CoarseGrid {
     for (int k = 0; k < 3; ++k) c[k] = std::clamp(int(std::floor((p[k] - lo_[k]) / cell_)), 0, n_[k] - 1);
     return c;
   }
-  /// Checked lazily with `check`.
-  bool traversable(int i, const std::function<bool(const Vec3d&)>& check, int* checks) {
+  /// Checked lazily with `check`: at the cell's centre and, with `shift`, where the centre
+  /// fails, at points shifted from it along x or y by 1/5 and 2/5 of a cell (nearest first);
+  /// the first point that passes stands for the cell (point()).
+  bool traversable(int i, const std::function<bool(const Vec3d&)>& check, bool shift,
+                   int* checks) {
     if (state_[size_t(i)] == kUnchecked) {
+      const Vec3d c = center(cellOf(i));
+      state_[size_t(i)] = kBlocked;
       ++*checks;
-      state_[size_t(i)] = check(center(cellOf(i))) ? kFree : kBlocked;
+      if (check(c)) {
+        state_[size_t(i)] = kFree;
+      } else if (shift) {
+        for (int step = 1; step <= 2 && state_[size_t(i)] == kBlocked; ++step) {
+          for (int k = 0; k < 4; ++k) {
+            const double d = (k % 2 ? -1.0 : 1.0) * step * cell_ / 5.0;
+            const Vec3d p = c + (k < 2 ? Vec3d(d, 0, 0) : Vec3d(0, d, 0));
+            ++*checks;
+            if (check(p)) {
+              state_[size_t(i)] = kFree;
+              shifted_[i] = p;
+              break;
+            }
+          }
+        }
+      }
     }
     return state_[size_t(i)] == kFree;
   }
   void setFree(int i) { state_[size_t(i)] = kFree; }
+  /// The point that stands for cell i: its centre, or the shifted point that passed the check.
+  Vec3d point(int i) const {
+    const auto it = shifted_.find(i);
+    return it != shifted_.end() ? it->second : center(cellOf(i));
+  }
 
  private:
   enum : uint8_t { kUnchecked, kFree, kBlocked };
@@ -65,6 +91,7 @@ class CoarseGrid {
   double cell_;
   int n_[3] = {1, 1, 1};
   std::vector<uint8_t> state_;
+  std::unordered_map<int, Vec3d> shifted_;
 };
 
 }  // namespace
@@ -119,7 +146,7 @@ std::optional<FrontierRoute> routeToFrontier(const MapView& view, const Vec3d& f
   std::vector<int8_t> frontier_state(size_t(grid.size()), -1);
   auto frontier = [&](int i) {
     if (frontier_state[size_t(i)] < 0) {
-      frontier_state[size_t(i)] = look(grid.center(grid.cellOf(i)), true, [](const Vec3i&) {});
+      frontier_state[size_t(i)] = look(grid.point(i), true, [](const Vec3i&) {});
     }
     return frontier_state[size_t(i)] == 1;
   };
@@ -164,7 +191,7 @@ std::optional<FrontierRoute> routeToFrontier(const MapView& view, const Vec3d& f
             const int j = grid.index(n);
             const double nd = d + config.cell_m * std::sqrt(double(dx * dx + dy * dy + dz * dz));
             if (nd >= dist[size_t(j)] || nd > config.max_route_m) continue;
-            if (!grid.traversable(j, check, &route.cells_checked)) continue;
+            if (!grid.traversable(j, check, config.shift_cells, &route.cells_checked)) continue;
             if (!failed_steps.empty() && failed_steps.count(stepKey(i, j))) continue;
             dist[size_t(j)] = nd;
             parent[size_t(j)] = i;
@@ -205,13 +232,13 @@ std::optional<FrontierRoute> routeToFrontier(const MapView& view, const Vec3d& f
         if (dist[size_t(m)] < dist[size_t(goal)]) goal = m;
       }
       if (dist[size_t(goal)] < config.min_distance_m) continue;
-      const Vec3d g = grid.center(grid.cellOf(goal));
+      const Vec3d g = grid.point(goal);
       bool done_before = false;
       for (const Vec3d& r : reached) done_before |= (r - g).norm() < config.reached_radius_m;
       if (done_before) continue;
       std::unordered_set<Vec3i, BlockIndexHash> unknown;
       for (int m : members) {
-        look(grid.center(grid.cellOf(m)), false, [&](const Vec3i& v) { unknown.insert(v); });
+        look(grid.point(m), false, [&](const Vec3i& v) { unknown.insert(v); });
       }
       const double score = double(unknown.size()) / (1.0 + dist[size_t(goal)]);
       if (score > best_score) {
@@ -236,7 +263,7 @@ std::optional<FrontierRoute> routeToFrontier(const MapView& view, const Vec3d& f
       size_t next = k;
       bool passes = false;
       for (size_t j = cells.size(); j-- > k + (config.validate_legs ? 0 : 1);) {
-        if (legPasses(at, grid.center(grid.cellOf(cells[j])))) {
+        if (legPasses(at, grid.point(cells[j]))) {
           next = j;
           passes = true;
           break;
@@ -248,7 +275,7 @@ std::optional<FrontierRoute> routeToFrontier(const MapView& view, const Vec3d& f
         failed = true;
         break;
       }
-      const Vec3d to = grid.center(grid.cellOf(cells[next]));
+      const Vec3d to = grid.point(cells[next]);
       route.length_m += (to - at).norm();
       at = to;
       at_cell = cells[next];

@@ -405,6 +405,33 @@ TEST(Experiment, TheDoorCheckIsTheCalibrationsScExplorerRegimeButForTheDoorWidth
                    .record_maps);
 }
 
+TEST(Experiment, TheRouteShiftRepeatsTheDefaultsRunsButForTheShiftedCells) {
+  // turns_1_legs is legs_check's; turns_1_legs_shift is it but for frontier_route.shift_cells;
+  // min_300_crumb_25_legs_near_3_shift is route_goal_crumb's min_300_crumb_25_legs_near_3 but
+  // for the same key.
+  const auto goal_crumb = expandExperiment(
+      loadExperiment(test::sourceDir() / "config/experiments/route_goal_crumb.yaml"));
+  EXPECT_EQ(expectRepeatsButFor("route_shift.yaml", 3 * 3 * 3,
+                                {{"turns_1_legs", "legs_check.yaml"}},
+                                [&](const SweepEpisode& ep, ForesightConfig* c) {
+                                  EXPECT_TRUE(c->planner.frontier_route.shift_cells) << ep.id;
+                                  c->planner.frontier_route.shift_cells = false;
+                                  if (ep.variant == "turns_1_legs_shift") return std::string("turns_1_legs");
+                                  const auto same = sameSceneAndSeed(
+                                      goal_crumb, "min_300_crumb_25_legs_near_3", ep);
+                                  EXPECT_NE(same, goal_crumb.end()) << ep.id;
+                                  if (same != goal_crumb.end()) {
+                                    EXPECT_EQ(configToYaml(*c), configToYaml(same->config)) << ep.id;
+                                  }
+                                  // Undone to turns_1_legs as well, to be compared with it too.
+                                  c->planner.min_value = 25.0;
+                                  c->planner.crumb_value = -1.0;
+                                  c->planner.crumb_near_goal_m = 0.0;
+                                  return std::string("turns_1_legs");
+                                }),
+            18);
+}
+
 TEST(Experiment, TheRouteSwitchRepeatsTheDefaultsRunsButForTheStopAndCrumbValues) {
   // turns_1 is turn_followup's (stop value 25, no crumb); each other variant is turns_1 but for
   // a higher stop value with a crumb of 25, the stop value turns_1 flies with.

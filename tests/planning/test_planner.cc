@@ -998,6 +998,54 @@ TEST(InformativePlanner, WithCrumbNearGoalTheFrontierARouteEndedAtIsExploredAtTh
             std::string::npos);
 }
 
+TEST(FrontierRoute, WithShiftedCellsARouteThreadsADoorwayTwoRowsOfCellsStraddle) {
+  // Two known rooms, x in [-3, 0) and [0.24, 3], parted by a wall 3 voxels thick with a doorway
+  // 8 voxels (0.64 m) wide, and unknown space beyond the second room's east end. The doorway's
+  // centre line lies on a boundary between two rows of the route grid's 0.24 m cells, so the
+  // nearest cell centres are 0.12 m off it, while a 0.25 m sphere passes the opening only within
+  // 0.07 m of it (its cube check: 0.32 - 0.25). Without shifted cells no route reaches the
+  // frontier; with them one does, through the doorway, and every leg passes the vehicle's check.
+  TsdfMap m{TsdfMapConfig{}};
+  setMeasured(&m, vox(-3.3, -2.3, -0.2), vox(3.6, 2.3, 2.6), VoxelState::kOccupied);
+  setMeasured(&m, vox(-3, -2, 0.0), vox(-0.01, 2, 2.3), VoxelState::kFree);
+  setMeasured(&m, vox(0.24, -2, 0.0), vox(3, 2, 2.3), VoxelState::kFree);
+  const Aabb extent = m.layer().boundsM();
+  const double cell = FrontierRouteConfig{}.cell_m;
+  // The route grid's rows in y start at the extent's corner: a boundary between two rows near 0.
+  const double door_y = extent.min.y() + std::round((0.0 - extent.min.y()) / cell) * cell;
+  setMeasured(&m, vox(0.0, door_y - 0.32 + 0.01, 0.0), vox(0.23, door_y + 0.32 - 0.01, 2.0),
+              VoxelState::kFree);
+  for (int z = vox(0, 0, 0.0).z(); z <= vox(0, 0, 2.3).z(); ++z) {  // unknown beyond x = 3
+    for (int y = vox(0, -2, 0).y(); y <= vox(0, 2, 0).y(); ++y) {
+      for (int x = vox(3.05, 0, 0).x(); x <= vox(3.6, 0, 0).x(); ++x) {
+        m.layer().allocateVoxel(Vec3i(x, y, z)).weight = 0.0f;
+      }
+    }
+  }
+  ASSERT_EQ(m.layer().boundsM().min, extent.min) << "the door changed no block";
+  const MapView view(MapViewKind::kMeasured, &m, nullptr);
+  const Vec3d from(-2, 0, 1.2);
+  TraversabilityConfig tc;
+  FrontierRouteConfig fc;
+  ASSERT_FALSE(fc.shift_cells) << "off by default";
+  EXPECT_FALSE(routeToFrontier(view, from, extent, 0.5, 2.0, tc, fc, {}).has_value())
+      << "no cell of the doorway passes the check";
+  fc.shift_cells = true;
+  const auto r = routeToFrontier(view, from, extent, 0.5, 2.0, tc, fc, {});
+  ASSERT_TRUE(r.has_value());
+  EXPECT_GT(r->waypoints.back().x(), 0.24) << "a frontier of the second room";
+  Vec3d at = from;
+  for (const Vec3d& w : r->waypoints) {
+    EXPECT_TRUE(pointKnownFree(view, w, at, tc)) << w.transpose();
+    EXPECT_GE(traversableFraction(view, at, w, at, tc), 1.0) << at.transpose() << " -> " << w.transpose();
+    if (at.x() < 0.12 && w.x() >= 0.12) {  // the leg through the wall
+      const double y = at.y() + (w.y() - at.y()) * (0.12 - at.x()) / (w.x() - at.x());
+      EXPECT_LT(std::abs(y - door_y), 0.07) << "through the doorway, near its centre line";
+    }
+    at = w;
+  }
+}
+
 TEST(FrontierRoute, ChoosesTheFrontierSeeingMoreUnknownPerRouteLengthAndSkipsReachedGoals) {
   // A known hall 20 × 4 m; unknown space beyond its open west end (4 m wide) and beyond a 1 m
   // gap in its east wall: the wide frontier wins although it is farther (its cells see more

@@ -329,6 +329,7 @@ void visitFields(A& a, FrontierRouteConfig& f) {
   a("retry_abandoned", &f.retry_abandoned);
   a("validate_legs", &f.validate_legs);
   a("max_route_searches", &f.max_route_searches);
+  a("shift_cells", &f.shift_cells);
   a("sight_m", &f.sight_m);
   a("unknown_run", &f.unknown_run);
 }

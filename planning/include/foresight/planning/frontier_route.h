@@ -59,6 +59,16 @@ struct FrontierRouteConfig {
   /// 0.7539, longest stall below 90 % 70 s against 70 s, no collision; results/legs_check/).
   bool validate_legs = true;
   int max_route_searches = 32;
+  /// A grid cell whose centre fails the traversability check is tried at points shifted from
+  /// it along x or y by 1/5 and 2/5 of a cell, and the first that passes stands for the cell
+  /// (its waypoint, its lines of sight). A doorway lets the vehicle's centre pass only within a
+  /// band about its centre line: at the thesis regime's 0.25 m checked radius, 0.9 m doors and
+  /// 0.08 m voxels (a frame voxel reaches up to 1.5 voxels into the opening) that band is
+  /// +-0.08 m, while the nearest cell centre of the 0.24 m grid can lie 0.12 m off it: where two
+  /// rows of cells straddle a door, no route passes it. Found in session 23 (large_flat 102
+  /// seed 3, route_goal_crumb: the door from the corridor at x = 20.9 m into two unseen rooms
+  /// was free but not traversable at every cell). false: the behaviour before this key.
+  bool shift_cells = false;
   /// A traversable cell is a frontier if a horizontal line of sight from its centre (8
   /// directions) meets `unknown_run` consecutive UNKNOWN voxels within `sight_m` before any
   /// OCCUPIED one: the camera would see unknown space from there. Lines stopped by a surface do
