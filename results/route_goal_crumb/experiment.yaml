@@ -1,0 +1,65 @@
+# Stop value 300 with a crumb of 25 and the leg check, now also flying a crumb near the goal of the
+# route that ended last (planner.crumb_near_goal_m 3; issue: thesis-scale testbed, "no stalls"),
+# on the calibration scenes only (large_flat 101-103, seeds 1-3; nothing here runs on the
+# reported scenes 1-3). Declared in session 23, before any episode of this file ran (one
+# diagnostic run of large_flat 102 seed 3 to 600 s with the new key was made while it was
+# written, outside this file's sweep, to see that the key reaches the case it was built for).
+#
+# Why: in results/route_switch_legs/ min_300_crumb_25_legs raised mean AUC 3.2 % over the default
+# and brought seven of nine runs' longest stall to 20 s or less, but large_flat 102 seed 3 stalled
+# 450 s: a route to the doorway of two unseen rooms (5885 unknown voxels in sight) ended 0.5 m
+# short of its goal, the local tree's best there was worth 123 (< 300), and the vehicle turned and
+# routed on to frontier cells seeing 19-60 unknown voxels for the rest of the episode. Near the
+# goal of the route that ended, crumb_near_goal_m lets the frontier the route went for be flown
+# at the crumb value.
+#
+# Rule (declared here): over the 9 runs, min_300_crumb_25_legs_near_3 becomes the default (planner
+# min_value 300, crumb_value 25, crumb_near_goal_m 3) if its mean AUC is not more than 0.5 % below
+# turns_1_legs' (the default since session 22), its longest stall below 90 % (max over the 9 runs)
+# is not longer than turns_1_legs', it is better on at least one of the two (higher mean AUC or a
+# shorter longest stall), and no run collides; otherwise the defaults stay. The issue's own target
+# (no stall longer than 20 s) is reported either way. turns_1_legs repeats legs_check's runs and
+# min_300_crumb_25_legs route_switch_legs' (same config and seed: the same records; copy them into
+# the sweep folder and the sweep skips them).
+name: route_goal_crumb
+base_config: ../regimes/thesis.yaml
+config:
+  planner:
+    min_value: 25.0
+  camera:
+    num_threads: 1
+  mapping:
+    integrator:
+      num_threads: 1
+  ssc:
+    model: none  # the conventional planner reads no completion; none is run or scored
+groups:
+  - {approach: conventional, gain_set: conventional}
+variants:
+  - name: turns_1_legs
+    config:
+      planner: {turns_before_route: 1, frontier_route: {validate_legs: true}}
+  - name: min_300_crumb_25_legs
+    config:
+      planner:
+        turns_before_route: 1
+        min_value: 300.0
+        crumb_value: 25.0
+        frontier_route: {validate_legs: true}
+  - name: min_300_crumb_25_legs_near_3
+    config:
+      planner:
+        turns_before_route: 1
+        min_value: 300.0
+        crumb_value: 25.0
+        crumb_near_goal_m: 3.0
+        frontier_route: {validate_legs: true}
+scenes:
+  - {preset: large_flat, seed: 101}
+  - {preset: large_flat, seed: 102}
+  - {preset: large_flat, seed: 103}
+seeds: [1, 2, 3]
+duration_s: 900
+timeout_s: 7200
+# Nothing here needs the maps (~250 MB an episode); the small files are committed.
+record_maps: false
