@@ -381,18 +381,20 @@ TEST(Experiment, TheRouteGoalCrumbRepeatsTheRouteSwitchWithLegsButForTheCrumbNea
             9);
 }
 
-TEST(Experiment, TheDoorCheckIsTheCalibrationsScExplorerRegimeButForTheDoorWidth) {
-  // sc_explorer_doors: calibration.yaml's sc_explorer variant on the large_flat calibration scenes
-  // but for 1.2 m doors (and the thread counts and the network, which change no conventional
-  // record).
-  const auto eps = calibrationTuning("sc_explorer_doors.yaml", 3 * 3);
+// sc_explorer_doors (and _shift): calibration.yaml's sc_explorer variant on the large_flat
+// calibration scenes but for 1.2 m doors (and the thread counts and the network, which change no
+// conventional record; with `shift`, the route grid's shifted cells).
+void expectScExplorerButForTheDoors(const std::string& file, bool shift) {
+  const auto eps = calibrationTuning(file, 3 * 3);
   const auto calibration = expandExperiment(
       loadExperiment(test::sourceDir() / "config/experiments/calibration.yaml"));
   for (const auto& ep : eps) {
     EXPECT_EQ(ep.config.scene.generator.door_width_m, 1.2) << ep.id;
+    EXPECT_EQ(ep.config.planner.frontier_route.shift_cells, shift) << ep.id;
     const auto same = sameSceneAndSeed(calibration, "sc_explorer", ep);
     ASSERT_NE(same, calibration.end()) << ep.id;
     ForesightConfig c = ep.config;
+    c.planner.frontier_route.shift_cells = same->config.planner.frontier_route.shift_cells;
     c.scene.generator.door_width_m = same->config.scene.generator.door_width_m;
     EXPECT_EQ(same->config.scene.generator.door_width_m, 0.9) << ep.id;
     c.camera.num_threads = same->config.camera.num_threads;
@@ -401,8 +403,12 @@ TEST(Experiment, TheDoorCheckIsTheCalibrationsScExplorerRegimeButForTheDoorWidth
     EXPECT_EQ(configToYaml(c), configToYaml(same->config)) << ep.id;
     EXPECT_EQ(ep.config.simulator.vehicle.collision_radius_m, 0.35) << ep.id;
   }
-  EXPECT_FALSE(loadExperiment(test::sourceDir() / "config/experiments/sc_explorer_doors.yaml")
-                   .record_maps);
+  EXPECT_FALSE(loadExperiment(test::sourceDir() / "config/experiments" / file).record_maps);
+}
+
+TEST(Experiment, TheDoorChecksAreTheCalibrationsScExplorerRegimeButForTheDoorsAndShiftedCells) {
+  expectScExplorerButForTheDoors("sc_explorer_doors.yaml", false);
+  expectScExplorerButForTheDoors("sc_explorer_doors_shift.yaml", true);
 }
 
 TEST(Experiment, TheRouteShiftRepeatsTheDefaultsRunsButForTheShiftedCells) {
