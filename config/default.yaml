@@ -139,15 +139,15 @@ planner:                           # RRT*-inspired informative planner (DESIGN.m
   yaw_samples: 16                  # candidate yaws per viewpoint
   min_height_m: 0.5
   max_height_m: 2.0
-  min_value: 25.0                  # gain per second below which the vehicle turns, then routes to a
-                                   #   frontier or backtracks (stall_tuning.yaml, session 17: 25
-                                   #   over 1, 100, 400 on the calibration scenes)
+  min_value: 300.0                 # gain per second below which the vehicle turns, then routes to a
+                                   #   frontier or backtracks (25 from session 17, stall_tuning.yaml;
+                                   #   300 with the crumbs below since session 23, route_shift.yaml)
   turns_before_route: 1            # quarter turns in place, nothing worth min_value, before a
                                    #   frontier route or backtrack (4: a full turn; 1 since
                                    #   turn_followup / turn_abandon_check, session 21)
-  crumb_value: -1                  # no frontier route after the turns: fly a branch worth this
+  crumb_value: 25                  # no frontier route after the turns: fly a branch worth this
                                    #   before backtracking; < 0: none below min_value
-  crumb_near_goal_m: 0             # within this of the goal of the route ended last, a branch worth
+  crumb_near_goal_m: 3             # within this of the goal of the route ended last, a branch worth
                                    #   crumb_value is flown (the frontier it went for); 0: off
   stop_gain: own                   # the value min_value / crumb_value judge: own (the gain set's)
                                    #   | conventional (unknown voxels per second on the same tree)
@@ -174,7 +174,7 @@ planner:                           # RRT*-inspired informative planner (DESIGN.m
                                    #   the route searched again (frontier_route.h; false until
                                    #   session 22: legs_check.yaml, +1.8 % mean AUC)
     max_route_searches: 32         #   at most this many searches for one route
-    shift_cells: false             # a cell whose centre fails the check is tried shifted by 1/5, 2/5
+    shift_cells: true              # a cell whose centre fails the check is tried shifted by 1/5, 2/5
                                    #   of a cell along x or y (doorways between two cell rows)
     sight_m: 2.0                   # a frontier cell sees unknown_run unknown voxels in a row
     unknown_run: 3                 #   within this distance horizontally, before any surface

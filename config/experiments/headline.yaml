@@ -31,6 +31,11 @@ config:
   # The planner's stop value this study ran with (planner.min_value 1, the default until
   # session 17's config/experiments/stall_tuning.yaml chose 25 for the studies that follow).
   planner:
+    # The stop rule and route cells this file's runs were flown with, pinned in session 23 when
+    # config/experiments/route_shift.yaml made stop value 300 with a crumb of 25 near the
+    # route's goal and shifted route cells the default: no crumb, cells at their centres.
+    crumb_value: -1.0
+    crumb_near_goal_m: 0.0
     min_value: 1.0
     # The turns in place before a frontier route this study ran with (4, the default until
     # config/experiments/turn_abandon_check.yaml chose 1, session 21).
@@ -38,6 +43,7 @@ config:
     # Routes as this study ran them: grid steps not cut over kept unchecked (validate_legs
     # false, the default until config/experiments/legs_check.yaml chose true, session 22).
     frontier_route:
+      shift_cells: false
       validate_legs: false
   # One thread for every stage: run with `sweep --jobs 2` on two cores (3.93 simulated s per wall
   # s against 3.80 for one episode on two threads, scripts/bench_throughput.sh, session 11).

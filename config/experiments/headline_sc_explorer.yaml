@@ -20,6 +20,11 @@ config:
   # The headline's planner stop value (the family runs one planner) (planner.min_value 1, the default until
   # session 17's config/experiments/stall_tuning.yaml chose 25 for the studies that follow).
   planner:
+    # The stop rule and route cells this file's runs were flown with, pinned in session 23 when
+    # config/experiments/route_shift.yaml made stop value 300 with a crumb of 25 near the
+    # route's goal and shifted route cells the default: no crumb, cells at their centres.
+    crumb_value: -1.0
+    crumb_near_goal_m: 0.0
     min_value: 1.0
     # And the turns and route rule the family ran with (the defaults when this file was
     # declared), so that a later change of default (config/experiments/turn_abandon_check.yaml)
@@ -29,6 +34,7 @@ config:
     # Routes as this study ran them: grid steps not cut over kept unchecked (validate_legs
     # false, the default until config/experiments/legs_check.yaml chose true, session 22).
     frontier_route:
+      shift_cells: false
       validate_legs: false
       abandon_after_drops: 0
   # One thread for every stage: run with `sweep --jobs 2` on two cores. Measured (session 11,

@@ -23,6 +23,11 @@ config:
   # The default stop value since session 17 (config/default.yaml), pinned so that a later default
   # change does not invalidate these records; crumb_value stays off (the default).
   planner:
+    # The stop rule and route cells this file's runs were flown with, pinned in session 23 when
+    # config/experiments/route_shift.yaml made stop value 300 with a crumb of 25 near the
+    # route's goal and shifted route cells the default: no crumb, cells at their centres.
+    crumb_value: -1.0
+    crumb_near_goal_m: 0.0
     min_value: 25.0
     # The turns in place before a frontier route this study ran with (4, the default until
     # config/experiments/turn_abandon_check.yaml chose 1, session 21).
@@ -30,6 +35,7 @@ config:
     # Routes as this study ran them: grid steps not cut over kept unchecked (validate_legs
     # false, the default until config/experiments/legs_check.yaml chose true, session 22).
     frontier_route:
+      shift_cells: false
       validate_legs: false
   camera:
     num_threads: 1

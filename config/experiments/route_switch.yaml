@@ -23,10 +23,16 @@ name: route_switch
 base_config: ../regimes/thesis.yaml
 config:
   planner:
+    # The stop rule and route cells this file's runs were flown with, pinned in session 23 when
+    # config/experiments/route_shift.yaml made stop value 300 with a crumb of 25 near the
+    # route's goal and shifted route cells the default: no crumb, cells at their centres.
+    crumb_value: -1.0
+    crumb_near_goal_m: 0.0
     min_value: 25.0
     # Routes for turns_1 as turn_followup ran them: grid steps not cut over kept unchecked
     # (validate_legs false, the default until legs_check.yaml chose true, session 22).
     frontier_route:
+      shift_cells: false
       validate_legs: false
   camera:
     num_threads: 1

@@ -21,6 +21,15 @@
 name: sc_explorer_doors_shift
 base_config: ../regimes/sc_explorer.yaml
 config:
+  planner:
+    # The stop rule and route cells this file's runs were flown with, pinned in session 23 when
+    # config/experiments/route_shift.yaml made stop value 300 with a crumb of 25 near the
+    # route's goal and shifted route cells the default: no crumb, cells at their centres.
+    min_value: 25.0
+    crumb_value: -1.0
+    crumb_near_goal_m: 0.0
+    frontier_route:
+      shift_cells: false
   camera:
     num_threads: 1
   mapping:

@@ -394,6 +394,13 @@ void expectScExplorerButForTheDoors(const std::string& file, bool shift) {
     const auto same = sameSceneAndSeed(calibration, "sc_explorer", ep);
     ASSERT_NE(same, calibration.end()) << ep.id;
     ForesightConfig c = ep.config;
+    // The stop rule pinned at session 22's defaults (calibration.yaml follows today's).
+    EXPECT_EQ(ep.config.planner.min_value, 25.0) << ep.id;
+    EXPECT_EQ(ep.config.planner.crumb_value, -1.0) << ep.id;
+    EXPECT_EQ(ep.config.planner.crumb_near_goal_m, 0.0) << ep.id;
+    c.planner.min_value = same->config.planner.min_value;
+    c.planner.crumb_value = same->config.planner.crumb_value;
+    c.planner.crumb_near_goal_m = same->config.planner.crumb_near_goal_m;
     c.planner.frontier_route.shift_cells = same->config.planner.frontier_route.shift_cells;
     c.scene.generator.door_width_m = same->config.scene.generator.door_width_m;
     EXPECT_EQ(same->config.scene.generator.door_width_m, 0.9) << ep.id;

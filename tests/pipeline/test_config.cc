@@ -66,6 +66,24 @@ TEST(Config, ARecordLackingAKeyReadsTheValueTheKeyWasIntroducedAtNotTodaysDefaul
   EXPECT_FALSE(parseRecordedConfig(older, "config.yaml").planner.frontier_route.validate_legs);
   EXPECT_TRUE(parseConfig(older, "episode.yaml").planner.frontier_route.validate_legs);
   EXPECT_FALSE(parseRecordedConfig("seed: 3\n", "r").planner.frontier_route.validate_legs);
+  // The stop rule of session 23 (route_shift.yaml): a record without its keys flew without a
+  // crumb, without a crumb near the route's goal and with cells at their centres.
+  ASSERT_EQ(today.planner.crumb_value, 25.0);
+  ASSERT_EQ(today.planner.crumb_near_goal_m, 3.0);
+  ASSERT_TRUE(today.planner.frontier_route.shift_cells);
+  std::string before23 = configToYaml(today);
+  for (const std::string line : {"  crumb_value: 25\n", "  crumb_near_goal_m: 3\n", "    shift_cells: true\n"}) {
+    const size_t k = before23.find(line);
+    ASSERT_NE(k, std::string::npos) << line << before23;
+    before23.erase(k, line.size());
+  }
+  const ForesightConfig old23 = parseRecordedConfig(before23, "config.yaml");
+  EXPECT_EQ(old23.planner.crumb_value, -1.0);
+  EXPECT_EQ(old23.planner.crumb_near_goal_m, 0.0);
+  EXPECT_FALSE(old23.planner.frontier_route.shift_cells);
+  const ForesightConfig input23 = parseConfig(before23, "episode.yaml");
+  EXPECT_EQ(input23.planner.crumb_value, 25.0);
+  EXPECT_TRUE(input23.planner.frontier_route.shift_cells);
   const std::string e = test::invalidArgumentMessage(
       [] { parseRecordedConfig("planner: 3\n", "rec/config.yaml"); });
   EXPECT_NE(e.find("rec/config.yaml"), std::string::npos) << e;

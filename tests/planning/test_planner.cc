@@ -739,6 +739,7 @@ TEST(InformativePlanner, StopGainConventionalJudgesWorthFlyingByTheUnknownTheTre
     c.gain.set = GainSet::kSsc;
     c.stop_gain = stop;
     c.min_value = min_value;
+    c.crumb_value = -1.0;  // the stop value alone
     return InformativePlanner(c, kK, 11).plan(scene.camera, 0.0, maps);
   };
   using K = PlannerDecision::Kind;
@@ -761,6 +762,7 @@ TEST(InformativePlanner, StopGainConventionalJudgesWorthFlyingByTheUnknownTheTre
   for (double min_value : {0.0, 50.0, 1e7}) {
     PlannerConfig a, b;
     a.min_value = b.min_value = min_value;
+    a.crumb_value = b.crumb_value = -1.0;
     b.stop_gain = StopGain::kConventional;
     const PlannerDecision da = InformativePlanner(a, kK, 5).plan(scene.camera, 0.0, measured_only);
     const PlannerDecision db = InformativePlanner(b, kK, 5).plan(scene.camera, 0.0, measured_only);
@@ -986,9 +988,10 @@ TEST(InformativePlanner, WithCrumbNearGoalTheFrontierARouteEndedAtIsExploredAtTh
   EXPECT_EQ(without[0].kind, K::kRotate);
   EXPECT_EQ(without[1].kind, K::kRoute);
   EXPECT_GT(without[1].route_length_m, 0.0) << "a new route, to the other frontier";
-  EXPECT_EQ(PlannerConfig{}.crumb_near_goal_m, 0.0) << "off by default";
+  EXPECT_EQ(PlannerConfig{}.crumb_near_goal_m, 3.0) << "the default since session 23";
   // Without a crumb value the distance changes nothing: min_value stays the stop value.
   PlannerConfig no_crumb;
+  no_crumb.crumb_value = -1.0;
   no_crumb.crumb_near_goal_m = 3.0;
   EXPECT_EQ(no_crumb.crumbValue(), no_crumb.min_value);
   PlannerConfig bad;
@@ -1027,7 +1030,8 @@ TEST(FrontierRoute, WithShiftedCellsARouteThreadsADoorwayTwoRowsOfCellsStraddle)
   const Vec3d from(-2, 0, 1.2);
   TraversabilityConfig tc;
   FrontierRouteConfig fc;
-  ASSERT_FALSE(fc.shift_cells) << "off by default";
+  EXPECT_TRUE(fc.shift_cells) << "the default since session 23";
+  fc.shift_cells = false;
   EXPECT_FALSE(routeToFrontier(view, from, extent, 0.5, 2.0, tc, fc, {}).has_value())
       << "no cell of the doorway passes the check";
   fc.shift_cells = true;

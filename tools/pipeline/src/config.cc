@@ -423,6 +423,13 @@ const IntroducedValue kIntroducedValues[] = {
     // false (a route kept grid steps it could not cut a corner over unchecked) until session
     // 22 (config/experiments/legs_check.yaml chose true).
     {{"planner", "frontier_route", "validate_legs"}, "false"},
+    // The stop rule until session 23 (config/experiments/route_shift.yaml chose stop value 300
+    // with a crumb of 25, flown near the goal of the route that ended, and shifted route cells):
+    // no crumb (min_value alone; records before session 17 lack the key), no crumb near the goal,
+    // cells at their centres. min_value itself is in every record.
+    {{"planner", "crumb_value"}, "-1"},
+    {{"planner", "crumb_near_goal_m"}, "0"},
+    {{"planner", "frontier_route", "shift_cells"}, "false"},
 };
 
 // Sets node[path[i]][path[i+1]]... to `value` where the record has no such key; a section that

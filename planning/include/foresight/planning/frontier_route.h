@@ -67,8 +67,11 @@ struct FrontierRouteConfig {
   /// +-0.08 m, while the nearest cell centre of the 0.24 m grid can lie 0.12 m off it: where two
   /// rows of cells straddle a door, no route passes it. Found in session 23 (large_flat 102
   /// seed 3, route_goal_crumb: the door from the corridor at x = 20.9 m into two unseen rooms
-  /// was free but not traversable at every cell). false: the behaviour before this key.
-  bool shift_cells = false;
+  /// was free but not traversable at every cell). false: the behaviour before this key. On by
+  /// default since session 23, with the planner's stop value 300, crumb 25 and crumb near the
+  /// goal 3 m (config/experiments/route_shift.yaml: mean AUC 0.8103 against 0.7672, longest
+  /// stall 30 s against 70 s; alone, at stop value 25, it did not pass: 0.7577).
+  bool shift_cells = true;
   /// A traversable cell is a frontier if a horizontal line of sight from its centre (8
   /// directions) meets `unknown_run` consecutive UNKNOWN voxels within `sight_m` before any
   /// OCCUPIED one: the camera would see unknown space from there. Lines stopped by a surface do

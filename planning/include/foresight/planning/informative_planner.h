@@ -38,7 +38,11 @@ struct PlannerConfig {
   /// (session 17, conventional planner, calibration scenes large_flat 101-103, 900 s): mean
   /// coverage AUC 0.761 against 0.717 for the earlier 1 (0.726 for 100, 0.717 for 400), longest
   /// stall below 90 % 70 s against 240 s; 100 and 400 stalled 430-610 s on one scene each.
-  double min_value = 25.0;
+  /// 300 (with crumb_value 25, crumb_near_goal_m 3 and frontier_route.shift_cells) since
+  /// session 23: config/experiments/route_shift.yaml, 9 calibration runs, mean AUC 0.8103
+  /// against 0.7672 for 25 alone, higher on every run, longest stall below 90 % 30 s against
+  /// 70 s, no collision (results/route_shift/). Tuned in the thesis regime only.
+  double min_value = 300.0;
   /// Quarter turns in place, with nothing worth min_value, before a frontier route or a
   /// backtrack is taken; after every route that arrives where the tree finds nothing too. 4 (a
   /// full turn: the camera has no gimbal) is the behaviour before this key. At stop value 25 on
@@ -56,7 +60,8 @@ struct PlannerConfig {
   /// below min_value (the behaviour before this key). With a raised min_value the planner
   /// otherwise turns and backtracks in place while small gains are all that is left
   /// (large_flat 102, min_value 100: no gain for 610 s; config/experiments/stall_tuning.yaml).
-  double crumb_value = -1.0;
+  /// 25 since session 23 (with min_value 300; results/route_shift/); -1 before.
+  double crumb_value = 25.0;
   double crumbValue() const { return crumb_value < 0 ? min_value : crumb_value; }
   /// Within this distance (m) of the goal of the frontier route that ended last (its last leg
   /// flown, or the route given up on the way), a branch worth crumb_value is flown, not only one
@@ -68,7 +73,10 @@ struct PlannerConfig {
   /// the doorway of two unseen rooms (5885 unknown voxels in sight) ended 0.5 m short, the
   /// tree's best there was worth 123, and the vehicle turned and routed on to frontier cells
   /// seeing 19-60 voxels for the remaining 450 s (0.897 to 0.899; the default reached 0.97).
-  double crumb_near_goal_m = 0.0;
+  /// That run's stall was a doorway no route could pass (frontier_route.shift_cells); with both,
+  /// 3 is the default since session 23 (results/route_shift/; results/route_goal_crumb/ without
+  /// shifted cells: +3.7 % mean AUC, the 450 s stall unchanged, not adopted).
+  double crumb_near_goal_m = 3.0;
   /// Which value min_value and crumb_value are compared with. `own`: the best branch's value
   /// by the gain set (the behaviour before this key). `conventional`: the best value the
   /// conventional count (voxels the measured map does not know, per second) reaches on the same
