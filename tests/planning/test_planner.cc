@@ -32,6 +32,15 @@ void setMeasured(TsdfMap* m, const Vec3i& lo, const Vec3i& hi, VoxelState s) {
 
 Vec3i vox(double x, double y, double z) { return voxelIndexOf(Vec3d(x, y, z), kV); }
 
+// Voxels lo..hi (inclusive) allocated and UNKNOWN (weight 0) inside a measured map.
+void setUnknown(TsdfMap* m, const Vec3i& lo, const Vec3i& hi) {
+  for (int z = lo.z(); z <= hi.z(); ++z) {
+    for (int y = lo.y(); y <= hi.y(); ++y) {
+      for (int x = lo.x(); x <= hi.x(); ++x) m->layer().allocateVoxel(Vec3i(x, y, z)).weight = 0.0f;
+    }
+  }
+}
+
 TEST(TrajectorySegment, StaysWithinTheVehicleLimits) {
   Rng rng(4);
   VehicleLimits lim;
@@ -472,13 +481,7 @@ TEST(InformativePlanner, WithNoRouteACrumbWorthTheCrumbValueIsFlownBeforeGivingU
   TsdfMap m{TsdfMapConfig{}};
   setMeasured(&m, vox(-3.3, -1.8, -0.2), vox(4.3, 1.8, 2.6), VoxelState::kOccupied);
   setMeasured(&m, vox(-3, -1.5, 0.0), vox(4.0, 1.5, 2.3), VoxelState::kFree);
-  for (int z = vox(0, 0, 0.0).z(); z <= vox(0, 0, 2.3).z(); ++z) {
-    for (int y = vox(0, -1.5, 0).y(); y <= vox(0, 1.5, 0).y(); ++y) {
-      for (int x = vox(3.0, 0, 0).x(); x <= vox(4.0, 0, 0).x(); ++x) {
-        m.layer().allocateVoxel(Vec3i(x, y, z)).weight = 0.0f;
-      }
-    }
-  }
+  setUnknown(&m, vox(3.0, -1.5, 0.0), vox(4.0, 1.5, 2.3));
   const MapView view(MapViewKind::kMeasured, &m, nullptr);
   const PlanningMaps maps{&m, nullptr, &view, &view};
   const auto K = CameraIntrinsics::fromHorizontalFov(640, 480, M_PI / 2);
@@ -938,19 +941,14 @@ TEST(InformativePlanner, WithCrumbNearGoalTheFrontierARouteEndedAtIsExploredAtTh
   // The room and corridor, with an unknown pocket 1 m deep along the room's west wall: two
   // frontiers. A stop value above anything either is worth, a crumb of 1. The planner turns,
   // routes to one of them and flies the route to its end. There, with crumb_near_goal_m, it
-  // explores the frontier it came for (a branch worth the crumb); without (the default), it
+  // explores the frontier it came for (a branch worth the crumb); without (0, the rule before
+  // session 23), it
   // turns and routes on to the other frontier — results/route_switch_legs/' large_flat 102
   // seed 3, which left the doorway of two unseen rooms that way.
   using K = PlannerDecision::Kind;
   TsdfMap m{TsdfMapConfig{}};
   roomAndCorridor(&m);
-  for (int z = vox(0, 0, 0.0).z(); z <= vox(0, 0, 2.3).z(); ++z) {
-    for (int y = vox(0, -3, 0).y(); y <= vox(0, 3, 0).y(); ++y) {
-      for (int x = vox(-3, 0, 0).x(); x <= vox(-2, 0, 0).x(); ++x) {
-        m.layer().allocateVoxel(Vec3i(x, y, z)).weight = 0.0f;
-      }
-    }
-  }
+  setUnknown(&m, vox(-3, -3, 0.0), vox(-2, 3, 2.3));
   const MapView view(MapViewKind::kMeasured, &m, nullptr);
   const PlanningMaps maps{&m, nullptr, &view, &view};
   // The decisions from the first one after the first route's last leg, and where it ended.
@@ -1018,13 +1016,8 @@ TEST(FrontierRoute, WithShiftedCellsARouteThreadsADoorwayTwoRowsOfCellsStraddle)
   const double door_y = extent.min.y() + std::round((0.0 - extent.min.y()) / cell) * cell;
   setMeasured(&m, vox(0.0, door_y - 0.32 + 0.01, 0.0), vox(0.23, door_y + 0.32 - 0.01, 2.0),
               VoxelState::kFree);
-  for (int z = vox(0, 0, 0.0).z(); z <= vox(0, 0, 2.3).z(); ++z) {  // unknown beyond x = 3
-    for (int y = vox(0, -2, 0).y(); y <= vox(0, 2, 0).y(); ++y) {
-      for (int x = vox(3.05, 0, 0).x(); x <= vox(3.6, 0, 0).x(); ++x) {
-        m.layer().allocateVoxel(Vec3i(x, y, z)).weight = 0.0f;
-      }
-    }
-  }
+  // Unknown beyond x = 3.
+  setUnknown(&m, vox(3.05, -2, 0.0), vox(3.6, 2, 2.3));
   ASSERT_EQ(m.layer().boundsM().min, extent.min) << "the door changed no block";
   const MapView view(MapViewKind::kMeasured, &m, nullptr);
   const Vec3d from(-2, 0, 1.2);
