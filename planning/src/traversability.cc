@@ -11,14 +11,19 @@ void TraversabilityConfig::validate(const std::string& prefix) const {
   requireInRange(prefix + ".vehicle_radius_m", vehicle_radius_m, 0.01, 2.0);
   requireInRange(prefix + ".safety_margin_m", safety_margin_m, 0.0, 2.0);
   requireInRange(prefix + ".clearing_radius_m", clearing_radius_m, 0.0, 5.0);
+  // Below the vehicle radius, so the check at the vehicle keeps a sphere.
+  requireInRange(prefix + ".start_tolerance_m", start_tolerance_m, 0.0, 0.9 * vehicle_radius_m);
 }
 
 bool pointTraversable(const MapView& view, const Vec3d& p, const Vec3d& current,
                       const TraversabilityConfig& config) {
   // The safety margin ramps in over its own length from the vehicle: a vehicle that the map now
   // finds inside its margin (a surface measured after it arrived there) can still leave, while
-  // the collision radius holds everywhere and the full margin from one margin's length on.
-  const double r = std::min(config.checkRadiusM(), config.vehicle_radius_m + (p - current).norm());
+  // the collision radius holds everywhere (less the start tolerance at the vehicle itself) and
+  // the full margin from one margin's length on.
+  const double r = std::min(config.checkRadiusM(), config.vehicle_radius_m -
+                                                       config.start_tolerance_m +
+                                                       (p - current).norm());
   const double v = view.voxelSizeM();
   const Vec3i lo = voxelIndexOf(p - Vec3d::Constant(r), v), hi = voxelIndexOf(p + Vec3d::Constant(r), v);
   const double clear_sq = config.clearing_radius_m * config.clearing_radius_m;

@@ -209,6 +209,42 @@ TEST(Traversability, TheMarginRampsInFromTheVehicle) {
   EXPECT_TRUE(pointTraversable(view, Vec3d(0.84, 0.04, 1.0), Vec3d(0.84, 0.04, 1.0), t));
 }
 
+TEST(Traversability, AStartToleranceLetsAVehicleLeaveAnOccupiedCubeInsideItsRadius) {
+  // SC-Explorer's regime (0.35 m vehicle, 0.05 m margin) as traced on large_flat 102 seed 2:
+  // the band voxel in front of a bed top at 0.52 m is OCCUPIED (its centre 0.078 m in front of
+  // the surface), and its cube [0.56, 0.64) comes within 0.348 m of the vehicle hovering at
+  // 0.988 m, though the bed top is 0.47 m below it. With no tolerance nothing can leave.
+  TsdfMap measured{TsdfMapConfig{}};
+  setMeasured(&measured, vox(-2, -2, 0), vox(2, 2, 2.5), VoxelState::kFree);
+  setMeasured(&measured, vox(-2, -2, 0.6), vox(2, 2, 0.6), VoxelState::kOccupied);
+  const MapView view(MapViewKind::kMeasured, &measured, nullptr);
+  TraversabilityConfig t;
+  t.vehicle_radius_m = 0.35;
+  t.safety_margin_m = 0.05;
+  const Vec3d at(0.04, 0.04, 0.64 + 0.348);
+  const Vec3d up(0, 0, 1), side(1, 0, 0), down(0, 0, -1);
+  EXPECT_FALSE(pointTraversable(view, at, at, t));
+  for (const Vec3d& d : {up, side, down}) {
+    EXPECT_EQ(traversableFraction(view, at, at + d, at, t), 0.0) << d.transpose();
+  }
+  t.start_tolerance_m = 0.08;
+  EXPECT_NO_THROW(t.validate("planner.traversability"));
+  EXPECT_TRUE(pointTraversable(view, at, at, t));
+  // Straight away from the cube: open. Along it: closed within the tolerance's 0.08 m. Toward
+  // it: closed at the first step.
+  EXPECT_EQ(traversableFraction(view, at, at + up, at, t), 1.0);
+  const double along = traversableFraction(view, at, at + side, at, t);
+  EXPECT_GT(along, 0.0);
+  EXPECT_LE(along, 0.08);
+  EXPECT_EQ(traversableFraction(view, at, at + down, at, t), 0.0);
+  // Nearer than the radius less the tolerance is still refused at the vehicle itself.
+  const Vec3d closer(0.04, 0.04, 0.64 + 0.26);
+  EXPECT_FALSE(pointTraversable(view, closer, closer, t));
+  // The tolerance must leave a sphere at the vehicle.
+  t.start_tolerance_m = 0.34;
+  EXPECT_THROW(t.validate("planner.traversability"), std::invalid_argument);
+}
+
 // A known free hall 10 x 10 x 2.4 m with walls; one side beyond the hall is unknown.
 struct Hall {
   TsdfMap measured{TsdfMapConfig{}};

@@ -294,6 +294,7 @@ template <typename A>
 void visitFields(A& a, TraversabilityConfig& t) {
   a("safety_margin_m", &t.safety_margin_m);
   a("clearing_radius_m", &t.clearing_radius_m);
+  a("start_tolerance_m", &t.start_tolerance_m);
 }
 
 template <typename A>
