@@ -8,7 +8,9 @@ namespace foresight {
 namespace {
 
 constexpr char kMagic[8] = {'F', 'S', 'T', 'S', 'D', 'F', '\0', '\1'};
-constexpr size_t kVoxelBytes = 4 + 4 + 3;
+// Version 1 held distance, weight and colour; version 2 adds the hit count.
+constexpr size_t kVoxelBytesV1 = 4 + 4 + 3;
+constexpr size_t kVoxelBytes = kVoxelBytesV1 + 1;
 
 template <typename T>
 void put(std::string* out, const T& v) {
@@ -64,6 +66,7 @@ std::string serializeTsdfMap(const TsdfMap& map) {
       put(&out, v.color.r);
       put(&out, v.color.g);
       put(&out, v.color.b);
+      put(&out, v.hits);
     }
   }
   put(&out, fnv1a64(out.data(), out.size()));
@@ -80,10 +83,12 @@ TsdfMap deserializeTsdfMap(const std::string& bytes) {
   Reader r(bytes, body);
   r.get<std::array<char, 8>>("magic");
   const uint32_t version = r.get<uint32_t>("version");
-  if (version != kTsdfFormatVersion) {
+  if (version != 1 && version != kTsdfFormatVersion) {
     throw std::invalid_argument("format version " + std::to_string(version) +
-                                ", this build reads version " + std::to_string(kTsdfFormatVersion));
+                                ", this build reads versions 1 to " +
+                                std::to_string(kTsdfFormatVersion));
   }
+  const size_t voxel_bytes = version == 1 ? kVoxelBytesV1 : kVoxelBytes;
   if (fnv1a64(bytes.data(), body) != stored) {
     throw std::invalid_argument("checksum mismatch (corrupt or truncated file)");
   }
@@ -98,7 +103,7 @@ TsdfMap deserializeTsdfMap(const std::string& bytes) {
     throw std::invalid_argument(std::string("implausible header: ") + e.what());
   }
   const uint64_t n = r.get<uint64_t>("header");
-  if (n > (body - r.pos()) / (12 + kVoxelsPerBlock * kVoxelBytes) + 1) {
+  if (n > (body - r.pos()) / (12 + kVoxelsPerBlock * voxel_bytes) + 1) {
     throw std::invalid_argument("block count exceeds the file size");
   }
   TsdfMap map(c);
@@ -125,6 +130,7 @@ TsdfMap deserializeTsdfMap(const std::string& bytes) {
       v.color.r = r.get<uint8_t>("voxels");
       v.color.g = r.get<uint8_t>("voxels");
       v.color.b = r.get<uint8_t>("voxels");
+      if (version >= 2) v.hits = r.get<uint8_t>("voxels");
       if (!std::isfinite(v.distance) || !std::isfinite(v.weight) || v.weight < 0.0f) {
         throw std::invalid_argument(name + " voxel " + std::to_string(l) + ": distance " +
                                     std::to_string(v.distance) + ", weight " +

@@ -183,6 +183,12 @@ struct SurfaceUpdate {
   Rgb color;
 };
 
+// Fuses a surface point's update and counts the hit (TsdfVoxel::hits, saturating).
+void applySurfaceUpdate(const UpdateRule& rule, const SurfaceUpdate& u) {
+  TsdfVoxel* v = &u.block->voxels[size_t(u.local)];
+  if (rule.apply(u.sdf, u.depth, [&] { return u.color; }, v) && v->hits < 255) ++v->hits;
+}
+
 // Voxels holding measured points get the point-to-plane distance of their centre to the
 // measured surface. Centre projection alone misses voxels a surface only clips near a convex
 // edge (the underside of a lintel, a table's edge): the ray through their centre passes the
@@ -254,11 +260,11 @@ void surfacePointPass(const RgbdFrame& frame, const CameraIntrinsics& K,
   parallelFor(threads, [&](int k) {
     for (int list = 0; list < threads; ++list) {
       for (const SurfaceUpdate& u : updates[size_t(list * threads + k)]) {
-        rule.apply(u.sdf, u.depth, [&] { return u.color; }, &u.block->voxels[size_t(u.local)]);
+        applySurfaceUpdate(rule, u);
         map->layer().markModified(u.block);  // this thread owns the block
       }
       for (const auto& [voxel, u] : missing[size_t(list)]) {
-        if (u.owner == k) rule.apply(u.sdf, u.depth, [&] { return u.color; }, &u.block->voxels[size_t(u.local)]);
+        if (u.owner == k) applySurfaceUpdate(rule, u);
       }
     }
   });

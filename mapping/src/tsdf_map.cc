@@ -18,6 +18,7 @@ TsdfMap::TsdfMap(const TsdfMapConfig& config)
       min_weight_(float(config.min_weight)),
       occupied_distance_(float(config.occupiedDistanceM())),
       scoring_occupied_distance_(float(config.scoringOccupiedDistanceM())),
+      hit_occupancy_(config.hit_occupancy),
       layer_(config.voxel_size_m) {
   config_.validate("mapping");
 }

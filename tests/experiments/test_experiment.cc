@@ -418,6 +418,33 @@ TEST(Experiment, TheDoorChecksAreTheCalibrationsScExplorerRegimeButForTheDoorsAn
   expectScExplorerButForTheDoors("sc_explorer_doors_shift.yaml", true);
 }
 
+TEST(Experiment, TheMapFixCheckIsTheCalibrationsScExplorerRegimeButForDoorsToleranceAndHits) {
+  // Today's stop rule and route cells (calibration.yaml follows the defaults), the three keys
+  // its rule would put into the regime, and the threads and network every check sets.
+  const auto eps = calibrationTuning("sc_explorer_map_fix.yaml", 3 * 3);
+  const auto calibration = expandExperiment(
+      loadExperiment(test::sourceDir() / "config/experiments/calibration.yaml"));
+  for (const auto& ep : eps) {
+    EXPECT_EQ(ep.config.scene.generator.door_width_m, 1.2) << ep.id;
+    EXPECT_EQ(ep.config.planner.traversability.start_tolerance_m, 0.08) << ep.id;
+    EXPECT_TRUE(ep.config.mapping.hit_occupancy) << ep.id;
+    EXPECT_TRUE(ep.config.planner.frontier_route.shift_cells) << ep.id;
+    EXPECT_EQ(ep.config.planner.min_value, 300.0) << ep.id;
+    const auto same = sameSceneAndSeed(calibration, "sc_explorer", ep);
+    ASSERT_NE(same, calibration.end()) << ep.id;
+    ForesightConfig c = ep.config;
+    c.scene.generator.door_width_m = same->config.scene.generator.door_width_m;
+    c.planner.traversability.start_tolerance_m = same->config.planner.traversability.start_tolerance_m;
+    c.mapping.hit_occupancy = same->config.mapping.hit_occupancy;
+    c.camera.num_threads = same->config.camera.num_threads;
+    c.mapping.integrator.num_threads = same->config.mapping.integrator.num_threads;
+    c.ssc = same->config.ssc;
+    EXPECT_EQ(configToYaml(c), configToYaml(same->config)) << ep.id;
+    EXPECT_EQ(ep.config.simulator.vehicle.collision_radius_m, 0.35) << ep.id;
+  }
+  EXPECT_FALSE(loadExperiment(test::sourceDir() / "config/experiments/sc_explorer_map_fix.yaml").record_maps);
+}
+
 TEST(Experiment, TheRouteShiftRepeatsTheDefaultsRunsButForTheShiftedCells) {
   // turns_1_legs is legs_check's; turns_1_legs_shift is it but for frontier_route.shift_cells;
   // min_300_crumb_25_legs_near_3_shift is route_goal_crumb's min_300_crumb_25_legs_near_3 but

@@ -21,6 +21,7 @@ TsdfMap handMap() {
     v.distance = 0.01f * float(i);
     v.weight = 1.0f + float(i);
     v.color = {uint8_t(i), 2, 3};
+    v.hits = uint8_t(i % 3);
   }
   return m;
 }
@@ -52,8 +53,8 @@ TEST(MapIo, AFileWithAValidChecksumButImpossibleContentIsRefused) {
   const TsdfMap m = handMap();
   const std::string good = serializeTsdfMap(m);
   // Header: magic 8, version 4, four doubles 32, block count 8; then per block 3 int32 and
-  // kVoxelsPerBlock voxels of (float distance, float weight, 3 colour bytes).
-  const size_t first_block = 8 + 4 + 32 + 8, block_bytes = 12 + size_t(kVoxelsPerBlock) * 11;
+  // kVoxelsPerBlock voxels of (float distance, float weight, 3 colour bytes, hit count).
+  const size_t first_block = 8 + 4 + 32 + 8, block_bytes = 12 + size_t(kVoxelsPerBlock) * 12;
   ASSERT_GE(m.layer().numBlocks(), 2u);
   auto edited = [&](const std::function<void(std::string*)>& edit) {
     std::string b = good;
@@ -74,7 +75,7 @@ TEST(MapIo, AFileWithAValidChecksumButImpossibleContentIsRefused) {
   EXPECT_NE(e.find("lies farther than 10000 m from the origin"), std::string::npos) << e;
   for (const float bad : {std::nanf(""), INFINITY, -1.0f}) {
     e = edited([&](std::string* b) {  // voxel 5 of block 0: its weight (a negative distance is fine)
-      std::memcpy(b->data() + first_block + 12 + 5 * 11 + 4, &bad, 4);
+      std::memcpy(b->data() + first_block + 12 + 5 * 12 + 4, &bad, 4);
     });
     EXPECT_NE(e.find("block 0 ("), std::string::npos) << e;
     EXPECT_NE(e.find("voxel 5: distance"), std::string::npos) << e;
@@ -85,6 +86,50 @@ TEST(MapIo, AFileWithAValidChecksumButImpossibleContentIsRefused) {
     std::memcpy(b->data() + first_block + 12, &nan, 4);
   });
   EXPECT_NE(e.find("voxel 0: distance nan"), std::string::npos) << e;
+}
+
+TEST(MapIo, AVersion1FileWithoutHitCountsIsStillRead) {
+  // The version-2 bytes with each voxel's hit byte cut and the version set to 1: the layout
+  // the maps of every record before session 24 have.
+  const TsdfMap m = handMap();
+  const std::string v2 = serializeTsdfMap(m);
+  const size_t first_block = 8 + 4 + 32 + 8, block_bytes = 12 + size_t(kVoxelsPerBlock) * 12;
+  ASSERT_EQ(v2.size(), first_block + m.layer().numBlocks() * block_bytes + 8);
+  std::string v1 = v2.substr(0, first_block);
+  const uint32_t one = 1;
+  std::memcpy(v1.data() + 8, &one, 4);
+  for (size_t b = 0; b < m.layer().numBlocks(); ++b) {
+    const size_t at = first_block + b * block_bytes;
+    v1 += v2.substr(at, 12);
+    for (int k = 0; k < kVoxelsPerBlock; ++k) v1 += v2.substr(at + 12 + size_t(k) * 12, 11);
+  }
+  v1 += std::string(8, '\0');
+  resum(&v1);
+  const TsdfMap back = deserializeTsdfMap(v1);
+  ASSERT_EQ(back.layer().numBlocks(), m.layer().numBlocks());
+  int seen = 0;
+  for (int i = 0; i < 40; ++i) {
+    const TsdfVoxel* a = m.layer().voxel(Vec3i(i, -i, 2 * i));
+    const TsdfVoxel* b = back.layer().voxel(Vec3i(i, -i, 2 * i));
+    ASSERT_NE(b, nullptr);
+    EXPECT_EQ(b->distance, a->distance);
+    EXPECT_EQ(b->weight, a->weight);
+    EXPECT_EQ(b->color.r, a->color.r);
+    EXPECT_EQ(b->hits, 0) << "version 1 has no hit counts";
+    seen += a->hits > 0;
+  }
+  EXPECT_GT(seen, 0);
+  // And the version-2 file keeps them.
+  const TsdfMap again = deserializeTsdfMap(v2);
+  for (int i = 0; i < 40; ++i) {
+    EXPECT_EQ(again.layer().voxel(Vec3i(i, -i, 2 * i))->hits, uint8_t(i % 3));
+  }
+  std::string v3 = v2;
+  const uint32_t three = 3;
+  std::memcpy(v3.data() + 8, &three, 4);
+  resum(&v3);
+  EXPECT_NE(errorOf([&] { deserializeTsdfMap(v3); }).find("format version 3, this build reads versions 1 to 2"),
+            std::string::npos);
 }
 
 TEST(MapIo, SurfacePlyIsReadableAsAScene) {

@@ -386,6 +386,99 @@ TEST(TsdfIntegrator, TheBehindSurfaceLimitKeepsADoorwaySeenEdgeOnOpen) {
   }
 }
 
+// The desk of large_flat 102 seed 3 (session 24): a 3.4 cm top, z in [0.706, 0.74], between
+// the voxel centres at 0.68 and 0.76 (both in free space, 2.6 and 2 cm from it), its front edge
+// 3 mm past the centres of the cubes it lies in, in the analytic room.
+struct ThinDesk {
+  Vec3d lo{2.0, 2.523, 0.706}, hi{3.4, 3.29, 0.74};
+  bool cubeMeetsDesk(const Vec3i& v) const {
+    const Vec3d c0 = v.cast<double>() * kV, c1 = c0 + Vec3d::Constant(kV);
+    return (c0.array() < hi.array()).all() && (c1.array() > lo.array()).all();
+  }
+  // Within 1 mm of the desk or of a face of the room: where a noise-free point can fall.
+  bool cubeMeetsASurface(const Vec3i& v, const AnalyticRoom& room) const {
+    const Vec3d c0 = v.cast<double>() * kV - Vec3d::Constant(1e-3);
+    const Vec3d c1 = c0 + Vec3d::Constant(kV + 2e-3);
+    if ((c0.array() < hi.array()).all() && (c1.array() > lo.array()).all()) return true;
+    for (int a = 0; a < 3; ++a) {
+      if ((c0[a] <= room.lo[a] && c1[a] >= room.lo[a]) || (c0[a] <= room.hi[a] && c1[a] >= room.hi[a])) {
+        return true;
+      }
+    }
+    return false;
+  }
+};
+
+TEST(TsdfMap, WithHitOccupancyADeskTopThinnerThanAVoxelSeenFromItsOwnHeightStaysOccupied) {
+  AnalyticRoom room;
+  room.with_pillar = room.with_ball = false;
+  const ThinDesk desk;
+  std::vector<SceneObject> objects = room.scene().objects;
+  objects.push_back(test::boxObject("desk", SemanticClass::kFurniture, desk.lo, desk.hi));
+  const Scene scene = test::sceneOf("thin_desk", objects, Vec3d(-0.5, -0.5, -0.5), Vec3d(6.5, 5.5, 3.5));
+  const RgbdCameraConfig cc = cameraConfig(320, 240);
+  const RgbdCamera camera(scene, cc);
+  TsdfMapConfig hit_config;
+  hit_config.hit_occupancy = true;
+  TsdfMap plain{TsdfMapConfig{}}, hit{hit_config};
+  const ProjectiveTsdfIntegrator integrator(TsdfIntegratorConfig{}, cc.intrinsics);
+  Rng rng(24);
+  // Facing the front edge (+y) from 1.5-2.3 m before it at the regime's low flight heights,
+  // 0.5-0.9 m: from there the front face is a pixel or two tall, and the rays through both cube
+  // centres pass over or under the top (the views that carved the desk on large_flat 102).
+  for (int i = 0; i < 24; ++i) {
+    const Vec3d p(rng.uniform(1.8, 3.6), rng.uniform(0.2, 1.0), rng.uniform(0.5, 0.9));
+    Transform T_W_B = Transform::Identity();
+    T_W_B.translation() = p;
+    T_W_B.linear() = Eigen::AngleAxisd(rng.uniform(M_PI / 2 - 0.4, M_PI / 2 + 0.4), Vec3d::UnitZ())
+                         .toRotationMatrix();
+    const RgbdFrame f = camera.render(T_W_B * defaultCameraMount(), 0, size_t(i));
+    integrator.integrate(f, &plain);
+    integrator.integrate(f, &hit);
+  }
+  // Columns along the front edge: open if neither of the two cubes the top passes through,
+  // [0.64, 0.72) and [0.72, 0.80), is OCCUPIED.
+  int columns = 0, plain_open = 0, hit_open = 0;
+  const int y = int(std::floor(desk.lo.y() / kV));
+  for (int x = int(std::ceil(desk.lo.x() / kV)); x < int(std::floor(desk.hi.x() / kV)); ++x) {
+    ++columns;
+    auto open = [&](const TsdfMap& m) {
+      return m.state(Vec3i(x, y, 8)) != VoxelState::kOccupied &&
+             m.state(Vec3i(x, y, 9)) != VoxelState::kOccupied;
+    };
+    plain_open += open(plain);
+    hit_open += open(hit);
+  }
+  EXPECT_EQ(hit_open, 0) << "of " << columns << " columns along the front edge";
+  EXPECT_GT(plain_open, columns / 2) << "the failure the rule removes: " << plain_open << " of "
+                                     << columns << " columns carved free";
+  // Without noise every cube the rule adds holds a surface: it thickens nothing.
+  int added = 0;
+  for (const Vec3i& bi : hit.layer().sortedBlockIndices()) {
+    for (int l = 0; l < kVoxelsPerBlock; ++l) {
+      const Vec3i v = voxelOfLocal(bi, l);
+      if (hit.state(v) != VoxelState::kOccupied || plain.state(v) == VoxelState::kOccupied) continue;
+      ++added;
+      EXPECT_TRUE(desk.cubeMeetsASurface(v, room)) << v.transpose();
+    }
+  }
+  EXPECT_GT(added, 0);
+  int desk_cubes_free = 0, desk_cubes_seen = 0;
+  for (const Vec3i& bi : plain.layer().sortedBlockIndices()) {
+    for (int l = 0; l < kVoxelsPerBlock; ++l) {
+      const Vec3i v = voxelOfLocal(bi, l);
+      if (!desk.cubeMeetsDesk(v) || plain.state(v) == VoxelState::kUnknown) continue;
+      ++desk_cubes_seen;
+      desk_cubes_free += hit.state(v) == VoxelState::kFree;
+    }
+  }
+  // The top's interior stays FREE where no point fell (rays pass over it): the rule closes the
+  // edge the camera saw, it does not reconstruct the top.
+  std::printf("thin desk: front-edge columns open %d (plain) / %d (hits) of %d; desk cubes free "
+              "with hits %d of %d seen; cubes the rule adds %d\n",
+              plain_open, hit_open, columns, desk_cubes_free, desk_cubes_seen, added);
+}
+
 TsdfMap smallMap() { return integratedRoom(6, 2); }
 
 TEST(MapSerialization, RoundTripsBitExactlyAndRejectsDamage) {

@@ -1,6 +1,7 @@
 // foresight map build | info: the measured map along a fixed camera loop, and map files.
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
@@ -102,11 +103,19 @@ void registerMapCommands(CLI::App& app, Action* run) {
     cmd->add_option("FILE", *file, "a .fsmap file")->required();
     cmd->callback([=] {
       *run = [=] {
-        const TsdfMap m = readTsdfMapFile(*file);
+        const TsdfMap m = readTsdfMapFile(*file);  // checks the file, names it in errors
+        uint32_t version = 0;  // read, so the header was there: magic (8 bytes), then version
+        std::ifstream in(*file, std::ios::binary);
+        in.seekg(8);
+        in.read(reinterpret_cast<char*>(&version), sizeof(version));
+        size_t hit = 0;
+        m.layer().forEachBlock([&](const Block<TsdfVoxel>& b) {
+          for (const TsdfVoxel& v : b.voxels) hit += v.hits > 0;
+        });
         std::printf("%s: format version %u, voxel %.3f m, truncation %.3f m, %zu blocks, "
-                    "%zu observed voxels (checksum ok)\n",
-                    file->c_str(), kTsdfFormatVersion, m.config().voxel_size_m,
-                    m.config().truncation_m, m.layer().numBlocks(), m.observedVoxelCount());
+                    "%zu observed voxels, %zu holding surface points (checksum ok)\n",
+                    file->c_str(), version, m.config().voxel_size_m, m.config().truncation_m,
+                    m.layer().numBlocks(), m.observedVoxelCount(), hit);
       };
     });
   }

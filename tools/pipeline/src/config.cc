@@ -214,6 +214,7 @@ void visitFields(A& a, MappingConfig& m) {
   a("min_weight", &m.min_weight);
   a("occupied_distance_m", &m.occupied_distance_m);
   a("scoring_occupied_distance_m", &m.scoring_occupied_distance_m);
+  a("hit_occupancy", &m.hit_occupancy);
   a.section("integrator", &m.integrator);
 }
 

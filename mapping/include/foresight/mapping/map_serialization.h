@@ -8,7 +8,8 @@
 
 namespace foresight {
 
-inline constexpr uint32_t kTsdfFormatVersion = 1;
+/// 2 since session 24 (the voxels' hit counts); version 1 files are still read (hits 0).
+inline constexpr uint32_t kTsdfFormatVersion = 2;
 
 /// Header (magic "FSTSDF", version, voxel size, truncation, min weight, block count), the blocks
 /// in sorted order, and an FNV-1a 64 checksum of everything before it.

@@ -14,6 +14,10 @@ struct TsdfVoxel {
   float distance = 0.0f;  ///< signed distance to the surface along the ray (m), truncated
   float weight = 0.0f;
   Rgb color;
+  /// Measured surface points that fell inside this voxel's cube (saturating at 255; counted by
+  /// the projective integrator's surface-point pass, every second image row). In the byte the struct
+  /// pads to anyway: a voxel stays 12 bytes.
+  uint8_t hits = 0;
 };
 
 struct TsdfMapConfig {
@@ -33,6 +37,13 @@ struct TsdfMapConfig {
   /// With the planner's one-voxel rule, the true free voxels in front of every surface (~10 % of
   /// a home's explorable space) could never count as covered.
   double scoring_occupied_distance_m = 0.0;
+  /// The planner's rule also marks OCCUPIED every observed voxel a measured surface point fell
+  /// in (hits > 0), whatever its mean distance. A surface thinner than a voxel that lies between
+  /// two voxel centres (a 3.4 cm desk top between centres 2 and 2.6 cm from it) is otherwise
+  /// carved FREE by the rays that pass the centres when it is seen from its own height: traced
+  /// on large_flat 102 seed 3 in SC-Explorer's regime, where the vehicle then flew into the
+  /// desk. The scoring rule does not read hits.
+  bool hit_occupancy = false;
 
   double occupiedDistanceM() const { return occupied_distance_m > 0 ? occupied_distance_m : voxel_size_m; }
   double scoringOccupiedDistanceM() const {
@@ -49,10 +60,16 @@ class TsdfMap : public VoxelStateQuery {
   BlockLayer<TsdfVoxel>& layer() { return layer_; }
   const BlockLayer<TsdfVoxel>& layer() const { return layer_; }
 
-  /// UNKNOWN if weight < min_weight, OCCUPIED if distance <= occupied distance, else FREE.
+  /// UNKNOWN if weight < min_weight, OCCUPIED if distance <= occupied distance (or, with
+  /// hit_occupancy, if a surface point fell in it), else FREE.
   VoxelState state(const Vec3i& voxel) const override;
   void rowStates(const Vec3i& first, int n, VoxelState* out) const override;
-  VoxelState stateOf(const TsdfVoxel& v) const { return stateOf(v, occupied_distance_); }
+  VoxelState stateOf(const TsdfVoxel& v) const {
+    if (v.weight < min_weight_) return VoxelState::kUnknown;
+    return v.distance <= occupied_distance_ || (hit_occupancy_ && v.hits > 0)
+               ? VoxelState::kOccupied
+               : VoxelState::kFree;
+  }
   /// The state under another occupied distance (the scoring rule, scoringOccupiedDistance()).
   VoxelState stateOf(const TsdfVoxel& v, float occupied_distance_m) const {
     if (v.weight < min_weight_) return VoxelState::kUnknown;
@@ -70,6 +87,7 @@ class TsdfMap : public VoxelStateQuery {
   TsdfMapConfig config_;
   float min_weight_;
   float occupied_distance_, scoring_occupied_distance_;
+  bool hit_occupancy_;
   BlockLayer<TsdfVoxel> layer_;
 };
 

@@ -33,6 +33,7 @@ struct MappingConfig {
   double min_weight = 1e-4;
   double occupied_distance_m = 0.0;  ///< <= 0: one voxel; the planner's rule
   double scoring_occupied_distance_m = 0.0;  ///< <= 0: 3/8 voxel; the rule metrics use
+  bool hit_occupancy = false;  ///< the planner's rule also reads hits (TsdfMapConfig)
   TsdfIntegratorConfig integrator;
 
   TsdfMapConfig mapConfig(double voxel_size_m) const {
@@ -42,6 +43,7 @@ struct MappingConfig {
     m.min_weight = min_weight;
     m.occupied_distance_m = occupied_distance_m;
     m.scoring_occupied_distance_m = scoring_occupied_distance_m;
+    m.hit_occupancy = hit_occupancy;
     return m;
   }
 };
