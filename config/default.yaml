@@ -76,6 +76,9 @@ mapping:                           # the measured map (DESIGN.md §5); voxel = g
   occupied_distance_m: 0           # <= 0: one voxel; the planner's rule (the safe side)
   scoring_occupied_distance_m: 0   # <= 0: 3/8 voxel; the rule maps are scored with, as the
                                    #   ground truth marks only cubes a surface passes through
+  hit_occupancy: false             # the planner's rule also marks OCCUPIED every voxel a measured
+                                   #   point fell in: a top thinner than a voxel seen from its own
+                                   #   height is carved free otherwise (session 24)
   integrator:
     min_range_m: 0.1
     max_range_m: 5.0               # planar depth used for mapping
@@ -184,6 +187,9 @@ planner:                           # RRT*-inspired informative planner (DESIGN.m
                                    #   from 0, so a vehicle found inside it can still leave
     clearing_radius_m: 1.0         # unknown counts as free this close to the vehicle; with the
                                    #   camera 0.3 m ahead of the body, 0.2 m never lets it start
+    start_tolerance_m: 0.0         # at the vehicle itself the checked radius is the collision
+                                   #   radius less this (growing with the distance), so a band
+                                   #   voxel found inside the radius does not hold it (session 24)
   limits:                          # thesis Table 4.3
     max_speed_m_s: 3.0
     max_acceleration_m_s2: 3.0

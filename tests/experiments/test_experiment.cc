@@ -418,10 +418,13 @@ TEST(Experiment, TheDoorChecksAreTheCalibrationsScExplorerRegimeButForTheDoorsAn
   expectScExplorerButForTheDoors("sc_explorer_doors_shift.yaml", true);
 }
 
-TEST(Experiment, TheMapFixCheckIsTheCalibrationsScExplorerRegimeButForDoorsToleranceAndHits) {
-  // Today's stop rule and route cells (calibration.yaml follows the defaults), the three keys
-  // its rule would put into the regime, and the threads and network every check sets.
-  const auto eps = calibrationTuning("sc_explorer_map_fix.yaml", 3 * 3);
+// The calibration's sc_explorer runs (calibration.yaml follows today's defaults) but for the
+// keys the file's rule would put into the regime, the stop rule it pins (none: today's, stop
+// value 300 with a crumb of 25 within 3 m of a route's goal), and the threads and network every
+// check sets.
+void expectScExplorerWithTheMapFixes(const std::string& file, double min_value, double crumb,
+                                     double near) {
+  const auto eps = calibrationTuning(file, 3 * 3);
   const auto calibration = expandExperiment(
       loadExperiment(test::sourceDir() / "config/experiments/calibration.yaml"));
   for (const auto& ep : eps) {
@@ -429,10 +432,15 @@ TEST(Experiment, TheMapFixCheckIsTheCalibrationsScExplorerRegimeButForDoorsToler
     EXPECT_EQ(ep.config.planner.traversability.start_tolerance_m, 0.08) << ep.id;
     EXPECT_TRUE(ep.config.mapping.hit_occupancy) << ep.id;
     EXPECT_TRUE(ep.config.planner.frontier_route.shift_cells) << ep.id;
-    EXPECT_EQ(ep.config.planner.min_value, 300.0) << ep.id;
+    EXPECT_EQ(ep.config.planner.min_value, min_value) << ep.id;
+    EXPECT_EQ(ep.config.planner.crumb_value, crumb) << ep.id;
+    EXPECT_EQ(ep.config.planner.crumb_near_goal_m, near) << ep.id;
     const auto same = sameSceneAndSeed(calibration, "sc_explorer", ep);
     ASSERT_NE(same, calibration.end()) << ep.id;
     ForesightConfig c = ep.config;
+    c.planner.min_value = same->config.planner.min_value;
+    c.planner.crumb_value = same->config.planner.crumb_value;
+    c.planner.crumb_near_goal_m = same->config.planner.crumb_near_goal_m;
     c.scene.generator.door_width_m = same->config.scene.generator.door_width_m;
     c.planner.traversability.start_tolerance_m = same->config.planner.traversability.start_tolerance_m;
     c.mapping.hit_occupancy = same->config.mapping.hit_occupancy;
@@ -442,7 +450,13 @@ TEST(Experiment, TheMapFixCheckIsTheCalibrationsScExplorerRegimeButForDoorsToler
     EXPECT_EQ(configToYaml(c), configToYaml(same->config)) << ep.id;
     EXPECT_EQ(ep.config.simulator.vehicle.collision_radius_m, 0.35) << ep.id;
   }
-  EXPECT_FALSE(loadExperiment(test::sourceDir() / "config/experiments/sc_explorer_map_fix.yaml").record_maps);
+  EXPECT_FALSE(loadExperiment(test::sourceDir() / "config/experiments" / file).record_maps);
+}
+
+TEST(Experiment, TheMapFixChecksAreTheCalibrationsScExplorerRegimeButForDoorsToleranceAndHits) {
+  expectScExplorerWithTheMapFixes("sc_explorer_map_fix.yaml", 300.0, 25.0, 3.0);
+  // With the stop rule the regime's door checks flew (session 22's defaults).
+  expectScExplorerWithTheMapFixes("sc_explorer_map_fix_stop25.yaml", 25.0, -1.0, 0.0);
 }
 
 TEST(Experiment, TheRouteShiftRepeatsTheDefaultsRunsButForTheShiftedCells) {
