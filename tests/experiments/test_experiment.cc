@@ -381,29 +381,22 @@ TEST(Experiment, TheRouteGoalCrumbRepeatsTheRouteSwitchWithLegsButForTheCrumbNea
             9);
 }
 
-// sc_explorer_doors (and _shift): calibration.yaml's sc_explorer variant on the large_flat
-// calibration scenes but for 1.2 m doors (and the thread counts and the network, which change no
-// conventional record; with `shift`, the route grid's shifted cells).
-void expectScExplorerButForTheDoors(const std::string& file, bool shift) {
+// The SC-Explorer regime's checks: calibration.yaml's sc_explorer variant on the large_flat
+// calibration scenes but for 1.2 m doors, the thread counts and the network (which change no
+// conventional record), and what `undo` checks and sets back to the calibration's values.
+void expectScExplorerCalibrationBut(
+    const std::string& file,
+    const std::function<void(const SweepEpisode&, const ForesightConfig& same, ForesightConfig*)>& undo) {
   const auto eps = calibrationTuning(file, 3 * 3);
   const auto calibration = expandExperiment(
       loadExperiment(test::sourceDir() / "config/experiments/calibration.yaml"));
   for (const auto& ep : eps) {
     EXPECT_EQ(ep.config.scene.generator.door_width_m, 1.2) << ep.id;
-    EXPECT_EQ(ep.config.planner.frontier_route.shift_cells, shift) << ep.id;
     const auto same = sameSceneAndSeed(calibration, "sc_explorer", ep);
     ASSERT_NE(same, calibration.end()) << ep.id;
     ForesightConfig c = ep.config;
-    // The stop rule pinned at session 22's defaults (calibration.yaml follows today's).
-    EXPECT_EQ(ep.config.planner.min_value, 25.0) << ep.id;
-    EXPECT_EQ(ep.config.planner.crumb_value, -1.0) << ep.id;
-    EXPECT_EQ(ep.config.planner.crumb_near_goal_m, 0.0) << ep.id;
-    c.planner.min_value = same->config.planner.min_value;
-    c.planner.crumb_value = same->config.planner.crumb_value;
-    c.planner.crumb_near_goal_m = same->config.planner.crumb_near_goal_m;
-    c.planner.frontier_route.shift_cells = same->config.planner.frontier_route.shift_cells;
+    undo(ep, same->config, &c);
     c.scene.generator.door_width_m = same->config.scene.generator.door_width_m;
-    EXPECT_EQ(same->config.scene.generator.door_width_m, 0.9) << ep.id;
     c.camera.num_threads = same->config.camera.num_threads;
     c.mapping.integrator.num_threads = same->config.mapping.integrator.num_threads;
     c.ssc = same->config.ssc;
@@ -413,50 +406,51 @@ void expectScExplorerButForTheDoors(const std::string& file, bool shift) {
   EXPECT_FALSE(loadExperiment(test::sourceDir() / "config/experiments" / file).record_maps);
 }
 
+// The stop rule a check pins (calibration.yaml follows today's: stop value 300 with a crumb of
+// 25 within 3 m of a route's goal), checked and undone.
+void expectStopRule(const SweepEpisode& ep, const ForesightConfig& same, ForesightConfig* c,
+                    double min_value, double crumb, double near) {
+  EXPECT_EQ(ep.config.planner.min_value, min_value) << ep.id;
+  EXPECT_EQ(ep.config.planner.crumb_value, crumb) << ep.id;
+  EXPECT_EQ(ep.config.planner.crumb_near_goal_m, near) << ep.id;
+  c->planner.min_value = same.planner.min_value;
+  c->planner.crumb_value = same.planner.crumb_value;
+  c->planner.crumb_near_goal_m = same.planner.crumb_near_goal_m;
+}
+
+// The door checks: session 22's stop rule, 1.2 m doors (with `shift`, the route grid's shifted
+// cells).
 TEST(Experiment, TheDoorChecksAreTheCalibrationsScExplorerRegimeButForTheDoorsAndShiftedCells) {
-  expectScExplorerButForTheDoors("sc_explorer_doors.yaml", false);
-  expectScExplorerButForTheDoors("sc_explorer_doors_shift.yaml", true);
-}
-
-// The calibration's sc_explorer runs (calibration.yaml follows today's defaults) but for the
-// keys the file's rule would put into the regime, the stop rule it pins (none: today's, stop
-// value 300 with a crumb of 25 within 3 m of a route's goal), and the threads and network every
-// check sets.
-void expectScExplorerWithTheMapFixes(const std::string& file, double min_value, double crumb,
-                                     double near) {
-  const auto eps = calibrationTuning(file, 3 * 3);
-  const auto calibration = expandExperiment(
-      loadExperiment(test::sourceDir() / "config/experiments/calibration.yaml"));
-  for (const auto& ep : eps) {
-    EXPECT_EQ(ep.config.scene.generator.door_width_m, 1.2) << ep.id;
-    EXPECT_EQ(ep.config.planner.traversability.start_tolerance_m, 0.08) << ep.id;
-    EXPECT_TRUE(ep.config.mapping.hit_occupancy) << ep.id;
-    EXPECT_TRUE(ep.config.planner.frontier_route.shift_cells) << ep.id;
-    EXPECT_EQ(ep.config.planner.min_value, min_value) << ep.id;
-    EXPECT_EQ(ep.config.planner.crumb_value, crumb) << ep.id;
-    EXPECT_EQ(ep.config.planner.crumb_near_goal_m, near) << ep.id;
-    const auto same = sameSceneAndSeed(calibration, "sc_explorer", ep);
-    ASSERT_NE(same, calibration.end()) << ep.id;
-    ForesightConfig c = ep.config;
-    c.planner.min_value = same->config.planner.min_value;
-    c.planner.crumb_value = same->config.planner.crumb_value;
-    c.planner.crumb_near_goal_m = same->config.planner.crumb_near_goal_m;
-    c.scene.generator.door_width_m = same->config.scene.generator.door_width_m;
-    c.planner.traversability.start_tolerance_m = same->config.planner.traversability.start_tolerance_m;
-    c.mapping.hit_occupancy = same->config.mapping.hit_occupancy;
-    c.camera.num_threads = same->config.camera.num_threads;
-    c.mapping.integrator.num_threads = same->config.mapping.integrator.num_threads;
-    c.ssc = same->config.ssc;
-    EXPECT_EQ(configToYaml(c), configToYaml(same->config)) << ep.id;
-    EXPECT_EQ(ep.config.simulator.vehicle.collision_radius_m, 0.35) << ep.id;
+  for (const bool shift : {false, true}) {
+    expectScExplorerCalibrationBut(
+        shift ? "sc_explorer_doors_shift.yaml" : "sc_explorer_doors.yaml",
+        [&](const SweepEpisode& ep, const ForesightConfig& same, ForesightConfig* c) {
+          expectStopRule(ep, same, c, 25.0, -1.0, 0.0);
+          EXPECT_EQ(ep.config.planner.frontier_route.shift_cells, shift) << ep.id;
+          c->planner.frontier_route.shift_cells = same.planner.frontier_route.shift_cells;
+        });
   }
-  EXPECT_FALSE(loadExperiment(test::sourceDir() / "config/experiments" / file).record_maps);
 }
 
+// The map-fix checks: 1.2 m doors, the start tolerance and hit occupancy their rule would put
+// into the regime, today's shifted route cells, and a stop rule (today's, or the door checks').
 TEST(Experiment, TheMapFixChecksAreTheCalibrationsScExplorerRegimeButForDoorsToleranceAndHits) {
-  expectScExplorerWithTheMapFixes("sc_explorer_map_fix.yaml", 300.0, 25.0, 3.0);
-  // With the stop rule the regime's door checks flew (session 22's defaults).
-  expectScExplorerWithTheMapFixes("sc_explorer_map_fix_stop25.yaml", 25.0, -1.0, 0.0);
+  for (const bool stop25 : {false, true}) {
+    expectScExplorerCalibrationBut(
+        stop25 ? "sc_explorer_map_fix_stop25.yaml" : "sc_explorer_map_fix.yaml",
+        [&](const SweepEpisode& ep, const ForesightConfig& same, ForesightConfig* c) {
+          if (stop25) {
+            expectStopRule(ep, same, c, 25.0, -1.0, 0.0);
+          } else {
+            expectStopRule(ep, same, c, 300.0, 25.0, 3.0);
+          }
+          EXPECT_TRUE(ep.config.planner.frontier_route.shift_cells) << ep.id;
+          EXPECT_EQ(ep.config.planner.traversability.start_tolerance_m, 0.08) << ep.id;
+          EXPECT_TRUE(ep.config.mapping.hit_occupancy) << ep.id;
+          c->planner.traversability.start_tolerance_m = same.planner.traversability.start_tolerance_m;
+          c->mapping.hit_occupancy = same.mapping.hit_occupancy;
+        });
+  }
 }
 
 TEST(Experiment, TheRouteShiftRepeatsTheDefaultsRunsButForTheShiftedCells) {
