@@ -17,9 +17,16 @@
 name: headline_sc_explorer
 base_config: ../regimes/sc_explorer.yaml
 config:
+  # SC-Explorer's regime as this file's runs were flown, pinned in session 24 when
+  # config/experiments/sc_explorer_map_fix_stop25.yaml put 1.2 m doors, a start tolerance of
+  # 0.08 m, hit occupancy and stop value 25 without a crumb into config/regimes/sc_explorer.yaml.
+  scene:
+    door_width_m: 0.9
   # The headline's planner stop value (the family runs one planner) (planner.min_value 1, the default until
   # session 17's config/experiments/stall_tuning.yaml chose 25 for the studies that follow).
   planner:
+    traversability:
+      start_tolerance_m: 0.0
     # The stop rule and route cells this file's runs were flown with, pinned in session 23 when
     # config/experiments/route_shift.yaml made stop value 300 with a crumb of 25 near the
     # route's goal and shifted route cells the default: no crumb, cells at their centres.
@@ -45,6 +52,7 @@ config:
   camera:
     num_threads: 1
   mapping:
+    hit_occupancy: false
     integrator:
       num_threads: 1
   ssc:

@@ -31,6 +31,13 @@
 name: sc_explorer_map_fix
 base_config: ../regimes/sc_explorer.yaml
 config:
+  # SC-Explorer's regime 's stop rule as this file's runs flew it (today's default), pinned in session 24 when
+  # config/experiments/sc_explorer_map_fix_stop25.yaml put 1.2 m doors, a start tolerance of
+  # 0.08 m, hit occupancy and stop value 25 without a crumb into config/regimes/sc_explorer.yaml.
+  planner:
+    min_value: 300.0
+    crumb_value: 25.0
+    crumb_near_goal_m: 3.0
   camera:
     num_threads: 1
   mapping:
