@@ -146,7 +146,7 @@ TEST(Experiment, TheHeadlineStudyFamilyKeepsItsNetworkAndTheAblationsDeclareTheO
   const auto v2 = (test::sourceDir() / "models" / "unet2d_v2.pt").lexically_normal().string();
   // Every episode of a study runs one network: the headline (restarted in session 14 with the
   // retrained unet2d_v2.pt) and its second regime name it, whatever the presets ship later.
-  for (const char* name : {"headline.yaml", "headline_sc_explorer.yaml"}) {
+  for (const char* name : {"headline.yaml", "headline_sc_explorer.yaml", "headline_sc_explorer_v2.yaml"}) {
     for (const auto& ep : expandExperiment(loadExperiment(dir / name))) {
       EXPECT_EQ(ep.config.ssc.network.model, "unet2d") << name << " " << ep.id;
       EXPECT_EQ(ep.config.ssc.network.weights, v2) << name << " " << ep.id;
@@ -171,6 +171,35 @@ TEST(Experiment, TheHeadlineStudyFamilyKeepsItsNetworkAndTheAblationsDeclareTheO
   }
   EXPECT_EQ(by_network.size(), 5u);
   for (const auto& [variant, count] : by_network) EXPECT_EQ(count, 18) << variant;
+}
+
+TEST(Experiment, TheScExplorerHeadlineV2FliesTheChangedRegimeOnTheReportedScenesInPairs) {
+  // 4 groups x 3 reported scenes x 10 seeds, paired by scene and seed, with what
+  // sc_explorer_map_fix_stop25's rule put into the regime pinned in the file.
+  const auto spec = loadExperiment(test::sourceDir() / "config/experiments/headline_sc_explorer_v2.yaml");
+  const auto eps = expandExperiment(spec);
+  ASSERT_EQ(eps.size(), 4u * 3u * 10u);
+  std::map<std::pair<uint64_t, uint64_t>, int> pairs;
+  for (const auto& ep : eps) {
+    EXPECT_GE(ep.config.scene.seed, 1u) << ep.id;
+    EXPECT_LE(ep.config.scene.seed, 3u) << ep.id;
+    EXPECT_EQ(ep.config.scene.generator.preset, HousePreset::kLargeFlat) << ep.id;
+    EXPECT_EQ(ep.config.scene.generator.door_width_m, 1.2) << ep.id;
+    EXPECT_EQ(ep.config.simulator.vehicle.collision_radius_m, 0.35) << ep.id;
+    EXPECT_EQ(ep.config.planner.limits.max_speed_m_s, 1.0) << ep.id;
+    EXPECT_EQ(ep.config.planner.traversability.start_tolerance_m, 0.08) << ep.id;
+    EXPECT_TRUE(ep.config.mapping.hit_occupancy) << ep.id;
+    EXPECT_EQ(ep.config.planner.min_value, 25.0) << ep.id;
+    EXPECT_EQ(ep.config.planner.crumb_value, -1.0) << ep.id;
+    EXPECT_EQ(ep.config.episode.duration_s, 900.0) << ep.id;
+    ++pairs[{ep.config.scene.seed, ep.config.seed}];
+  }
+  EXPECT_EQ(pairs.size(), 30u);
+  for (const auto& [key, n] : pairs) EXPECT_EQ(n, 4) << key.first << " " << key.second;
+  ASSERT_TRUE(spec.comparison.declared());
+  EXPECT_EQ(spec.comparison.baselineGroup(), "conventional+conventional");
+  EXPECT_EQ(spec.comparison.times_s, (std::vector<double>{150, 300, 600, 900}));
+  EXPECT_FALSE(spec.record_maps);
 }
 
 // A tuning file's 12 episodes: the conventional planner on the calibration scenes only (science
@@ -428,6 +457,11 @@ TEST(Experiment, TheDoorChecksAreTheCalibrationsScExplorerRegimeButForTheDoorsAn
           expectStopRule(ep, same, c, 25.0, -1.0, 0.0);
           EXPECT_EQ(ep.config.planner.frontier_route.shift_cells, shift) << ep.id;
           c->planner.frontier_route.shift_cells = same.planner.frontier_route.shift_cells;
+          // Flown before the regime had the map fixes (pinned in session 24).
+          EXPECT_EQ(ep.config.planner.traversability.start_tolerance_m, 0.0) << ep.id;
+          EXPECT_FALSE(ep.config.mapping.hit_occupancy) << ep.id;
+          c->planner.traversability.start_tolerance_m = same.planner.traversability.start_tolerance_m;
+          c->mapping.hit_occupancy = same.mapping.hit_occupancy;
         });
   }
 }
