@@ -19,6 +19,7 @@ struct TsdfVoxel {
   /// pads to anyway: a voxel stays 12 bytes.
   uint8_t hits = 0;
 };
+static_assert(sizeof(TsdfVoxel) == 12, "the hit count must stay in the pad byte");
 
 struct TsdfMapConfig {
   double voxel_size_m = kDefaultVoxelSizeM;
